@@ -1,0 +1,165 @@
+"""Units at the boundary: parse engineering strings ("7.5 um", "240 krpm") into SI floats.
+
+Only the model-file reader and the command line call this module; everything inside
+the program works in SI floats (m, kg, s, Pa, W, rad/s). Temperatures are the one
+exception: they are kept in degrees Celsius inside, because every correlation of the
+source (viscosity law, thermal growth from 20 degC) is written in degC and only
+differences enter the heat balances.
+
+pint is imported lazily so that ``import turborotor`` stays fast.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+
+__all__ = ["UnitError", "parse_quantity", "registry"]
+
+_NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
+
+#: target dimension name -> SI unit string understood by pint
+SI_UNITS: dict[str, str] = {
+    "length": "m",
+    "mass": "kg",
+    "time": "s",
+    "angle": "rad",
+    "speed": "rad/s",
+    "frequency": "Hz",
+    "pressure": "Pa",
+    "modulus": "Pa",
+    "density": "kg/m^3",
+    "inertia": "kg*m^2",
+    "imbalance": "kg*m",
+    "stiffness": "N/m",
+    "damping": "N*s/m",
+    "force": "N",
+    "viscosity": "Pa*s",
+    "conductivity": "W/(m*K)",
+    "specific_heat": "J/(kg*K)",
+    "expansion": "1/K",
+    "heat_transfer": "W/(m^2*K)",
+    "power": "W",
+    "velocity": "mm/s",
+    "shear_rate": "1/s",
+    "flow": "m^3/s",
+    "dimensionless": "",
+}
+
+
+class UnitError(ValueError):
+    """A value whose unit is missing, unknown or of the wrong dimension."""
+
+
+@lru_cache(maxsize=1)
+def registry():
+    """The shared pint registry, with the units turbocharger engineers use."""
+    import pint
+
+    ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
+    ureg.define("krpm = 1000 * revolution / minute")
+    ureg.define("um_ = micrometer")
+    return ureg
+
+
+def parse_quantity(text: str | float | int, dimension: str) -> float:
+    """Parse ``text`` and return its value in the SI unit of ``dimension``.
+
+    Parameters
+    ----------
+    text : str or float
+        A number followed by its unit, as engineers write it: ``"6 mm"``,
+        ``"28 g*cm^2"``, ``"240 krpm"``, ``"120 degC"``. A bare number is accepted
+        only for ``dimension="dimensionless"``.
+    dimension : str
+        A key of :data:`SI_UNITS`, or ``"temperature"`` (returned in degC) or
+        ``"temperature_difference"`` (returned in K).
+
+    Returns
+    -------
+    float
+        The value in SI (temperatures in degC).
+
+    Raises
+    ------
+    UnitError
+        If the unit is missing, unknown or of another dimension.
+
+    Examples
+    --------
+    >>> parse_quantity("7.5 um", "length")
+    7.5e-06
+    >>> round(parse_quantity("240 krpm", "speed"), 3)
+    25132.741
+    """
+    if isinstance(text, bool):
+        raise UnitError(f"expected a quantity with a unit, got {text!r}")
+    if isinstance(text, int | float):
+        if dimension == "dimensionless":
+            return float(text)
+        raise UnitError(f"{text!r} has no unit; write it with a unit, e.g. '{text} {_example(dimension)}'")
+    if not isinstance(text, str):
+        raise UnitError(f"expected a string such as '6 mm', got {type(text).__name__} {text!r}")
+    match = _NUMBER.match(text)
+    if match is None:
+        raise UnitError(f"cannot read a number at the start of {text!r}")
+    value, unit = float(match.group(1)), match.group(2).strip()
+    if dimension == "dimensionless":
+        if unit in ("", "-", "1"):
+            return value
+        if unit == "%":
+            return value / 100.0
+    if not unit:
+        raise UnitError(f"{text!r} has no unit; write it with a unit, e.g. '{value:g} {_example(dimension)}'")
+    ureg = registry()
+    import pint
+
+    try:
+        if dimension in ("temperature", "temperature_difference"):
+            target = "degC" if dimension == "temperature" else "kelvin"
+            unit = {"C": "degC", "°C": "degC", "F": "degF", "°F": "degF"}.get(unit, unit)
+            if dimension == "temperature_difference" and unit in ("degC", "delta_degC"):
+                return value
+            return float(ureg.Quantity(value, unit).to(target).magnitude)
+        quantity = ureg.Quantity(value, unit)
+        return float(quantity.to(SI_UNITS[dimension]).magnitude)
+    except KeyError:
+        raise ValueError(f"unknown dimension {dimension!r}") from None
+    except pint.errors.UndefinedUnitError:
+        raise UnitError(f"unknown unit {unit!r} in {text!r}") from None
+    except pint.errors.DimensionalityError:
+        raise UnitError(
+            f"{text!r} is not a {dimension.replace('_', ' ')} (expected a unit like "
+            f"'{_example(dimension)}')"
+        ) from None
+    except (pint.errors.PintError, AttributeError, TypeError, ValueError) as exc:
+        raise UnitError(f"cannot read {text!r}: {exc}") from None
+
+
+_EXAMPLES = {
+    "length": "mm",
+    "mass": "g",
+    "speed": "krpm",
+    "pressure": "bar",
+    "modulus": "GPa",
+    "density": "kg/m^3",
+    "inertia": "g*cm^2",
+    "imbalance": "g*mm",
+    "stiffness": "N/m",
+    "damping": "N*s/m",
+    "viscosity": "cP",
+    "temperature": "degC",
+    "temperature_difference": "K",
+    "angle": "deg",
+    "force": "N",
+    "conductivity": "W/(m*K)",
+    "specific_heat": "J/(kg*K)",
+    "expansion": "1/K",
+    "heat_transfer": "W/(m^2*K)",
+    "velocity": "mm/s",
+    "shear_rate": "1/s",
+}
+
+
+def _example(dimension: str) -> str:
+    return _EXAMPLES.get(dimension, SI_UNITS.get(dimension, ""))
