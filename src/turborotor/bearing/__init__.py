@@ -1,0 +1,1 @@
+"""Bearing thermohydrodynamics: films, thrust pads, ring conduction, heat paths."""
