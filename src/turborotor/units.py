@@ -97,7 +97,9 @@ def parse_quantity(text: str | float | int, dimension: str) -> float:
     if isinstance(text, int | float):
         if dimension == "dimensionless":
             return float(text)
-        raise UnitError(f"{text!r} has no unit; write it with a unit, e.g. '{text} {_example(dimension)}'")
+        raise UnitError(
+            f"{text!r} has no unit; write it with a unit, e.g. '{text} {_example(dimension)}'"
+        )
     if not isinstance(text, str):
         raise UnitError(f"expected a string such as '6 mm', got {type(text).__name__} {text!r}")
     match = _NUMBER.match(text)
@@ -110,7 +112,9 @@ def parse_quantity(text: str | float | int, dimension: str) -> float:
         if unit == "%":
             return value / 100.0
     if not unit:
-        raise UnitError(f"{text!r} has no unit; write it with a unit, e.g. '{value:g} {_example(dimension)}'")
+        raise UnitError(
+            f"{text!r} has no unit; write it with a unit, e.g. '{value:g} {_example(dimension)}'"
+        )
     ureg = registry()
     import pint
 

@@ -76,7 +76,9 @@ class CoefficientTable:
     @classmethod
     def constant(cls, K, C) -> CoefficientTable:
         """A speed-independent table."""
-        return cls(speeds=np.array([0.0]), K=np.asarray(K, float)[None], C=np.asarray(C, float)[None])
+        return cls(
+            speeds=np.array([0.0]), K=np.asarray(K, float)[None], C=np.asarray(C, float)[None]
+        )
 
     @classmethod
     def isotropic(cls, k: float, c: float = 0.0) -> CoefficientTable:
