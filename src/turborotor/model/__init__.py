@@ -9,23 +9,42 @@ module             contents
 ``connections``    :class:`CoefficientTable`, :class:`Connection`,
                    :class:`ConnectionKind`, :class:`StationRef`
 ``system``         :class:`RotorSystem`
+``analysis``       :class:`AnalysisSettings` and the settings of each analysis
+``turbocharger``   :class:`Turbocharger`, :class:`ModelSource`
 =================  ===========================================================
 """
 
+from turborotor.model.analysis import (
+    AnalysisSettings,
+    BalanceSettings,
+    CalibrationSettings,
+    CampbellSettings,
+    FreeFreeSettings,
+    UnbalanceSettings,
+)
 from turborotor.model.connections import CoefficientTable, Connection, ConnectionKind, StationRef
 from turborotor.model.materials import Material
 from turborotor.model.rotor import Body, Disk, Imbalance, ShaftElement
 from turborotor.model.system import RotorSystem
+from turborotor.model.turbocharger import ModelSource, Turbocharger
 
 __all__ = [
+    "AnalysisSettings",
+    "BalanceSettings",
     "Body",
+    "CalibrationSettings",
+    "CampbellSettings",
     "CoefficientTable",
     "Connection",
     "ConnectionKind",
     "Disk",
+    "FreeFreeSettings",
     "Imbalance",
     "Material",
+    "ModelSource",
     "RotorSystem",
     "ShaftElement",
     "StationRef",
+    "Turbocharger",
+    "UnbalanceSettings",
 ]
