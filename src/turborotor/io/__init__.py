@@ -1,0 +1,16 @@
+"""Files in and out: the model file and saved results.
+
+================  ============================================================
+module            contents
+================  ============================================================
+``model_file``    :func:`load_model`, :func:`parse_model`,
+                  :class:`ModelFileError` (TOML with units -> SI dataclasses)
+``results``       :func:`save_dataset`, :func:`open_dataset` (netCDF with the
+                  model file and program version in the attributes)
+================  ============================================================
+"""
+
+from turborotor.io._reader import ModelFileError
+from turborotor.io.model_file import load_model, parse_model
+
+__all__ = ["ModelFileError", "load_model", "parse_model"]

@@ -1,0 +1,378 @@
+"""Read a turbocharger model file (TOML with units) into frozen SI dataclasses.
+
+The format is described field by field in ``docs/model-file.md``. Units are
+parsed once, here, with :func:`turborotor.units.parse_quantity`; everything the
+reader returns is SI. Bad input stops with a :class:`ModelFileError` that names
+the file, the line, the field path and the problem.
+"""
+
+from __future__ import annotations
+
+import re
+import tomllib
+from pathlib import Path
+
+import numpy as np
+
+from turborotor.io._analysis_section import read_analysis
+from turborotor.io._reader import Context, ModelFileError, Table
+from turborotor.io._stations import BodyIndex, station_index, station_ref
+from turborotor.io._toml_lines import LineMap
+from turborotor.model import (
+    Body,
+    CoefficientTable,
+    Connection,
+    ConnectionKind,
+    Disk,
+    Imbalance,
+    Material,
+    ModelSource,
+    RotorSystem,
+    ShaftElement,
+    StationRef,
+    Turbocharger,
+)
+
+__all__ = ["ModelFileError", "load_model", "parse_model"]
+
+_COMPONENTS = {"xx": (0, 0), "xy": (0, 1), "yx": (1, 0), "yy": (1, 1)}
+_FILM_KINDS = {"inner": ConnectionKind.INNER_FILM, "outer": ConnectionKind.OUTER_FILM}
+
+
+def load_model(path: str | Path) -> Turbocharger:
+    """Read the model file at ``path``.
+
+    Parameters
+    ----------
+    path : str or Path
+        A TOML model file (format: ``docs/model-file.md``).
+
+    Returns
+    -------
+    Turbocharger
+        The model in SI units, with the file's text kept in ``source``.
+
+    Raises
+    ------
+    ModelFileError
+        If the file cannot be read or holds bad input; the message names the file,
+        the line, the field and the problem.
+    """
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ModelFileError(str(path), "(file)", f"cannot read the file: {exc}") from None
+    return parse_model(text, path=str(path))
+
+
+def parse_model(text: str, *, path: str = "<string>") -> Turbocharger:
+    """Read a model from the TOML ``text``; ``path`` names it in messages.
+
+    Parameters
+    ----------
+    text : str
+        The model file's contents.
+    path : str
+        Where it came from (used in error messages and stored in ``source``).
+
+    Returns
+    -------
+    Turbocharger
+    """
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        match = re.search(r"line (\d+)", str(exc))
+        line = int(match.group(1)) if match else None
+        raise ModelFileError(path, "(syntax)", f"not valid TOML: {exc}", line) from None
+    ctx = Context(path, LineMap(text))
+    top = Table(ctx, data, ())
+    name = top.string("name", Path(path).stem)
+    description = top.string("description", "")
+    materials = _read_materials(top.table("materials"))
+
+    rotor_table = top.table("rotor")
+    rotor, rotor_index = _read_body(rotor_table, "rotor", materials)
+    bodies = {rotor.name: rotor_index}
+    ring = None
+    ring_table = top.table("ring", None)
+    if ring_table is not None:
+        ring, ring_index = _read_body(ring_table, "ring", materials)
+        if ring.name in bodies:
+            ring_table.fail("name", f"the ring needs a name other than {ring.name!r}")
+        bodies[ring.name] = ring_index
+        ring_table.finish()
+    imbalances = tuple(
+        _read_imbalance(tab, rotor.name, rotor_index) for tab in rotor_table.tables("imbalances")
+    )
+    rotor_table.finish()
+
+    named_tables = {}
+    tables_section = top.table("coefficient_tables", None)
+    if tables_section is not None:
+        for key in tables_section.data:
+            named_tables[key] = read_coefficients(tables_section.table(key))
+        tables_section.finish()
+    connections = [_read_film(tab, bodies, named_tables) for tab in top.tables("films")]
+    connections += [_read_spring(tab, bodies, i) for i, tab in enumerate(top.tables("springs"))]
+
+    system = top.sub_error(
+        None,
+        lambda: RotorSystem(
+            rotor=rotor, ring=ring, connections=tuple(connections), imbalances=imbalances
+        ),
+    )
+    analysis = read_analysis(top.table("analysis", None), system, bodies)
+    if top.has("bearing"):
+        top.raw("bearing")
+        top.fail("bearing", "the [bearing] section is reserved and not read by this version")
+    top.finish()
+    return Turbocharger(
+        name=name,
+        description=description,
+        system=system,
+        analysis=analysis,
+        source=ModelSource(path=path, text=text),
+    )
+
+
+# -- materials and bodies ------------------------------------------------------
+def _read_materials(section: Table) -> dict[str, Material]:
+    materials = {}
+    for key in section.data:
+        tab = section.table(key)
+        shear = tab.quantity("shear_modulus", "modulus", None, sign="positive")
+        materials[key] = tab.sub_error(
+            None,
+            lambda tab=tab, key=key, shear=shear: Material(
+                name=key,
+                density=tab.quantity("density", "density", sign="positive"),
+                young_modulus=tab.quantity("young_modulus", "modulus", sign="positive"),
+                shear_modulus=shear,
+                poisson_ratio=tab.number("poisson_ratio", 0.3),
+                conductivity=tab.quantity("conductivity", "conductivity", None, sign="positive"),
+                expansion=tab.quantity("expansion", "expansion", None, sign="nonnegative"),
+                specific_heat=tab.quantity("specific_heat", "specific_heat", None, sign="positive"),
+            ),
+        )
+        tab.finish()
+    section.finish()
+    if not materials:
+        section.fail(None, "no material is defined (add a [materials.NAME] table)")
+    return materials
+
+
+def _material(tab: Table, key: str, name: str, materials: dict[str, Material]) -> Material:
+    if name not in materials:
+        tab.fail(key, f"unknown material {name!r} (defined: {', '.join(sorted(materials))})")
+    return materials[name]
+
+
+def _read_segment(
+    seg: Table, materials: dict[str, Material], default: str | None
+) -> list[ShaftElement]:
+    length = seg.quantity("length", "length", sign="positive")
+    count = seg.integer("n_elements", 1, minimum=1)
+    outer = seg.quantity("outer_diameter", "length", sign="positive")
+    inner = seg.quantity("inner_diameter", "length", 0.0, sign="nonnegative")
+    if inner >= outer:
+        seg.fail(
+            "inner_diameter",
+            f"must be smaller than outer_diameter ({outer * 1e3:g} mm), got {inner * 1e3:g} mm",
+        )
+    name = seg.string("material", default)
+    if name is None:
+        seg.fail(None, "missing required field 'material' (the body sets no default material)")
+    element = seg.sub_error(
+        None,
+        lambda: ShaftElement(
+            length=length / count,
+            outer_diameter=outer,
+            inner_diameter=inner,
+            material=_material(seg, "material", name, materials),
+            density=seg.quantity("density", "density", None, sign="nonnegative"),
+            stiffness_factor=seg.number("stiffness_factor", 1.0, positive=True),
+            group=seg.string("group", ""),
+        ),
+    )
+    seg.finish()
+    return [element] * count
+
+
+def _station_names(tab: Table | None, n_stations: int, body: str) -> dict[str, int]:
+    if tab is None:
+        return {}
+    everything = BodyIndex(n_stations=n_stations, names={})
+    names = {}
+    for key, value in tab.data.items():
+        tab.raw(key)
+        if isinstance(value, str):
+            tab.fail(key, f"a station name must map to a station number, got {value!r}")
+        names[key] = station_index(tab, key, value, everything, body)
+    return names
+
+
+def _read_mass(tab: Table, body: str, index: BodyIndex, *, inertia: bool) -> Disk:
+    name = tab.string("name", "")
+    station = station_index(tab, "station", tab.raw("station"), index, body)
+    mass = tab.quantity("mass", "mass", sign="nonnegative")
+    polar = tab.quantity("polar_inertia", "inertia", 0.0, sign="nonnegative") if inertia else 0.0
+    trans = tab.quantity("transverse_inertia", "inertia", 0.0, sign="nonnegative") if inertia else 0
+    tab.finish()
+    return tab.sub_error(
+        None,
+        lambda: Disk(
+            station=station,
+            mass=mass,
+            polar_inertia=polar,
+            transverse_inertia=float(trans),
+            name=name,
+        ),
+    )
+
+
+def _read_body(
+    tab: Table, default_name: str, materials: dict[str, Material]
+) -> tuple[Body, BodyIndex]:
+    """A body and its station index; the caller reads the rest and finishes ``tab``."""
+    name = tab.string("name", default_name)
+    default_material = tab.string("material", None)
+    if default_material is not None:
+        _material(tab, "material", default_material, materials)
+    z0 = tab.quantity("z0", "length", 0.0)
+    elements: list[ShaftElement] = []
+    for seg in tab.tables("segments", required=True):
+        elements += _read_segment(seg, materials, default_material)
+    names = _station_names(tab.table("stations", None), len(elements) + 1, name)
+    index = BodyIndex(n_stations=len(elements) + 1, names=names)
+    disks = [_read_mass(d, name, index, inertia=True) for d in tab.tables("disks")]
+    disks += [_read_mass(d, name, index, inertia=False) for d in tab.tables("point_masses")]
+    body = tab.sub_error(
+        None, lambda: Body(name=name, elements=tuple(elements), disks=tuple(disks), z0=z0)
+    )
+    return body, index
+
+
+def _read_imbalance(tab: Table, rotor: str, index: BodyIndex) -> Imbalance:
+    imbalance = Imbalance(
+        name=tab.string("name", ""),
+        station=station_index(tab, "station", tab.raw("station"), index, rotor),
+        amount=tab.quantity("amount", "imbalance", sign="nonnegative"),
+        phase=tab.quantity("phase", "angle", 0.0),
+    )
+    tab.finish()
+    return imbalance
+
+
+# -- coefficients, films, springs ------------------------------------------------
+def _unit_factor(tab: Table, key: str, dimension: str) -> float:
+    unit = tab.string(key)
+    try:
+        return tab.convert(key, f"1 {unit}", dimension, sign="positive")
+    except ModelFileError:
+        tab.fail(key, f"{unit!r} is not a unit of {dimension}")
+
+
+def _column(tab: Table, key: str, size: int | None) -> np.ndarray | None:
+    value = tab.raw(key, None)
+    if value is None:
+        return None
+    if size is None:
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            tab.fail(key, f"without a speed column each coefficient is one number, got {value!r}")
+        return np.array([float(value)])
+    if not isinstance(value, list) or len(value) != size:
+        tab.fail(key, f"expected an array of {size} numbers (one per speed), got {value!r}")
+    for i, item in enumerate(value):
+        if isinstance(item, bool) or not isinstance(item, int | float):
+            tab.fail((key, i), f"entry {i} is {item!r}, expected a number")
+    return np.asarray(value, dtype=float)
+
+
+def read_coefficients(tab: Table) -> CoefficientTable:
+    """A speed-dependent (or constant) table of the 8 linear film coefficients."""
+    factors = {
+        "k": _unit_factor(tab, "stiffness_unit", "stiffness"),
+        "c": _unit_factor(tab, "damping_unit", "damping"),
+    }
+    speeds = np.array([0.0])
+    size = None
+    if tab.has("speed") or tab.has("speed_unit"):
+        scale = _unit_factor(tab, "speed_unit", "speed")
+        column = tab.array("speed")
+        speeds = _column(tab, "speed", len(column)) * scale
+        size = speeds.size
+        if speeds[0] < 0:
+            tab.fail("speed", f"speeds must not be negative, got {column[0]!r}")
+        steps = np.diff(speeds) <= 0
+        if np.any(steps):
+            i = int(np.argmax(steps)) + 1
+            tab.fail(
+                "speed",
+                f"speeds must be strictly increasing; entry {i} ({column[i]!r}) does not "
+                f"exceed entry {i - 1} ({column[i - 1]!r})",
+            )
+    values = {"k": np.zeros((speeds.size, 2, 2)), "c": np.zeros((speeds.size, 2, 2))}
+    for kind, matrix in values.items():
+        for suffix, (i, j) in _COMPONENTS.items():
+            column = _column(tab, kind + suffix, size)
+            if column is not None:
+                matrix[:, i, j] = column * factors[kind]
+    tab.finish()
+    return tab.sub_error(
+        None, lambda: CoefficientTable(speeds=speeds, K=values["k"], C=values["c"])
+    )
+
+
+def _read_film(
+    tab: Table, bodies: dict[str, BodyIndex], named: dict[str, CoefficientTable]
+) -> Connection:
+    name = tab.string("name")
+    kind_name = tab.string("kind")
+    if kind_name not in _FILM_KINDS:
+        tab.fail("kind", f"must be 'inner' or 'outer', got {kind_name!r}")
+    coefficients = tab.raw("coefficients")
+    if isinstance(coefficients, str):
+        if coefficients not in named:
+            known = ", ".join(named) or "none are defined"
+            tab.fail("coefficients", f"unknown coefficient table {coefficients!r} ({known})")
+        table = named[coefficients]
+    else:
+        table = read_coefficients(tab.table("coefficients"))
+    a, b = _ends(tab, bodies)
+    connection = Connection(
+        name=name,
+        kind=_FILM_KINDS[kind_name],
+        a=a,
+        b=b,
+        coefficients=table,
+        bearing=tab.string("bearing", ""),
+    )
+    tab.finish()
+    return connection
+
+
+def _ends(tab: Table, bodies: dict[str, BodyIndex]) -> tuple[StationRef, StationRef | None]:
+    a = station_ref(tab, "a", tab.raw("a"), bodies, ground=False)
+    b = station_ref(tab, "b", tab.raw("b", "ground"), bodies, ground=True)
+    if a == b:
+        tab.fail("b", f"joins station {a.station} of {a.body!r} to itself")
+    return a, b
+
+
+def _read_spring(tab: Table, bodies: dict[str, BodyIndex], number: int) -> Connection:
+    K = np.eye(2) * tab.quantity("k", "stiffness", 0.0)
+    C = np.eye(2) * tab.quantity("c", "damping", 0.0)
+    for suffix, (i, j) in _COMPONENTS.items():
+        K[i, j] = tab.quantity("k" + suffix, "stiffness", K[i, j])
+        C[i, j] = tab.quantity("c" + suffix, "damping", C[i, j])
+    a, b = _ends(tab, bodies)
+    connection = Connection(
+        name=tab.string("name", f"spring {number}"),
+        kind=ConnectionKind.SPRING,
+        a=a,
+        b=b,
+        coefficients=CoefficientTable.constant(K, C),
+    )
+    tab.finish()
+    return connection
