@@ -12,5 +12,6 @@ module            contents
 
 from turborotor.io._reader import ModelFileError
 from turborotor.io.model_file import load_model, parse_model
+from turborotor.io.results import open_dataset, save_dataset
 
-__all__ = ["ModelFileError", "load_model", "parse_model"]
+__all__ = ["ModelFileError", "load_model", "open_dataset", "parse_model", "save_dataset"]
