@@ -1,0 +1,46 @@
+"""Tapered-land thrust pads: polar Reynolds solve, C_MIN for a load, film energy balance.
+
+===============  ==============================================================
+module           contents
+===============  ==============================================================
+``geometry``     :class:`ThrustPadGeometry`, :class:`ThrustGrid`,
+                 :class:`EdgeCondition` (pad, grid, edge conditions, film)
+``reynolds``     finite-volume Reynolds operator (numba kernels) and the
+                 Swift-Stieber complementarity solve
+``solve``        :func:`solve_thrust_pad`, :func:`find_c_min`,
+                 :class:`ThrustPadSolution`, :class:`ThrustPadFlows`
+``energy``       :func:`thrust_energy`, :class:`ThrustEnergyBalance`
+                 (global energy balance of a pad's film with carry-over)
+``load_law``     :func:`thrust_load` (thrust load growing as a power of speed)
+===============  ==============================================================
+"""
+
+from turborotor.bearing.thrust.energy import (
+    OilThermalProperties,
+    ThrustEnergyBalance,
+    thrust_energy,
+)
+from turborotor.bearing.thrust.geometry import EdgeCondition, ThrustGrid, ThrustPadGeometry
+from turborotor.bearing.thrust.load_law import thrust_load
+from turborotor.bearing.thrust.solve import (
+    ThrustPadFlows,
+    ThrustPadSolution,
+    ThrustSolveError,
+    find_c_min,
+    solve_thrust_pad,
+)
+
+__all__ = [
+    "EdgeCondition",
+    "OilThermalProperties",
+    "ThrustEnergyBalance",
+    "ThrustGrid",
+    "ThrustPadFlows",
+    "ThrustPadGeometry",
+    "ThrustPadSolution",
+    "ThrustSolveError",
+    "find_c_min",
+    "solve_thrust_pad",
+    "thrust_energy",
+    "thrust_load",
+]
