@@ -119,6 +119,10 @@ class Table:
         self._read.add(key)
         if key not in self.data:
             if default is MISSING:
+                unread = [k for k in self.data if k not in self._read]
+                near = difflib.get_close_matches(key, unread, n=1)
+                if near:  # a misspelt required key: point at the line that has it
+                    self.fail(near[0], f"unknown field {near[0]!r} (did you mean {key!r}?)")
                 self.fail(None, f"missing required field {key!r}")
             return default
         return self.data[key]
