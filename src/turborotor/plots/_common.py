@@ -1,0 +1,90 @@
+"""Shared helpers of the figures: a new Figure without pyplot, units, shape snapshots.
+
+Figures are built with :class:`matplotlib.figure.Figure` directly, so no GUI
+backend is ever selected and no global pyplot state is kept: a figure renders
+with the Agg canvas when it is saved.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:
+    import xarray as xr
+    from matplotlib.figure import Figure
+
+__all__ = [
+    "COMPRESSOR_END",
+    "label_ends",
+    "new_figure",
+    "orbit_semi_major",
+    "snapshot",
+    "speed_krpm",
+]
+
+COMPRESSOR_END = "compressor end"
+BODY_COLOURS = {0: "tab:blue", 1: "tab:orange"}
+
+
+def new_figure(width: float = 7.5, height: float = 4.5) -> Figure:
+    """A Figure (inches) with constrained layout, detached from pyplot."""
+    from matplotlib.figure import Figure
+
+    return Figure(figsize=(width, height), layout="constrained", dpi=120)
+
+
+def speed_krpm(ds: xr.Dataset) -> np.ndarray:
+    """The ``speed`` coordinate in krpm (it is stored in rpm, or in rad/s as ``speed_rad_s``)."""
+    if "speed_rad_s" in ds.coords:
+        return np.asarray(ds["speed_rad_s"].values) * 60.0 / (2.0 * np.pi) / 1e3
+    return np.asarray(ds["speed"].values) / 1e3
+
+
+def orbit_semi_major(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Major semi-axis of the elliptic orbits ``Re((u, v) e^{i w t})``.
+
+    .. math::
+
+        a = \\sqrt{\\tfrac12 \\left(|u|^2 + |v|^2\\right) + \\tfrac12 \\left|u^2 + v^2\\right|}
+
+    which is the largest 0-peak excursion of a station whose x and y motions
+    have the complex amplitudes u and v.
+    """
+    u = np.asarray(u)
+    v = np.asarray(v)
+    power = np.abs(u) ** 2 + np.abs(v) ** 2
+    return np.sqrt(0.5 * power + 0.5 * np.abs(u**2 + v**2))
+
+
+def snapshot(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """A signed, real deflected shape of the complex shape ``(u, v)`` along a body.
+
+    The shape is taken at the instant when the station of largest motion is
+    furthest from the axis, and each station's deflection is projected on that
+    station's direction, so that nodes show as sign changes. The result is scaled
+    so that its largest magnitude is 1.
+    """
+    u = np.asarray(u, dtype=complex)
+    v = np.asarray(v, dtype=complex)
+    if not np.any(np.isfinite(u)) or np.nanmax(np.abs(u) ** 2 + np.abs(v) ** 2) == 0:
+        return np.zeros(u.shape)
+    ref = int(np.nanargmax(np.abs(u) ** 2 + np.abs(v) ** 2))
+    # the phase at which the reference station's excursion is largest
+    theta = -0.5 * np.angle(u[ref] ** 2 + v[ref] ** 2)
+    rotation = np.exp(1j * theta)
+    x, y = np.real(u * rotation), np.real(v * rotation)
+    direction = np.array([x[ref], y[ref]])
+    norm = np.hypot(*direction)
+    if norm == 0:
+        return np.zeros(u.shape)
+    shape = (x * direction[0] + y * direction[1]) / norm
+    return shape / np.nanmax(np.abs(shape))
+
+
+def label_ends(ax, *, left: str = COMPRESSOR_END, right: str = "turbine end") -> None:
+    """Write which end is which in the lower corners of ``ax``."""
+    style = {"transform": ax.transAxes, "fontsize": 8, "color": "0.35", "va": "bottom"}
+    ax.text(0.01, 0.01, left, ha="left", **style)
+    ax.text(0.99, 0.01, right, ha="right", **style)

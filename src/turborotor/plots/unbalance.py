@@ -1,0 +1,150 @@
+"""Imbalance response: amplitude and phase versus speed, deflected shapes."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from turborotor.model import StationRef
+from turborotor.plots._common import (
+    BODY_COLOURS,
+    label_ends,
+    new_figure,
+    orbit_semi_major,
+    speed_krpm,
+)
+
+if TYPE_CHECKING:
+    import xarray as xr
+    from matplotlib.figure import Figure
+
+__all__ = ["node_of", "plot_deflected_shapes", "plot_unbalance_response"]
+
+_UM = 1e6
+_MM = 1e3
+
+
+def node_of(ds: xr.Dataset, ref: StationRef) -> int:
+    """The index along ``node`` of station ``ref`` in a result with node coordinates."""
+    body = np.asarray(ds["body"].values)
+    station = np.asarray(ds["station"].values)
+    hits = np.flatnonzero((body == ref.body) & (station == ref.station))
+    if hits.size == 0:
+        raise ValueError(f"station {ref.station} of body {ref.body!r} is not in the result")
+    return int(hits[0])
+
+
+def _label(ref: StationRef) -> str:
+    return f"{ref.body} {ref.station}"
+
+
+def plot_unbalance_response(
+    ds: xr.Dataset,
+    stations: Sequence[StationRef] = (),
+    *,
+    allowed_amplitude: float | None = None,
+    allowed_station: StationRef | None = None,
+) -> Figure:
+    """0-peak amplitude (x solid, y dashed) and phase of x versus speed at chosen stations.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        From :func:`turborotor.linear.unbalance_response`: ``response`` (speed,
+        node, direction) complex, m; node coordinates ``body``, ``station``.
+    stations : sequence of StationRef
+        Stations to show; by default the first and last rotor stations.
+    allowed_amplitude : float, optional
+        Allowed 0-peak amplitude, m, drawn as a horizontal line.
+    allowed_station : StationRef, optional
+        Where the allowed amplitude applies (named in the legend).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    if not stations:
+        rotor = str(ds["body"].values[0])
+        on_rotor = np.asarray(ds["station"].values)[np.asarray(ds["body"].values) == rotor]
+        stations = [StationRef(body=rotor, station=int(s)) for s in (on_rotor[0], on_rotor[-1])]
+    krpm = speed_krpm(ds)
+    fig = new_figure(7.5, 6.5)
+    top, bottom = fig.subplots(2, 1, sharex=True, height_ratios=[2.0, 1.0])
+    for k, ref in enumerate(stations):
+        response = ds["response"].isel(node=node_of(ds, ref))
+        x = np.asarray(response.sel(direction="x").values)
+        y = np.asarray(response.sel(direction="y").values)
+        colour = f"C{k}"
+        top.plot(krpm, np.abs(x) * _UM, color=colour, label=f"{_label(ref)}, x")
+        top.plot(krpm, np.abs(y) * _UM, color=colour, ls="--", label=f"{_label(ref)}, y")
+        bottom.plot(krpm, np.degrees(np.unwrap(np.angle(x))), color=colour)
+    if allowed_amplitude is not None:
+        where = f" at {_label(allowed_station)}" if allowed_station is not None else ""
+        top.axhline(
+            allowed_amplitude * _UM,
+            color="tab:red",
+            lw=1.2,
+            ls=":",
+            label=f"allowed{where}: {allowed_amplitude * _MM:g} mm 0-pk",
+        )
+    top.set_yscale("log")
+    top.set_ylabel("amplitude 0-pk, µm")
+    top.legend(fontsize=7, ncols=2, loc="lower right")
+    top.set_title("Imbalance response (x horizontal, y vertical)", fontsize=10)
+    bottom.set_ylabel("phase of x, deg")
+    bottom.set_xlabel("shaft speed, krpm")
+    return fig
+
+
+def plot_deflected_shapes(ds: xr.Dataset, speeds_rad_s: Sequence[float] = ()) -> Figure:
+    """Deflected shapes (largest 0-peak orbit radius at each station) at chosen speeds.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        From :func:`turborotor.linear.unbalance_response`, with coordinates
+        ``speed_rad_s``, ``body``, ``z``.
+    speeds_rad_s : sequence of float
+        Speeds to show (nearest computed); three spread over the range by default.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    all_speeds = np.asarray(ds["speed_rad_s"].values)
+    if len(speeds_rad_s) == 0:
+        picks = np.unique(np.linspace(0, all_speeds.size - 1, min(3, all_speeds.size)).round())
+    else:
+        picks = [int(np.argmin(np.abs(all_speeds - s))) for s in speeds_rad_s]
+    bodies = list(dict.fromkeys(np.asarray(ds["body"].values).tolist()))
+    z = np.asarray(ds["z"].values) * _MM
+    fig = new_figure(7.5, 4.5)
+    ax = fig.add_subplot()
+    styles = ["-", "--", "-.", ":"]
+    for k, s in enumerate(int(p) for p in picks):
+        response = ds["response"].isel(speed=s)
+        radius = orbit_semi_major(
+            np.asarray(response.sel(direction="x").values),
+            np.asarray(response.sel(direction="y").values),
+        )
+        krpm = all_speeds[s] * 60 / (2 * np.pi) / 1e3
+        for b, body in enumerate(bodies):
+            on_body = np.asarray(ds["body"].values) == body
+            ax.plot(
+                z[on_body],
+                radius[on_body] * _UM,
+                color=BODY_COLOURS.get(b, f"C{b}"),
+                ls=styles[k % len(styles)],
+                marker="o",
+                ms=2,
+                label=f"{body}, {krpm:,.0f} krpm",
+            )
+    ax.set_xlabel("axial position z, mm")
+    ax.set_ylabel("orbit radius 0-pk, µm")
+    ax.set_ylim(bottom=0.0)
+    ax.set_title("Deflected shapes under imbalance", fontsize=10)
+    ax.legend(fontsize=7, ncols=2, loc="upper center")
+    label_ends(ax)
+    return fig
