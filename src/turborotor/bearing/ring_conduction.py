@@ -459,7 +459,8 @@ def factorize_ring_conduction(
     )
     n = grid.n_r * grid.n_theta * grid.n_z
     a, b, g = _interior_links(grid, conductivity)
-    diag = np.bincount(a, g, n) + np.bincount(b, g, n)
+    diag = np.zeros(n)  # bincount of empty input is integer: one cell has no interior faces
+    diag += np.bincount(a, g, n) + np.bincount(b, g, n)
     for c, gs in zip(cells, g_b, strict=True):
         diag += np.bincount(c.ravel(), gs.ravel(), n)
     rows = np.concatenate([a, b, np.arange(n)])
