@@ -323,14 +323,16 @@ def calibrate(
         trial = apply_parameters(body, parameters, np.exp(x))
         return _evaluate(freq, trial, n_fit) / targets - 1.0
 
-    # diff_step: the frequencies are smooth in log p and eigen-solves are accurate to
-    # ~1e-12 relative, so a 1e-6 step keeps the finite-difference Jacobian clean
+    # diff_step: the eigen-solves of meshes with a large stiffness contrast (short,
+    # thick hub elements beside a slender shaft) carry ~1e-8 relative noise; a weak
+    # sensitivity (1e-2 per unit log p) needs a step of 1e-4 to rise above it. The
+    # step only affects the Jacobian, not the solution the residual converges to.
     fit = least_squares(
         residual,
         x0,
         bounds=(lower, upper),
         method="trf",
-        diff_step=1e-6,
+        diff_step=1e-4,
         xtol=1e-12,
         ftol=1e-14,
         gtol=1e-14,
