@@ -1,0 +1,414 @@
+"""Film energy transport: closed forms of 1-D channels, convergence, global balance."""
+
+import dataclasses
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from turborotor.bearing.convection import ConvectionModel
+from turborotor.bearing.film_energy import (
+    CavitationExchange,
+    EnergyStatus,
+    FilmFlow,
+    FilmThermalConditions,
+    dissipation_function,
+    solve_film_energy,
+)
+from turborotor.bearing.lubricant import lubricant
+
+OIL = lubricant("10W30 THD")
+RHO_CP = OIL.density * OIL.specific_heat
+R, L, H_FILM, MU = 3.0e-3, 4.3e-3, 7.5e-6, 6.39e-3
+ADIABATIC = ConvectionModel(fixed_coefficient=0.0)
+# Laminar plane channel, both walls at uniform temperature (Shah & London 1978).
+H_LAMINAR = 7.541 * OIL.conductivity / (2.0 * H_FILM)
+# A balance of ~1e4 cells summed in double precision: 1e-12 relative allows a
+# growth of round-off by 1e4 over machine epsilon and nothing more.
+BALANCE_ROUNDOFF = 1e-12
+
+
+def _uniform_flow(n_theta, n_z, *, q_z, q_theta=0.0, speed_1=0.0, speed_2=0.0, **kw):
+    """Plane film of uniform thickness with uniform fluxes (exact discrete continuity)."""
+    return FilmFlow(
+        radius=R,
+        length=L,
+        thickness=np.full((n_theta, n_z), H_FILM),
+        flux_theta=np.full((n_theta, n_z), q_theta),
+        flux_z=np.full((n_theta, n_z + 1), q_z),
+        viscosity=MU,
+        speed_1=speed_1,
+        speed_2=speed_2,
+        **kw,
+    )
+
+
+def _conditions(t_1, t_2, t_in):
+    return FilmThermalConditions(
+        wall_temperature_1=t_1, wall_temperature_2=t_2, supply_temperature=t_in
+    )
+
+
+@pytest.mark.parametrize("direction", [1.0, -1.0])
+@pytest.mark.parametrize(
+    ("n_theta", "n_z", "q_theta"), [(1, 7, 0.0), (12, 25, 3e-5), (5, 1, -1e-5)]
+)
+def test_adiabatic_throughflow_rise_is_power_over_heat_capacity_flow(
+    direction, n_theta, n_z, q_theta
+):
+    # 1-D axial throughflow, uniform dissipation, adiabatic walls: first law gives
+    # dT = P / (rho c_p Q). The upwind scheme is exact for this linear profile
+    # (each cell holds the exact value of its downstream face), so exit and cell
+    # values match the closed form to round-off.
+    q = direction * 2.0e-6
+    phi = 3.0e4  # W/m^2
+    flow = _uniform_flow(n_theta, n_z, q_z=q, q_theta=q_theta)
+    sol = solve_film_energy(
+        flow, _conditions(0.0, 0.0, 120.0), OIL, convection=ADIABATIC, dissipation=phi
+    )
+    power, q_total = phi * 2 * math.pi * R * L, abs(q) * 2 * math.pi * R
+    rise = power / (RHO_CP * q_total)
+    exit_stream = sol.exit_end if direction > 0 else sol.exit_start
+    assert sol.status is EnergyStatus.SOLVED
+    assert exit_stream.flow == pytest.approx(q_total, rel=1e-14)
+    assert exit_stream.temperature - 120.0 == pytest.approx(rise, rel=1e-12)
+    faces = (np.arange(n_z) + 1.0) * L / n_z
+    downstream = faces if direction > 0 else L - faces + L / n_z
+    expected = 120.0 + phi * downstream / (RHO_CP * abs(q))
+    np.testing.assert_allclose(
+        sol.temperature, np.broadcast_to(expected, (n_theta, n_z)), rtol=1e-13
+    )
+    assert sol.drag_power == pytest.approx(power, rel=1e-13)
+    assert sol.energy_carried == pytest.approx(power, rel=1e-12)
+
+
+def test_couette_poiseuille_dissipation_is_shear_plus_pumping_power():
+    # Plane Couette-Poiseuille film (shaft speed U, axial pressure drop dp over L):
+    # mechanical power = wall shear x speed + flow x pressure drop,
+    # mu U^2 / h A + Q dp, with q = h^3 dp / (12 mu L). Discretely exact.
+    u_s, dp = 60.0, 3.0e5
+    q = H_FILM**3 * dp / (12 * MU * L)
+    flow = _uniform_flow(16, 10, q_z=q, q_theta=H_FILM * u_s / 2, speed_1=u_s)
+    area = 2 * math.pi * R * L
+    mechanical = MU * u_s**2 / H_FILM * area + q * 2 * math.pi * R * dp
+    sol = solve_film_energy(flow, _conditions(0.0, 0.0, 120.0), OIL, convection=ADIABATIC)
+    assert sol.drag_power == pytest.approx(mechanical, rel=1e-13)
+    assert sol.exit_end.temperature - 120.0 == pytest.approx(
+        mechanical / (RHO_CP * q * 2 * math.pi * R), rel=1e-12
+    )
+
+
+@pytest.mark.parametrize("eps", [0.2, 0.5, 0.8])
+def test_long_bearing_drag_power_is_sommerfeld_friction_power(eps):
+    # Full-Sommerfeld long bearing, h = c (1 + eps cos theta): the constant
+    # circumferential flow is q = U c (1 - eps^2) / (2 + eps^2) and the journal
+    # friction power per unit length is
+    # 4 pi mu U^2 R (1 + 2 eps^2) / (c sqrt(1 - eps^2) (2 + eps^2))
+    # (Hamrock, Fundamentals of Fluid Film Lubrication, ch. 10). The midpoint
+    # rule is spectrally accurate for this smooth periodic integrand (error ratio
+    # per cell ((1 - sqrt(1 - eps^2)) / eps) <= 0.5): on 128 cells only round-off
+    # of the sum remains, hence 1e-12.
+    c, u_s, n = 10e-6, 50.0, 128
+    theta = (np.arange(n) + 0.5) * 2 * math.pi / n
+    h = c * (1 + eps * np.cos(theta))[:, None]
+    q = u_s * c * (1 - eps**2) / (2 + eps**2)
+    flow = FilmFlow(
+        radius=R,
+        length=L,
+        thickness=h,
+        flux_theta=np.full((n, 1), q),
+        flux_z=np.zeros((n, 2)),
+        viscosity=MU,
+        speed_1=u_s,
+        speed_2=0.0,
+    )
+    power = (dissipation_function(flow) * flow.cell_area).sum()
+    exact = (
+        4
+        * math.pi
+        * MU
+        * u_s**2
+        * R
+        * (1 + 2 * eps**2)
+        / (c * math.sqrt(1 - eps**2) * (2 + eps**2))
+    )
+    assert power == pytest.approx(exact * L, rel=1e-12)
+
+
+def test_cavitated_streamers_dissipate_their_share():
+    # A ruptured Couette film (fraction phi, streamers moving at U/2): the oil
+    # shears over phi of the area, Phi = phi mu U^2 / h.
+    u_s, share = 80.0, 0.37
+    flow = _uniform_flow(
+        8, 3, q_z=0.0, q_theta=share * H_FILM * u_s / 2, speed_1=u_s, fraction=share
+    )
+    np.testing.assert_allclose(dissipation_function(flow), share * MU * u_s**2 / H_FILM, rtol=1e-14)
+
+
+def _exponential_exit_error(n_z):
+    """Exit temperature error of a channel between walls at fixed temperatures."""
+    t_1, t_2, t_in, phi = 200.0, 140.0, 120.0, 2.0e5
+    q = 1.5e-4  # m^2/s; with H_LAMINAR the relaxation length is ~ L / 2
+    flow = _uniform_flow(4, n_z, q_z=q)
+    sol = solve_film_energy(flow, _conditions(t_1, t_2, t_in), OIL, dissipation=phi)
+    # rho c_p q dT/dz = Phi + H (T_1 - T) + H (T_2 - T): exponential approach to
+    # T_inf = (T_1 + T_2)/2 + Phi/(2H) over the length rho c_p q / (2H).
+    t_inf = 0.5 * (t_1 + t_2) + phi / (2 * H_LAMINAR)
+    decay = math.exp(-2 * H_LAMINAR * L / (RHO_CP * q))
+    exact = t_inf + (t_in - t_inf) * decay
+    assert sol.status is EnergyStatus.SOLVED
+    np.testing.assert_allclose(sol.heat_transfer_coefficient, H_LAMINAR, rtol=1e-14)
+    assert sol.relative_balance_residual < BALANCE_ROUNDOFF
+    return abs(sol.exit_end.temperature - exact), decay
+
+
+def test_wall_exchange_converges_first_order_to_exponential_closed_form():
+    errors = [_exponential_exit_error(n)[0] for n in (10, 20, 40, 80, 160, 320)]
+    decay = _exponential_exit_error(10)[1]
+    assert 0.05 < decay < 0.3  # the case is neither trivially short nor saturated
+    orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    # First-order upwinding: the error is c dz + O(dz^2), so the observed order
+    # tends to 1 from one side; 0.05 of slack on the finest pairs.
+    assert np.all(np.abs(orders[-3:] - 1.0) < 0.05)
+    assert errors[-1] < 0.01 * abs(120.0 - 170.0)  # and the answer is right
+
+
+def _random_flow(rng, n_theta, n_z, *, cavitated_share=0.0):
+    """A continuity-satisfying random film: stream function, throughflow and grooves.
+
+    Every z-face carries positive flow (the stream function's axial part stays
+    below the base throughflow; sources leave towards +z, sinks draw from -z),
+    so every cell traces back to the inlet at z = 0.
+    """
+    dz, dtheta = L / n_z, 2 * math.pi / n_theta
+    q0 = rng.uniform(1e-7, 1e-6)
+    psi = rng.uniform(-0.4, 0.4, (n_theta, n_z + 1)) * q0 * R * dtheta  # m^3/s
+    f_theta = (psi[:, 1:] - psi[:, :-1]) + rng.uniform(-1, 1) * q0 * dz * 50
+    f_z = -(np.roll(psi, -1, axis=0) - psi) + q0 * R * dtheta
+    for _ in range(rng.integers(1, 6)):  # sources (> 0) and sinks (< 0)
+        j, k = rng.integers(n_theta), rng.integers(n_z)
+        strength = rng.uniform(-0.5, 1.0) * q0 * R * dtheta
+        if strength > 0:
+            f_z[j, k + 1 :] += strength
+        else:
+            f_z[j, : k + 1] -= strength
+    fraction = np.where(rng.random((n_theta, n_z)) < cavitated_share, rng.uniform(0.2, 0.9), 1.0)
+    return FilmFlow(
+        radius=R,
+        length=L,
+        thickness=rng.uniform(3e-6, 20e-6, (n_theta, n_z)),
+        flux_theta=f_theta / dz,
+        flux_z=f_z / (R * dtheta),
+        viscosity=rng.uniform(2e-3, 8e-3, (n_theta, n_z)),
+        speed_1=rng.uniform(0, 100),
+        speed_2=rng.uniform(0, 5),
+        fraction=fraction,
+    )
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    seed=st.integers(0, 2**32 - 1),
+    cavitation=st.sampled_from(list(CavitationExchange)),
+    shape=st.sampled_from([(3, 2), (16, 7), (40, 12)]),
+)
+def test_global_balance_closes_to_roundoff_for_random_fields(seed, cavitation, shape):
+    rng = np.random.default_rng(seed)
+    flow = _random_flow(rng, *shape, cavitated_share=0.3)
+    conditions = FilmThermalConditions(
+        wall_temperature_1=rng.uniform(150, 220, shape),
+        wall_temperature_2=rng.uniform(100, 160, shape),
+        supply_temperature=rng.uniform(100, 130, shape),
+        inlet_temperature_start=rng.uniform(100, 130, shape[0]),
+        inlet_temperature_end=rng.uniform(100, 130, shape[0]),
+    )
+    sol = solve_film_energy(flow, conditions, OIL, cavitation=cavitation)
+    assert sol.status is EnergyStatus.SOLVED
+    assert sol.relative_balance_residual < BALANCE_ROUNDOFF
+    # Mass: what enters leaves (the random fluxes conserve it exactly).
+    into = sol.inlet_start.flow + sol.inlet_end.flow + sol.sources.flow
+    out = sol.exit_start.flow + sol.exit_end.flow + sol.sinks.flow
+    assert out == pytest.approx(into, rel=1e-12)
+
+
+@settings(max_examples=15, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1))
+def test_adiabatic_film_mixed_exit_obeys_first_law(seed):
+    # Whatever the flow pattern, oil entering at one temperature through inlets
+    # and grooves leaves, mixed, hotter by P / (rho c_p Q) when the walls are
+    # adiabatic: the steady first law for the whole film.
+    rng = np.random.default_rng(seed)
+    flow = _random_flow(rng, 24, 9)
+    sol = solve_film_energy(flow, _conditions(500.0, -50.0, 110.0), OIL, convection=ADIABATIC)
+    streams = (sol.exit_start, sol.exit_end, sol.sinks)
+    q_out = sum(s.flow for s in streams)
+    mixed = sum(s.enthalpy for s in streams) / q_out
+    q_in = sol.inlet_start.flow + sol.inlet_end.flow + sol.sources.flow
+    assert mixed - 110.0 == pytest.approx(sol.drag_power / (RHO_CP * q_in), rel=1e-10)
+    assert sol.total_heat_wall_1 == 0.0
+    assert sol.total_heat_wall_2 == 0.0
+
+
+def test_groove_mixes_recirculated_oil_with_supply():
+    # One circumferential ring of cells: Couette flow leaks axially out of every
+    # cell and the groove (cell 0) supplies the leakage. The groove holds the
+    # classical mixing temperature (Q_rec T_rec + Q_sup T_sup) / (Q_rec + Q_sup).
+    n, leak = 36, 2e-9  # m^3/s per cell
+    dz, dtheta = L, 2 * math.pi / n
+    # Face j lies between cells j-1 and j: face 1 leaves the groove with the most
+    # flow, each cell loses one leak, face 0 brings the rest back into the groove.
+    f_theta = 1e-7 - leak * np.mod(np.arange(n) - 1, n)
+    f_z = np.zeros((n, 2))
+    f_z[:, 1] = leak
+    phi = np.full((n, 1), 5e4)
+    phi[0] = 0.0  # the groove is deep: no dissipation in it
+    flow = FilmFlow(
+        radius=R,
+        length=L,
+        thickness=np.full((n, 1), H_FILM),
+        flux_theta=(f_theta / dz)[:, None],
+        flux_z=f_z / (R * dtheta),
+        viscosity=MU,
+        speed_1=0.0,
+        speed_2=0.0,
+    )
+    sol = solve_film_energy(
+        flow, _conditions(0.0, 0.0, 100.0), OIL, convection=ADIABATIC, dissipation=phi
+    )
+    q_rec, t_rec, q_sup = f_theta[0], sol.temperature[-1, 0], n * leak
+    assert q_rec > 0  # oil does recirculate into the groove
+    assert sol.sources.flow == pytest.approx(q_sup, rel=1e-12)
+    mix = (q_rec * t_rec + q_sup * 100.0) / (q_rec + q_sup)
+    assert sol.temperature[0, 0] == pytest.approx(mix, rel=1e-13)
+    assert sol.exit_end.temperature - 100.0 == pytest.approx(
+        sol.drag_power / (RHO_CP * q_sup), rel=1e-12
+    )
+
+
+def test_cavitated_cells_exchange_no_heat():
+    rng = np.random.default_rng(7)
+    flow = _random_flow(rng, 30, 10, cavitated_share=0.4)
+    cavitated = flow.fraction < 1.0
+    conditions = _conditions(210.0, 130.0, 120.0)
+    insulated = solve_film_energy(flow, conditions, OIL)
+    assert np.all(insulated.heat_wall_1[cavitated] == 0.0)
+    assert np.all(insulated.heat_wall_2[cavitated] == 0.0)
+    assert np.all(insulated.heat_wall_1[~cavitated] != 0.0)  # the full film does exchange
+    assert insulated.relative_balance_residual < BALANCE_ROUNDOFF
+    scaled = solve_film_energy(flow, conditions, OIL, cavitation=CavitationExchange.SCALED)
+    # Laminar everywhere in this field: H = phi Nu kappa / (2 h) in cavitated cells.
+    h_full = 7.541 * OIL.conductivity / (2 * flow.thickness)
+    np.testing.assert_allclose(
+        scaled.heat_transfer_coefficient,
+        np.where(cavitated, flow.fraction, 1.0) * h_full,
+        rtol=1e-14,
+    )
+
+
+def test_closed_insulated_streamlines_are_reported_singular():
+    # Circumferential flow with no axial flow and adiabatic walls: the ring of oil
+    # has no inflow and no loss, so no steady temperature exists.
+    flow = _uniform_flow(12, 3, q_z=0.0, q_theta=1e-4)
+    sol = solve_film_energy(
+        flow, _conditions(0.0, 0.0, 120.0), OIL, convection=ADIABATIC, dissipation=1e3
+    )
+    assert sol.status is EnergyStatus.SINGULAR
+    assert "closed streamlines" in sol.message
+    assert np.all(np.isnan(sol.temperature))
+    # With wall exchange the same flow is well posed: T = wall + Phi / (2H).
+    sol = solve_film_energy(flow, _conditions(150.0, 150.0, 120.0), OIL, dissipation=1e3)
+    assert sol.status is EnergyStatus.SOLVED
+    np.testing.assert_allclose(sol.temperature, 150.0 + 1e3 / (2 * H_LAMINAR), rtol=1e-13)
+
+
+def test_dry_cells_are_pinned_and_reported():
+    # Cells with no oil flow, cavitated (insulated) and without dissipation hold
+    # no moving oil: the rest of the film is solved and the balance still closes.
+    flow = _uniform_flow(6, 4, q_z=1e-6)
+    flux_z = flow.flux_z.copy()
+    flux_z[2, :] = 0.0
+    fraction = np.ones(flow.shape)
+    fraction[2, :] = 0.0
+    dry = dataclasses.replace(flow, flux_z=flux_z, fraction=fraction)
+    sol = solve_film_energy(dry, _conditions(180.0, 140.0, 120.0), OIL)
+    assert sol.status is EnergyStatus.SOLVED
+    assert "4 cells without flow or wall contact" in sol.message
+    np.testing.assert_array_equal(sol.temperature[2], 160.0)
+    assert sol.relative_balance_residual < BALANCE_ROUNDOFF
+
+
+def test_adapter_reads_a_film_solution():
+    rng = np.random.default_rng(3)
+    flow = _random_flow(rng, 10, 5)
+    solution = SimpleNamespace(
+        h=flow.thickness,
+        fraction=flow.fraction,
+        flux_theta=flow.flux_theta,
+        flux_z=flow.flux_z,
+        pressure=np.zeros(flow.shape),
+        geometry=SimpleNamespace(radius=R, length=L),
+    )
+    adapted = FilmFlow.from_solution(
+        solution, viscosity=flow.viscosity, speed_1=flow.speed_1, speed_2=flow.speed_2
+    )
+    a = solve_film_energy(adapted, _conditions(200.0, 130.0, 120.0), OIL)
+    b = solve_film_energy(flow, _conditions(200.0, 130.0, 120.0), OIL)
+    np.testing.assert_array_equal(a.temperature, b.temperature)
+
+
+def test_dataset_round_trip(tmp_path):
+    import xarray as xr
+
+    sol = solve_film_energy(
+        _uniform_flow(8, 5, q_z=1e-6, speed_1=40.0), _conditions(200.0, 130.0, 120.0), OIL
+    )
+    ds = sol.to_dataset()
+    assert ds.temperature.dims == ("theta", "z")
+    assert ds.temperature.attrs["units"] == "degC"
+    assert ds.attrs["status"] == "solved"
+    assert float(ds.drag_power) == pytest.approx(sol.drag_power, rel=1e-15)
+    ds.to_netcdf(tmp_path / "film.nc", engine="h5netcdf")
+    with xr.open_dataset(tmp_path / "film.nc", engine="h5netcdf") as back:
+        np.testing.assert_array_equal(back.temperature.values, sol.temperature)
+        assert back.exit_end_temperature.attrs["units"] == "degC"
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"thickness": np.full((4, 3), -1e-6)}, "film thickness must be positive"),
+        ({"flux_z": np.zeros((4, 3))}, r"flux_z must have shape \(n_theta, n_z \+ 1\)"),
+        ({"flux_theta": np.zeros((3, 3))}, "flux_theta must be a number or an array of shape"),
+        ({"fraction": 1.5}, "film fraction must lie in"),
+        ({"viscosity": 0.0}, "film viscosity must be positive"),
+        ({"viscosity": math.nan}, "film viscosity holds non-finite"),
+        ({"radius": 0.0}, "film radius must be a positive number"),
+        ({"speed_1": math.inf}, "film speed_1 must be a finite"),
+        ({"thickness": np.ones(4)}, "film thickness must be a 2-D array"),
+    ],
+)
+def test_bad_flow_input(change, message):
+    base = {
+        "radius": R,
+        "length": L,
+        "thickness": np.full((4, 3), H_FILM),
+        "flux_theta": np.zeros((4, 3)),
+        "flux_z": np.zeros((4, 4)),
+        "viscosity": MU,
+        "speed_1": 0.0,
+        "speed_2": 0.0,
+    }
+    with pytest.raises(ValueError, match=message):
+        FilmFlow(**(base | change))
+
+
+def test_bad_temperature_shape():
+    flow = _uniform_flow(4, 3, q_z=1e-6)
+    conditions = FilmThermalConditions(
+        wall_temperature_1=np.zeros((3, 3)), wall_temperature_2=0.0, supply_temperature=0.0
+    )
+    with pytest.raises(ValueError, match="wall_temperature_1 must be a number or an array"):
+        solve_film_energy(flow, conditions, OIL)
