@@ -41,7 +41,7 @@ def test_case_a_at_240_krpm_is_plausible(case_a, omega_240, case_a_viscosity):
     # "of order 10 um": a factor 2 either way covers the unknown effective temperature
     # (a +-25 degC change moves mu by a factor 2.1 and C_MIN by about sqrt of that)
     assert 5e-6 < sol.c_min < 20e-6
-    # peak near the end of the taper: within 10 % of the taper arc (4 of 78 node spacings
+    # peak near the end of the taper: within 10 % of the taper arc (3 of 78 node spacings
     # on the default grid separate the measured peak from beta_T)
     assert sol.peak_angle == pytest.approx(case_a.taper_arc, rel=0.1)
     # and near mid-radius: within 15 % of the pad width of R_m (the collar is faster

@@ -131,6 +131,34 @@ def _require_finite(name: str, value: float) -> None:
         raise ValueError(f"{name} must be a finite number, got {value!r}")
 
 
+def _check_inputs(*, temperatures, h_collar, h_ring, carry_over, inlet_flow) -> None:
+    for name, value in temperatures.items():
+        _require_finite(name, value)
+    require_nonnegative("h_collar", h_collar)
+    require_nonnegative("h_ring", h_ring)
+    if not (isinstance(carry_over, int | float) and 0.0 <= carry_over <= 1.0):
+        raise ValueError(f"carry_over must lie in [0, 1], got {carry_over!r}")
+    if inlet_flow is not None:
+        require_nonnegative("inlet_flow", inlet_flow)
+
+
+def _pad_inflows(solution: ThrustPadSolution, carry_over: float) -> tuple[float, float, float]:
+    """Leading-edge inflow, trailing outflow and fresh inflow of one pad, m^3/s."""
+    q_lead, q_trail = solution.pad_flows.inflow_leading, solution.pad_flows.outflow_trailing
+    if not q_lead > 0.0:
+        raise ValueError(
+            f"the pad draws no oil at its leading edge (inflow {q_lead:g} m^3/s); the "
+            "balance needs the collar running from leading to trailing edge (omega > 0)"
+        )
+    q_fresh = q_lead - carry_over * q_trail
+    if not q_fresh > 0.0:
+        raise ValueError(
+            f"carry_over {carry_over:g} of the trailing outflow ({q_trail:g} m^3/s) meets or "
+            f"exceeds the leading-edge inflow ({q_lead:g} m^3/s): no fresh oil enters"
+        )
+    return q_lead, q_trail, q_fresh
+
+
 def thrust_energy(
     solution: ThrustPadSolution,
     *,
@@ -163,30 +191,19 @@ def thrust_energy(
         Fresh oil offered to the face (all pads), m^3/s; flags starvation and
         bypass. The pads draw what their flooded solution asks for regardless.
     """
-    for name, value in (
-        ("inlet_temperature", inlet_temperature),
-        ("collar_temperature", collar_temperature),
-        ("ring_temperature", ring_temperature),
-    ):
-        _require_finite(name, value)
-    require_nonnegative("h_collar", h_collar)
-    require_nonnegative("h_ring", h_ring)
-    if not (isinstance(carry_over, int | float) and 0.0 <= carry_over <= 1.0):
-        raise ValueError(f"carry_over must lie in [0, 1], got {carry_over!r}")
+    _check_inputs(
+        temperatures={
+            "inlet_temperature": inlet_temperature,
+            "collar_temperature": collar_temperature,
+            "ring_temperature": ring_temperature,
+        },
+        h_collar=h_collar,
+        h_ring=h_ring,
+        carry_over=carry_over,
+        inlet_flow=inlet_flow,
+    )
     rho_c = _oil_value(oil, "density") * _oil_value(oil, "specific_heat")
-    flows = solution.pad_flows
-    q_lead, q_trail = flows.inflow_leading, flows.outflow_trailing
-    if not q_lead > 0.0:
-        raise ValueError(
-            f"the pad draws no oil at its leading edge (inflow {q_lead:g} m^3/s); the "
-            "balance needs the collar running from leading to trailing edge (omega > 0)"
-        )
-    q_fresh = q_lead - carry_over * q_trail
-    if not q_fresh > 0.0:
-        raise ValueError(
-            f"carry_over {carry_over:g} of the trailing outflow ({q_trail:g} m^3/s) meets or "
-            f"exceeds the leading-edge inflow ({q_lead:g} m^3/s): no fresh oil enters"
-        )
+    q_lead, q_trail, q_fresh = _pad_inflows(solution, carry_over)
     n = solution.geometry.n_pads
     area = solution.geometry.pad_area
     power = solution.drag_power / n
@@ -201,8 +218,6 @@ def thrust_energy(
     rise = drive / (rho_c * q_fresh + g * area * (h_collar + h_ring))
     t_mean = t_f + g * rise
     offered = math.inf if inlet_flow is None else inlet_flow
-    if inlet_flow is not None:
-        require_nonnegative("inlet_flow", inlet_flow)
     return ThrustEnergyBalance(
         inlet_temperature=t_f,
         mixed_inlet_temperature=t_f + m * rise,

@@ -29,6 +29,11 @@ class EdgeCondition(enum.Enum):
     ``SEALED`` closes the edge to flow (zero pressure gradient). ``SEALED`` on both
     edges removes side leakage and so reproduces the infinitely wide pad of
     classical slider theory; real pads use ``AMBIENT`` or ``SUPPLY``.
+
+    A ``SUPPLY`` edge meets the ambient grooves in a pressure jump at its two
+    corners: the flow exchanged there with the grooves is singular, so the
+    leading-edge inflow and that edge's inflow are grid dependent one by one
+    (their sum, the other flows and the load converge).
     """
 
     AMBIENT = "ambient"
