@@ -9,6 +9,7 @@ analysis on a stepped rotor (the targets computed by the model itself).
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -214,3 +215,107 @@ def test_recovers_two_factors_with_the_finite_element_model() -> None:
     # two targets, two factors with independent sensitivities: the fit is exact up to
     # the finite-difference Jacobian and eigen-solve noise (~1e-10); 1e-6 is loose
     np.testing.assert_allclose(result.values, truth, rtol=1e-6)
+
+
+# --- the calibrated Case B model file (examples/tc_sfrb.toml) ----------------------
+
+CASE_B = Path(__file__).resolve().parents[1] / "examples" / "tc_sfrb.toml"
+G_ACC = 9.80665
+
+
+@pytest.fixture(scope="module")
+def case_b():
+    from turborotor.io import load_model
+
+    return load_model(CASE_B)
+
+
+def test_case_b_mass_length_and_centre_of_mass(case_b) -> None:
+    rotor = case_b.system.rotor
+    assert len(rotor.elements) == 60
+    assert len(case_b.system.ring.elements) == 20
+    # Table 2: 105.7 mm; the segment lengths are differences of positions rounded to
+    # 0.1 um, so they add up to the length to round-off
+    assert rotor.length == pytest.approx(105.7e-3, rel=1e-12)
+    # Table 2: 100 g and 66.1 mm. The reconstruction solves both exactly; writing the
+    # solved diameters to 0.1 um moves the mass by < 0.1 mg and the centre by < 0.1 um
+    assert rotor.mass == pytest.approx(0.100, rel=1e-5)
+    assert rotor.center_of_mass == pytest.approx(66.1e-3, abs=1e-6)
+
+
+def test_case_b_spans_and_ring_placement(case_b) -> None:
+    rotor, ring = case_b.system.rotor, case_b.system.ring
+    z = rotor.positions
+    disks = {d.name: d.station for d in rotor.disks}
+    assert disks == {"compressor wheel": 10, "turbine wheel": 54}
+    # Case B: wheel span 65.89 mm, bearing span 21.48 mm (published to 0.01 mm)
+    assert z[54] - z[10] == pytest.approx(65.89e-3, abs=1e-7)
+    films = {f.name: f for f in case_b.system.connections}
+    for bearing in ("CB", "TB"):
+        inner = films[f"{bearing} inner"]
+        # the ring station of each inner film lies under the rotor station
+        assert ring.positions[inner.b.station] == pytest.approx(z[inner.a.station], abs=1e-9)
+        assert films[f"{bearing} outer"].a == inner.b
+    z_cb, z_tb = z[films["CB inner"].a.station], z[films["TB inner"].a.station]
+    assert z_tb - z_cb == pytest.approx(21.48e-3, abs=1e-7)
+
+
+def test_case_b_static_load_shares_match_case_a_specific_loads(case_b) -> None:
+    rotor = case_b.system.rotor
+    films = {f.name: f for f in case_b.system.connections}
+    z_cb = rotor.positions[films["CB inner"].a.station]
+    z_tb = rotor.positions[films["TB inner"].a.station]
+    weight = rotor.mass * G_ACC
+    # statics of a rigid rotor on two supports
+    r_tb = weight * (rotor.center_of_mass - z_cb) / (z_tb - z_cb)
+    r_cb = weight - r_tb
+    # Case A: W / (L_i D) = 36 kPa (TB, L_i = 4.3 mm) and 2 kPa (CB, L_i = 4.4 mm);
+    # these add up to 1.00095 x the Table 2 weight, so each share matches to ~0.1 %
+    # of the weight at best: 0.2 % of the weight is the tolerance
+    assert r_tb == pytest.approx(36e3 * 4.3e-3 * 6e-3, abs=2e-3 * weight)
+    assert r_cb == pytest.approx(2e3 * 4.4e-3 * 6e-3, abs=2e-3 * weight)
+
+
+def test_case_b_free_free_frequencies_match_the_impact_test(case_b) -> None:
+    linear = pytest.importorskip("turborotor.linear")
+    modes = linear.free_free_modes(case_b.system.rotor, 2)
+    f = modes["freefree_frequency"].values
+    # spec 03 / 05: impact test 996 Hz and 4,328 Hz; a calibrated model is asked to
+    # reproduce them within 0.5 %
+    assert f[0] == pytest.approx(996.0, rel=5e-3)
+    assert f[1] == pytest.approx(4328.0, rel=5e-3)
+    # both modes have their largest deflection at the lighter compressor end
+    shapes = np.abs(modes["mode_shape"].values)
+    assert np.all(np.argmax(shapes, axis=1) == 0)
+    # spec 03: the ring's free-free modes lie above 28 kHz
+    ring = linear.free_free_modes(case_b.system.ring, 1)["freefree_frequency"].values
+    assert ring[0] > 28e3
+
+
+def test_case_b_calibration_settings_leave_the_file_values_in_place(case_b) -> None:
+    pytest.importorskip("turborotor.linear")
+    settings = case_b.analysis.calibration
+    result = calibrate(case_b.system.rotor, settings.targets, settings.parameters)
+    assert result.converged, result.message
+    # the file holds the calibrated values: re-calibrating moves them by no more than
+    # the rounding of the written diameters (0.1 um of 3.857 mm: 3e-5) allows
+    assert result.value_of("neck", DS) == pytest.approx(1.0, abs=1e-4)
+    hub = {e.stiffness_factor for e in case_b.system.rotor.elements if e.group == "compressor hub"}
+    assert result.value_of("compressor hub", SF) == pytest.approx(hub.pop(), rel=1e-3)
+
+
+def test_case_b_imbalances_and_balance_grade(case_b) -> None:
+    imbalances = {i.station: i for i in case_b.system.imbalances}
+    # Table 2, g*mm at 90 deg
+    expected = {5: 0.015, 13: 0.027, 49: 0.026, 58: 0.016}
+    assert sorted(imbalances) == sorted(expected)
+    for station, amount in expected.items():
+        assert imbalances[station].amount == pytest.approx(amount * 1e-6, rel=1e-12)
+        assert imbalances[station].phase == pytest.approx(math.pi / 2, rel=1e-12)
+    # spec 03: G100 at 280 krpm, m = 112 g gives U_lim = 0.382 g*mm and 0.125 g*mm
+    # adjusted by 21.48 / 65.89; both are published to 0.001 g*mm, so they hold to
+    # half that digit (0.124 52 rounds to 0.125)
+    b = case_b.analysis.balance
+    u_lim = b.rotor_mass * b.grade / b.speed
+    assert u_lim == pytest.approx(0.382e-6, abs=0.0005e-6)
+    assert u_lim * b.bearing_span / b.wheel_span == pytest.approx(0.125e-6, abs=0.0005e-6)
