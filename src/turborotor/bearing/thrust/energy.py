@@ -218,17 +218,21 @@ def thrust_energy(
     rise = drive / (rho_c * q_fresh + g * area * (h_collar + h_ring))
     t_mean = t_f + g * rise
     offered = math.inf if inlet_flow is None else inlet_flow
+    values = {
+        "inlet_temperature": t_f,
+        "mixed_inlet_temperature": t_f + m * rise,
+        "mean_temperature": t_mean,
+        "exit_temperature": t_f + rise,
+        "drag_power": n * power,
+        "heat_from_collar": n * h_collar * area * (collar_temperature - t_mean),
+        "heat_to_ring": n * h_ring * area * (t_mean - ring_temperature),
+        "heat_carried": n * rho_c * q_fresh * rise,
+        "fresh_flow": n * q_fresh,
+        "carried_over_flow": n * carry_over * q_trail,
+        "bypass_flow": 0.0 if inlet_flow is None else max(offered - n * q_fresh, 0.0),
+    }
+    # plain floats, whatever scalar types (e.g. NumPy) the inputs came as
     return ThrustEnergyBalance(
-        inlet_temperature=t_f,
-        mixed_inlet_temperature=t_f + m * rise,
-        mean_temperature=t_mean,
-        exit_temperature=t_f + rise,
-        drag_power=n * power,
-        heat_from_collar=n * h_collar * area * (collar_temperature - t_mean),
-        heat_to_ring=n * h_ring * area * (t_mean - ring_temperature),
-        heat_carried=n * rho_c * q_fresh * rise,
-        fresh_flow=n * q_fresh,
-        carried_over_flow=n * carry_over * q_trail,
-        bypass_flow=0.0 if inlet_flow is None else max(offered - n * q_fresh, 0.0),
-        starved=offered < n * q_fresh,
+        **{key: float(value) for key, value in values.items()},
+        starved=bool(offered < n * q_fresh),
     )

@@ -128,6 +128,10 @@ class ThrustPadGeometry:
         for name in ("inner_edge", "outer_edge"):
             if not isinstance(getattr(self, name), EdgeCondition):
                 raise ValueError(f"{name} must be an EdgeCondition, got {getattr(self, name)!r}")
+        for name in ("inner_radius", "outer_radius", "pad_arc", "taper_fraction"):
+            object.__setattr__(self, name, float(getattr(self, name)))
+        for name in ("ambient_pressure", "supply_pressure"):
+            object.__setattr__(self, name, float(getattr(self, name)))
         self._settle_taper()
 
     def _settle_taper(self) -> None:
