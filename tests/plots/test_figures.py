@@ -92,6 +92,7 @@ def test_mode_shapes_show_rotor_and_ring(campbell):
     assert len(visible) == 4
     labels = [line.get_label() for line in visible[0].lines[:2]]
     assert labels == ["rotor", "ring"]
+    assert [t.get_text() for t in fig.legends[0].get_texts()] == ["rotor", "ring"]
     assert "100 krpm" in fig.get_suptitle()
     assert "UNSTABLE" in visible[1].get_title()  # mode 1 is the unstable forward one
 

@@ -126,7 +126,8 @@ def plot_mode_shapes(
         ax.set_xlabel("z, mm")
     for ax in axes[:, 0]:
         ax.set_ylabel("deflection (peak = 1)")
-    axes.flat[0].legend(fontsize=7, loc="lower left")
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=len(bodies), fontsize=8)
     speed_krpm = float(ds["speed_rad_s"].isel(speed=s)) * 60 / (2 * np.pi) / 1e3
     fig.suptitle(
         f"Mode shapes at {speed_krpm:,.0f} krpm (compressor end left, turbine end right)",

@@ -70,7 +70,7 @@ def plot_unbalance_response(
         on_rotor = np.asarray(ds["station"].values)[np.asarray(ds["body"].values) == rotor]
         stations = [StationRef(body=rotor, station=int(s)) for s in (on_rotor[0], on_rotor[-1])]
     krpm = speed_krpm(ds)
-    fig = new_figure(7.5, 6.5)
+    fig = new_figure(7.5, 7.0)
     top, bottom = fig.subplots(2, 1, sharex=True, height_ratios=[2.0, 1.0])
     for k, ref in enumerate(stations):
         response = ds["response"].isel(node=node_of(ds, ref))
@@ -79,7 +79,9 @@ def plot_unbalance_response(
         colour = f"C{k}"
         top.plot(krpm, np.abs(x) * _UM, color=colour, label=f"{_label(ref)}, x")
         top.plot(krpm, np.abs(y) * _UM, color=colour, ls="--", label=f"{_label(ref)}, y")
-        bottom.plot(krpm, np.degrees(np.unwrap(np.angle(x))), color=colour)
+        phase = np.degrees(np.unwrap(np.angle(x)))
+        # continuous over speed, starting within (-180, 180] deg
+        bottom.plot(krpm, phase - 360.0 * np.round(phase[0] / 360.0), color=colour)
     if allowed_amplitude is not None:
         where = f" at {_label(allowed_station)}" if allowed_station is not None else ""
         top.axhline(
@@ -91,7 +93,7 @@ def plot_unbalance_response(
         )
     top.set_yscale("log")
     top.set_ylabel("amplitude 0-pk, µm")
-    top.legend(fontsize=7, ncols=2, loc="lower right")
+    fig.legend(*top.get_legend_handles_labels(), fontsize=7, ncols=3, loc="outside lower center")
     top.set_title("Imbalance response (x horizontal, y vertical)", fontsize=10)
     bottom.set_ylabel("phase of x, deg")
     bottom.set_xlabel("shaft speed, krpm")
