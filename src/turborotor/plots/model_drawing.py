@@ -62,9 +62,14 @@ def _draw_body(ax, body: Body, y0: float, colour: str, labels_at: float) -> None
             ax.text(
                 z[disk.station], y0 + half * 1.05, disk.name, ha="center", va="bottom", fontsize=7
             )
-    step = max(1, int(np.ceil(body.n_stations / 25)))
+    # labels at least 3 % of the axis apart, so that short elements stay readable
+    min_gap = 0.03 * np.diff(ax.get_xlim())[0]
     box = {"facecolor": "white", "edgecolor": "none", "pad": 0.4, "alpha": 0.85}
-    for station in range(0, body.n_stations, step):
+    last = -np.inf
+    for station in range(body.n_stations):
+        if z[station] - last < min_gap:
+            continue
+        last = z[station]
         ax.text(
             z[station], labels_at, str(station), ha="center", va="center", fontsize=6.5, bbox=box
         )
