@@ -1,0 +1,24 @@
+"""The README's Python example runs and writes what it says."""
+
+import re
+from pathlib import Path
+
+import numpy as np
+
+from turborotor.io import open_dataset
+
+ROOT = Path(__file__).parents[2]
+
+
+def test_readme_python_example_runs(tmp_path, monkeypatch, capsys):
+    readme = (ROOT / "README.md").read_text()
+    code = re.search(r"## From Python.*?```python\n(.*?)```", readme, re.S).group(1)
+    monkeypatch.chdir(tmp_path)
+    code = code.replace('"examples/', f'"{ROOT}/examples/')
+    exec(compile(code, "README.md", "exec"), {})
+    campbell = open_dataset(tmp_path / "out" / "campbell.nc")
+    assert campbell["natural_frequency"].dims == ("speed", "mode")
+    assert (tmp_path / "out" / "unbalance.png").exists()
+    printed = np.array(capsys.readouterr().out.strip(" []\n").split(), dtype=float)
+    assert printed.size == 4
+    assert np.all(np.diff(printed) > 0)  # ascending free-free frequencies, Hz
