@@ -1,0 +1,54 @@
+"""Finite-length fluid films: Reynolds equation with cavitation, forces, flows, coefficients.
+
+=================  ==============================================================
+module             contents
+=================  ==============================================================
+``grid``           :class:`FilmGrid`, the cell-centred finite-volume grid
+``geometry``       :class:`FilmGeometry`, :class:`Groove`: radius, length,
+                   clearance (field), pressure-held regions, end pressures
+``cavitation``     :class:`Cavitation` models and their complementarity form
+``problem``        typed inputs to the constant arrays of the compiled kernels
+``reynolds``       compiled mass balance, Jacobian and semismooth Newton solve
+``blocksolve``     compiled periodic block-tridiagonal factorisation
+``surface``        compiled force, friction torques, dissipation, shear rate
+``coefficients``   compiled stiffness and damping by perturbation of the
+                   discrete equations
+``solve``          :func:`solve_film`: one film at an eccentricity or a load
+``solution``       :class:`FilmSolution` (and its ``to_dataset``)
+``kernel``         :class:`FilmKernel`, :func:`film_force`: warm-started forces
+                   and Jacobians for time integration
+``closed_form``    short-bearing (Ocvirk) and long-bearing (Sommerfeld) formulas
+=================  ==============================================================
+
+The design and its validation are in ``docs/design/film-solver.md``.
+"""
+
+from turborotor.bearing.film.cavitation import Cavitation
+from turborotor.bearing.film.closed_form import (
+    long_bearing_force,
+    short_bearing_attitude,
+    short_bearing_force,
+    short_bearing_load,
+)
+from turborotor.bearing.film.geometry import FilmGeometry, Groove
+from turborotor.bearing.film.grid import FilmGrid
+from turborotor.bearing.film.kernel import FilmKernel, film_force, with_speeds
+from turborotor.bearing.film.solution import FilmSolution
+from turborotor.bearing.film.solve import FilmConvergenceError, solve_film
+
+__all__ = [
+    "Cavitation",
+    "FilmConvergenceError",
+    "FilmGeometry",
+    "FilmGrid",
+    "FilmKernel",
+    "FilmSolution",
+    "Groove",
+    "film_force",
+    "long_bearing_force",
+    "short_bearing_attitude",
+    "short_bearing_force",
+    "short_bearing_load",
+    "solve_film",
+    "with_speeds",
+]

@@ -1,0 +1,144 @@
+r"""Direct solver for periodic block-tridiagonal systems (the film Jacobian).
+
+The finite-volume film equations couple each cell to its four neighbours. With the
+unknowns ordered column by column (all ``n_z`` cells of one theta column form a
+block), the matrix is block tridiagonal with a periodic wrap in theta:
+
+.. math::
+
+    A_j x_{j-1} + B_j x_j + C_j x_{j+1} = d_j, \qquad j = 0 \dots n-1,
+    \qquad x_{-1} \equiv x_{n-1},\; x_n \equiv x_0,
+
+where ``B_j`` is tridiagonal (the axial coupling) and ``A_j``, ``C_j`` are diagonal
+(the circumferential coupling of a five-point stencil). Block Gaussian elimination
+keeps the last block ``x_{n-1}`` as a border: the forward sweep produces
+
+.. math::
+
+    x_j = y_j - E_j x_{j+1} - F_j x_{n-1},\qquad E_j = M_j^{-1} C_j,
+
+with the Schur blocks ``M_j = B_j - A_j E_{j-1}``; a backward sweep turns this into
+``x_j = g_j - G_j x_{n-1}`` and the last block row gives a dense ``n_z x n_z``
+system for ``x_{n-1}``. The cost is ``O(n n_z^3)`` to factor and ``O(n n_z^2)`` per
+right-hand side, so a factorisation serves the Newton step and the four
+perturbation solves of the force coefficients alike. No pivoting across blocks is
+done: the film Jacobian is an M-matrix in the full film and close to one elsewhere
+(the dense block inverses pivot internally through LAPACK).
+
+References
+----------
+.. [1] G. H. Golub and C. F. Van Loan, *Matrix Computations*, 4th ed., Johns
+   Hopkins, 2013, sec. 4.5 (block tridiagonal systems).
+"""
+
+from __future__ import annotations
+
+import numba as nb
+import numpy as np
+
+__all__ = ["factor_cyclic", "solve_cyclic"]
+
+
+@nb.njit(cache=True)
+def factor_cyclic(A, Bd, Bl, Bu, C, Minv, G, Sinv):
+    """Factor a periodic block-tridiagonal matrix in place.
+
+    Parameters
+    ----------
+    A, C : ndarray, shape (n, m)
+        Diagonals of the blocks coupling column ``j`` to ``j - 1`` and ``j + 1``.
+    Bd, Bl, Bu : ndarray, shape (n, m)
+        Diagonal, sub-diagonal (coupling ``k`` to ``k - 1``) and super-diagonal
+        (``k`` to ``k + 1``) of the tridiagonal blocks ``B_j``; ``Bl[:, 0]`` and
+        ``Bu[:, m - 1]`` are ignored.
+    Minv, G : ndarray, shape (n, m, m)
+        Output: inverses of the Schur blocks and the border coupling blocks.
+    Sinv : ndarray, shape (m, m)
+        Output: inverse of the final border system.
+
+    Notes
+    -----
+    Needs ``n >= 3``.
+    """
+    n, m = A.shape
+    M = np.empty((m, m))
+    for j in range(n - 1):
+        _tridiag_block(Bd[j], Bl[j], Bu[j], M)
+        if j > 0:
+            # M_j = B_j - A_j E_{j-1} with E_{j-1} = Minv_{j-1} diag(C_{j-1})
+            for r in range(m):
+                for s in range(m):
+                    M[r, s] -= A[j, r] * Minv[j - 1, r, s] * C[j - 1, s]
+        Minv[j] = np.linalg.inv(M)
+        # right side of the border coupling F_j (stored in G[j] until the backward sweep)
+        rhs = np.zeros((m, m))
+        if j == 0:
+            for r in range(m):
+                rhs[r, r] = A[0, r]
+        else:
+            for r in range(m):
+                for s in range(m):
+                    rhs[r, s] = -A[j, r] * G[j - 1, r, s]
+        if j == n - 2:
+            for r in range(m):
+                rhs[r, r] += C[j, r]
+        G[j] = np.dot(Minv[j], rhs)
+    # backward sweep: G_j = F_j - E_j G_{j+1}
+    tmp = np.empty((m, m))
+    for j in range(n - 3, -1, -1):
+        for r in range(m):
+            for s in range(m):
+                tmp[r, s] = C[j, r] * G[j + 1, r, s]
+        G[j] -= np.dot(Minv[j], tmp)
+    # border: S = B_{n-1} - A_{n-1} G_{n-2} - C_{n-1} G_0
+    _tridiag_block(Bd[n - 1], Bl[n - 1], Bu[n - 1], M)
+    for r in range(m):
+        for s in range(m):
+            M[r, s] -= A[n - 1, r] * G[n - 2, r, s] + C[n - 1, r] * G[0, r, s]
+    Sinv[:, :] = np.linalg.inv(M)
+
+
+@nb.njit(cache=True)
+def solve_cyclic(A, C, Minv, G, Sinv, d, x):
+    """Solve with a factorisation from :func:`factor_cyclic`.
+
+    Parameters
+    ----------
+    A, C : ndarray, shape (n, m)
+        The coupling diagonals that were factored.
+    Minv, G, Sinv : ndarray
+        The factorisation.
+    d : ndarray, shape (n, m)
+        Right-hand side.
+    x : ndarray, shape (n, m)
+        Output (may not alias ``d``).
+    """
+    n, m = d.shape
+    work = np.empty(m)
+    # forward: y_j = Minv_j (d_j - A_j y_{j-1}), kept in x
+    for j in range(n - 1):
+        for r in range(m):
+            work[r] = d[j, r] - (A[j, r] * x[j - 1, r] if j > 0 else 0.0)
+        x[j] = np.dot(Minv[j], work)
+    # backward: g_j = y_j - Minv_j (C_j g_{j+1})
+    for j in range(n - 3, -1, -1):
+        for r in range(m):
+            work[r] = C[j, r] * x[j + 1, r]
+        x[j] -= np.dot(Minv[j], work)
+    for r in range(m):
+        work[r] = d[n - 1, r] - A[n - 1, r] * x[n - 2, r] - C[n - 1, r] * x[0, r]
+    x[n - 1] = np.dot(Sinv, work)
+    for j in range(n - 1):
+        x[j] -= np.dot(G[j], x[n - 1])
+
+
+@nb.njit(cache=True)
+def _tridiag_block(d, lo, up, out):
+    out[:, :] = 0.0
+    m = d.shape[0]
+    for r in range(m):
+        out[r, r] = d[r]
+        if r > 0:
+            out[r, r - 1] = lo[r]
+        if r < m - 1:
+            out[r, r + 1] = up[r]

@@ -1,0 +1,150 @@
+r"""Linearised force coefficients from the perturbation of the discrete film equations.
+
+At a converged state ``u*(q)`` of the film equations ``r(u, q) = 0``, with
+``q = (e_x, e_y, de_x/dt, de_y/dt)``, implicit differentiation gives the
+perturbation equations
+
+.. math::
+
+    J \frac{\partial u}{\partial q_a} = -\frac{\partial r}{\partial q_a},
+    \qquad J = \frac{\partial r}{\partial u},
+
+solved with the factorisation of the Newton Jacobian (four extra back-substitutions),
+and then
+
+.. math::
+
+    K_{ia} = -\frac{\partial F_i}{\partial e_a}, \qquad
+    C_{ia} = -\frac{\partial F_i}{\partial \dot e_a}, \qquad i, a \in \{x = 0, y = 1\}.
+
+``dr/dq`` is the exact derivative of the discrete mass balance of
+:mod:`.reynolds`: the thickness enters the face conductances ``h^3 / (12 mu)``
+and the Couette flows ``U_m h vartheta``; the velocities enter the squeeze term
+``vartheta hdot A``. The coefficients are therefore the derivatives of the
+discrete nonlinear force with the cavitation active set held (in the JFO model
+the content ``vartheta`` of the cavitated cells responds; the Swift-Stieber and
+Gumbel boundaries move with no first-order effect on the force, the pressure
+being at cavitation there) [1]_.
+
+References
+----------
+.. [1] J. W. Lund, "Review of the concept of dynamic coefficients for fluid film
+   journal bearings", J. Tribol. 109 (1987) 37-41.
+"""
+
+from __future__ import annotations
+
+import numba as nb
+import numpy as np
+
+from turborotor.bearing.film.reynolds import (
+    HALF_SOMMERFELD,
+    factor_is_current,
+    factor_jacobian,
+    solve_factored,
+)
+
+__all__ = ["linearise"]
+
+
+@nb.njit(cache=True)
+def _theta_face_terms(prob, work, dr):
+    n, m = work.p.shape
+    r_dth = prob.radius * prob.d_theta
+    um = prob.u_mean
+    for j in range(n):
+        jm = (j - 1) % n
+        cf, sf = prob.cos_f[j], prob.sin_f[j]
+        for k in range(m):
+            hf = work.h_thf[j, k]
+            up = work.theta[jm, k] if um >= 0.0 else work.theta[j, k]
+            dq = -3.0 * hf * hf / (12.0 * prob.mu_thf[j, k]) * (work.p[j, k] - work.p[jm, k])
+            dq = (dq / r_dth + um * up) * prob.d_z
+            # face j is the trailing face of cell j and the leading face of cell j - 1
+            dr[0, j, k] += dq * cf
+            dr[1, j, k] += dq * sf
+            dr[0, jm, k] -= dq * cf
+            dr[1, jm, k] -= dq * sf
+
+
+@nb.njit(cache=True)
+def _z_face_terms(prob, work, dr):
+    n, m = work.p.shape
+    r_dth = prob.radius * prob.d_theta
+    pb0 = prob.p_scale * prob.u_end[0]
+    pb1 = prob.p_scale * prob.u_end[1]
+    for j in range(n):
+        cc, sc = prob.cos_c[j], prob.sin_c[j]
+        for k in range(m + 1):
+            if k == 0:
+                grad = (work.p[j, 0] - pb0) / (0.5 * prob.d_z)
+            elif k == m:
+                grad = (pb1 - work.p[j, m - 1]) / (0.5 * prob.d_z)
+            else:
+                grad = (work.p[j, k] - work.p[j, k - 1]) / prob.d_z
+            hz = work.h_zf[j, k]
+            dq = -3.0 * hz * hz / (12.0 * prob.mu_zf[j, k]) * grad * r_dth
+            if k < m:
+                dr[0, j, k] += dq * cc
+                dr[1, j, k] += dq * sc
+            if k > 0:
+                dr[0, j, k - 1] -= dq * cc
+                dr[1, j, k - 1] -= dq * sc
+
+
+@nb.njit(cache=True)
+def state_derivatives(prob, work):
+    """``dr/dq`` for ``q = (e_x, e_y, v_x, v_y)``, shape (4, n_theta, n_z), m^3/s per unit of q.
+
+    Uses ``dh/de_x = -cos theta``, ``dh/de_y = -sin theta`` at each face and
+    ``dhdot/dv = (-cos theta, -sin theta)`` at the cell centres.
+    """
+    n, m = work.p.shape
+    dr = np.zeros((4, n, m))
+    _theta_face_terms(prob, work, dr)
+    _z_face_terms(prob, work, dr)
+    area = prob.radius * prob.d_theta * prob.d_z
+    for j in range(n):
+        for k in range(m):
+            if prob.groove[j, k] >= 0:
+                for a in range(4):
+                    dr[a, j, k] = 0.0
+                continue
+            dr[2, j, k] = -work.theta[j, k] * prob.cos_c[j] * area
+            dr[3, j, k] = -work.theta[j, k] * prob.sin_c[j] * area
+    return dr
+
+
+@nb.njit(cache=True)
+def linearise(prob, work, u, K, C):
+    """Stiffness ``K`` and damping ``C`` (2x2, N/m and N s/m) at the solved state ``u``.
+
+    Needs :func:`~.reynolds.evaluate` (or a converged :func:`~.reynolds.newton`) at
+    ``u``; reuses the Newton factorisation when it is current.
+    """
+    if not factor_is_current(work):
+        factor_jacobian(prob, work, u)
+    n, m = u.shape
+    dr = state_derivatives(prob, work)
+    rhs = np.empty((n, m))
+    x = np.empty((n, m))
+    area = prob.radius * prob.d_theta * prob.d_z
+    clip = prob.model == HALF_SOMMERFELD
+    for a in range(4):
+        for j in range(n):
+            for k in range(m):
+                rhs[j, k] = -dr[a, j, k]
+        solve_factored(work, rhs, x)
+        dfx = 0.0
+        dfy = 0.0
+        for j in range(n):
+            s = 0.0
+            for k in range(m):
+                if clip and work.p[j, k] < 0.0:
+                    continue
+                s += work.dp[j, k] * x[j, k]
+            dfx -= s * prob.cos_c[j] * area
+            dfy -= s * prob.sin_c[j] * area
+        target = K if a < 2 else C
+        target[0, a % 2] = -dfx
+        target[1, a % 2] = -dfy

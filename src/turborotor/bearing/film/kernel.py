@@ -1,0 +1,219 @@
+"""Film forces for time integration: a compiled kernel with a warm-started state.
+
+The nonlinear transient (spec page 04) needs the film force, the friction torques
+and often their Jacobians at the current relative position ``e`` and velocity
+``de/dt`` of journal and bearing, hundreds of thousands of times per run-up.
+:func:`film_force` does one such evaluation entirely in compiled code, with the
+discretisation, cavitation models and perturbation coefficients of
+:func:`~.solve.solve_film` (it calls the same kernels), starting Newton from the
+state of the previous call, which in a time step loop is a few Newton steps away.
+The squeeze term is quasi-static: the film content has no memory, the JFO
+content is the one of a steady film with the current ``de/dt``.
+
+:class:`FilmKernel` prepares the data once (validated inputs, grooves, pressure
+scale) and exposes the compiled arguments for use inside other ``numba.njit``
+code, plus a plain Python call for tests and small scripts.
+"""
+
+from __future__ import annotations
+
+import numba as nb
+import numpy as np
+
+from turborotor.bearing.film.cavitation import Cavitation
+from turborotor.bearing.film.coefficients import linearise
+from turborotor.bearing.film.geometry import FilmGeometry
+from turborotor.bearing.film.grid import FilmGrid
+from turborotor.bearing.film.problem import build_problem
+from turborotor.bearing.film.reynolds import FilmProblem, make_work, newton, set_kinematics
+from turborotor.bearing.film.solve import _Film
+from turborotor.bearing.film.surface import film_loads
+
+__all__ = ["FilmKernel", "film_force", "with_speeds"]
+
+#: status codes of :func:`film_force`
+OK, NOT_CONVERGED, OUTSIDE_CLEARANCE = 0, 1, 2
+
+
+@nb.njit(cache=True)
+def with_speeds(prob, omega_journal, omega_bearing):
+    """The problem with new surface speeds (a floating ring's spin changes per step).
+
+    The pressure scale is kept: it only sets the units of the residual.
+    """
+    return FilmProblem(
+        prob.radius,
+        prob.d_theta,
+        prob.d_z,
+        prob.cos_c,
+        prob.sin_c,
+        prob.cos_f,
+        prob.sin_f,
+        prob.c_cell,
+        prob.c_thf,
+        prob.c_zf,
+        prob.mu_cell,
+        prob.mu_thf,
+        prob.mu_zf,
+        prob.groove,
+        prob.u_fixed,
+        prob.u_end,
+        0.5 * prob.radius * (omega_journal + omega_bearing),
+        prob.radius * (omega_journal - omega_bearing),
+        prob.model,
+        prob.p_scale,
+        prob.p_cav,
+    )
+
+
+@nb.njit(cache=True)
+def film_force(prob, work, u, ex, ey, vx, vy, tol, max_iter, out, K, C, jacobian):
+    """Film force and torques at a journal state; optionally their Jacobians.
+
+    Parameters
+    ----------
+    prob, work : FilmProblem, FilmWork
+        From :class:`FilmKernel` (``kernel.problem``, ``kernel.work``).
+    u : ndarray, shape (n_theta, n_z)
+        Film state, updated in place (the warm start of the next call).
+    ex, ey, vx, vy : float
+        Journal centre relative to the bearing centre, m, and its velocity, m/s.
+    tol, max_iter : float, int
+        Newton tolerance (scaled residual) and step limit.
+    out : ndarray, shape (4,)
+        Output ``(F_x, F_y, T_j, T_b)``: film force on the journal, N, and the
+        friction torques on journal and bearing, N m (positive with rotation).
+    K, C : ndarray, shape (2, 2)
+        Output when ``jacobian``: ``K = -dF/de``, ``C = -dF/dv``.
+    jacobian : bool
+
+    Returns
+    -------
+    int
+        0 converged; 1 Newton did not converge (outputs hold the last iterate);
+        2 the state lies outside the clearance (outputs untouched).
+    """
+    hmin = set_kinematics(prob, work, ex, ey, vx, vy)
+    if not hmin > 0.0:
+        return OUTSIDE_CLEARANCE
+    converged, _, _ = newton(prob, work, u, tol, max_iter)
+    fx, fy, tj, tb = film_loads(prob, work)
+    out[0] = fx
+    out[1] = fy
+    out[2] = tj
+    out[3] = tb
+    if jacobian:
+        linearise(prob, work, u, K, C)
+    return OK if converged else NOT_CONVERGED
+
+
+class FilmKernel:
+    """A film prepared for repeated force evaluations at changing journal states.
+
+    Parameters
+    ----------
+    geometry : FilmGeometry
+    viscosity : float or ndarray of shape (n_theta, n_z)
+    omega_journal, omega_bearing : float
+        Surface speeds, rad/s (change them inside compiled code with
+        :func:`with_speeds`).
+    cavitation : Cavitation
+    grid : FilmGrid
+    tol : float
+        Newton tolerance of each evaluation (scaled residual).
+    max_iter : int
+    velocity_scale : float
+        Typical journal speed ``|de/dt|``, m/s; only sets the pressure scale of a film
+        without rotation or supply pressure (a pure squeeze film).
+
+    Notes
+    -----
+    ``kernel.problem``, ``kernel.work`` and ``kernel.state`` are the arguments of
+    :func:`film_force` in compiled code. The work arrays are overwritten by every
+    call, so one kernel serves one thread.
+
+    Examples
+    --------
+    >>> from turborotor.bearing.film import FilmGeometry, FilmKernel, Groove
+    >>> feed = Groove(theta_start=3.0, theta_end=3.3, z_start=0.0, z_end=0.01, pressure=1e5)
+    >>> geometry = FilmGeometry(radius=0.01, length=0.01, clearance=20e-6, grooves=(feed,))
+    >>> kernel = FilmKernel(geometry, viscosity=0.01, omega_journal=1000.0)
+    >>> loads = kernel.force((10e-6, 0.0), (0.0, 0.0))
+    >>> bool(loads[1] > 0)  # the film pushes the journal ahead of the line of centres
+    True
+    """
+
+    def __init__(
+        self,
+        geometry: FilmGeometry,
+        *,
+        viscosity: float | np.ndarray,
+        omega_journal: float,
+        omega_bearing: float = 0.0,
+        cavitation: Cavitation = Cavitation.JFO,
+        grid: FilmGrid = FilmGrid(72, 16),  # noqa: B008 - frozen, so a shared default is safe
+        tol: float = 1e-8,
+        max_iter: int = 100,
+        velocity_scale: float = 0.0,
+    ) -> None:
+        self.geometry = geometry
+        self.grid = grid
+        self.cavitation = cavitation
+        self.tol = float(tol)
+        self.max_iter = int(max_iter)
+        self._speeds = (float(omega_journal), float(omega_bearing))
+        self._velocity_scale = float(velocity_scale)
+        self.problem, _ = build_problem(
+            geometry,
+            grid,
+            viscosity=viscosity,
+            omega_journal=omega_journal,
+            omega_bearing=omega_bearing,
+            cavitation=cavitation,
+            squeeze_speed=velocity_scale,
+        )
+        self._viscosity = np.array(self.problem.mu_cell)
+        self.work = make_work(*grid.shape)
+        self.state = np.zeros(grid.shape)
+        self._started = False
+
+    def start(self, eccentricity, velocity=(0.0, 0.0)) -> None:
+        """Solve from scratch at a state (coarse-to-fine), so later calls start warm."""
+        film = _Film(
+            geometry=self.geometry,
+            grid=self.grid,
+            viscosity=self._viscosity,
+            omega_journal=self._speeds[0],
+            omega_bearing=self._speeds[1],
+            cavitation=self.cavitation,
+            squeeze_speed=self._velocity_scale,
+            tol=self.tol,
+            max_iter=self.max_iter,
+        )
+        e = np.asarray(eccentricity, dtype=float)
+        v = np.asarray(velocity, dtype=float)
+        u, _ = film.cold_solve(e, v)
+        self.state[:] = u
+        self._started = True
+
+    def force(self, eccentricity, velocity=(0.0, 0.0), *, coefficients: bool = False):
+        """``(F_x, F_y, T_j, T_b)``, or with ``coefficients`` also ``K`` and ``C``.
+
+        Raises ``ValueError`` outside the clearance and ``RuntimeError`` when the
+        Newton iteration fails.
+        """
+        if not self._started:
+            self.start(eccentricity, velocity)
+        ex, ey = (float(x) for x in eccentricity)
+        vx, vy = (float(x) for x in velocity)
+        out = np.empty(4)
+        K, C = np.empty((2, 2)), np.empty((2, 2))
+        status = film_force(
+            self.problem, self.work, self.state, ex, ey, vx, vy,
+            self.tol, self.max_iter, out, K, C, coefficients,
+        )  # fmt: skip
+        if status == OUTSIDE_CLEARANCE:
+            raise ValueError(f"eccentricity ({ex:.4g}, {ey:.4g}) m lies outside the clearance")
+        if status == NOT_CONVERGED:
+            raise RuntimeError("film_force: the Newton iteration did not converge")
+        return (out, K, C) if coefficients else out

@@ -1,0 +1,146 @@
+"""Build the constant arrays of the compiled kernels from typed inputs.
+
+Everything checked here is checked once per film and operating point; the kernels
+then run without validation.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from turborotor.bearing.film.cavitation import Cavitation
+from turborotor.bearing.film.geometry import FilmGeometry, groove_map
+from turborotor.bearing.film.grid import FilmGrid
+from turborotor.bearing.film.reynolds import FilmProblem
+
+__all__ = ["build_problem", "check_viscosity", "pressure_scale"]
+
+
+def check_viscosity(viscosity: float | np.ndarray, grid: FilmGrid) -> np.ndarray:
+    """Viscosity as a (n_theta, n_z) field, Pa s; ``ValueError`` naming the problem."""
+    mu = np.asarray(viscosity, dtype=float)
+    if mu.ndim == 0:
+        mu = np.full(grid.shape, float(mu))
+    if mu.shape != grid.shape:
+        raise ValueError(
+            f"viscosity must be a scalar or a {grid.shape} field, got shape {mu.shape}"
+        )
+    if not np.all(np.isfinite(mu)) or np.any(mu <= 0):
+        raise ValueError(f"viscosity must be finite and > 0 Pa s everywhere (min {mu.min():g})")
+    return mu
+
+
+def _check_speed(name: str, value: float) -> float:
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return value
+
+
+def pressure_scale(
+    geometry: FilmGeometry, mu: np.ndarray, u_mean: float, squeeze_speed: float
+) -> float:
+    r"""Scale ``P_s`` of the universal variable, Pa.
+
+    .. math::
+
+        P_s = \max\left(\frac{6 \bar\mu |U_m| R}{c^2},
+                          \frac{12 \bar\mu |\dot e| R^2}{c^3},
+                          \max(p_{groove}, p_{end}) - p_{cav}, 1\,\mathrm{Pa}\right)
+
+    the orders of the wedge, squeeze and supply pressures; it fixes the units of
+    the Newton residual (tolerances are relative to it) and nothing else.
+    """
+    mu_bar = float(np.mean(mu))
+    c, r = geometry.clearance, geometry.radius
+    wedge = 6.0 * mu_bar * abs(u_mean) * r / c**2
+    squeeze = 12.0 * mu_bar * abs(squeeze_speed) * r**2 / c**3
+    held = [g.pressure for g in geometry.grooves] + list(geometry.end_pressures)
+    supply = max(held) - geometry.cavitation_pressure
+    return max(wedge, squeeze, supply, 1.0)
+
+
+def _check_supply(geometry: FilmGeometry, cavitation: Cavitation) -> None:
+    """A mass-conserving film needs oil: a groove or an end above cavitation pressure.
+
+    Without either, every state with ``p = p_cav`` and ``vartheta h`` constant along
+    the flow balances mass: the content is not determined (physically the film
+    starves), so the request is refused rather than answered arbitrarily.
+    """
+    if cavitation is not Cavitation.JFO or geometry.grooves:
+        return
+    if max(geometry.end_pressures) <= geometry.cavitation_pressure:
+        raise ValueError(
+            "cavitation=JFO needs an oil supply: FilmGeometry.grooves, or an end pressure "
+            "above cavitation_pressure; without one the film content is undetermined"
+        )
+
+
+def _face_means(c: np.ndarray, mu: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Clearance (arithmetic) and viscosity (harmonic) means at theta- and z-faces."""
+    c_w = np.roll(c, 1, axis=0)
+    mu_w = np.roll(mu, 1, axis=0)
+    c_thf = 0.5 * (c + c_w)
+    mu_thf = 2.0 * mu * mu_w / (mu + mu_w)
+    c_zf = np.concatenate([c[:, :1], 0.5 * (c[:, 1:] + c[:, :-1]), c[:, -1:]], axis=1)
+    inner = 2.0 * mu[:, 1:] * mu[:, :-1] / (mu[:, 1:] + mu[:, :-1])
+    mu_zf = np.concatenate([mu[:, :1], inner, mu[:, -1:]], axis=1)
+    return c_thf, c_zf, mu_thf, mu_zf
+
+
+def build_problem(
+    geometry: FilmGeometry,
+    grid: FilmGrid,
+    *,
+    viscosity: float | np.ndarray,
+    omega_journal: float,
+    omega_bearing: float,
+    cavitation: Cavitation,
+    squeeze_speed: float = 0.0,
+) -> tuple[FilmProblem, np.ndarray]:
+    """The kernel data of a film, and its groove map (see :func:`~.geometry.groove_map`)."""
+    if not isinstance(grid, FilmGrid):
+        raise ValueError(f"grid must be a FilmGrid, got {grid!r}")
+    if not isinstance(cavitation, Cavitation):
+        raise ValueError(f"cavitation must be a Cavitation member, got {cavitation!r}")
+    omega_journal = _check_speed("omega_journal", omega_journal)
+    omega_bearing = _check_speed("omega_bearing", omega_bearing)
+    mu = check_viscosity(viscosity, grid)
+    _check_supply(geometry, cavitation)
+    c = geometry.clearance_cells(grid)
+    owner = groove_map(geometry, grid)
+    r = geometry.radius
+    u_mean = 0.5 * r * (omega_journal + omega_bearing)
+    p_s = pressure_scale(geometry, mu, u_mean, squeeze_speed)
+    p_cav = geometry.cavitation_pressure
+    u_fixed = np.zeros(grid.shape)
+    for i, groove in enumerate(geometry.grooves):
+        u_fixed[owner == i] = (groove.pressure - p_cav) / p_s
+    c_thf, c_zf, mu_thf, mu_zf = _face_means(c, mu)
+    theta, faces = grid.theta(), grid.theta_faces()
+    problem = FilmProblem(
+        radius=r,
+        d_theta=grid.d_theta,
+        d_z=grid.d_z(geometry.length),
+        cos_c=np.cos(theta),
+        sin_c=np.sin(theta),
+        cos_f=np.cos(faces),
+        sin_f=np.sin(faces),
+        c_cell=np.ascontiguousarray(c),
+        c_thf=c_thf,
+        c_zf=c_zf,
+        mu_cell=np.ascontiguousarray(mu),
+        mu_thf=mu_thf,
+        mu_zf=mu_zf,
+        groove=owner,
+        u_fixed=u_fixed,
+        u_end=np.array([(p - p_cav) / p_s for p in geometry.end_pressures]),
+        u_mean=u_mean,
+        u_rel=r * (omega_journal - omega_bearing),
+        model=cavitation.value,
+        p_scale=p_s,
+        p_cav=p_cav,
+    )
+    return problem, owner

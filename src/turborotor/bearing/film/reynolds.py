@@ -1,0 +1,424 @@
+r"""Compiled finite-volume kernels of the Reynolds equation with cavitation.
+
+Discretisation (cell-centred finite volumes on :class:`~.grid.FilmGrid`): the
+mass balance of cell ``(j, k)`` of area ``A = R dtheta dz`` is
+
+.. math::
+
+    r_{jk} = \left(q^\theta_{j+1/2} - q^\theta_{j-1/2}\right) dz
+           + \left(q^z_{k+1/2} - q^z_{k-1/2}\right) R\, d\theta
+           + \vartheta_{jk}\, \dot h_{jk}\, A = 0,
+
+with the face flows per unit length
+
+.. math::
+
+    q^\theta = -\frac{h_f^3}{12 \mu_f} \frac{p_j - p_{j-1}}{R\, d\theta}
+                + U_m h_f \vartheta_{up}, \qquad
+    q^z = -\frac{h_f^3}{12 \mu_f} \frac{p_k - p_{k-1}}{dz},
+    \qquad U_m = R \frac{\omega_j + \omega_b}{2},
+
+the film thickness evaluated exactly at each face, ``mu_f`` the harmonic mean of the
+adjacent cells, ``vartheta_up`` the film content of the upwind cell (Couette
+transport of the partial film, first order where the film is cavitated and exact,
+``vartheta = 1``, in the full film, so the scheme is second order there), and the
+end faces at half a cell from the last centre with the end pressure. Summing
+``r_jk`` over cells cancels every interior face, so the end and groove flows and
+the squeeze storage balance to the residual of the solve: mass conservation is a
+property of the discrete scheme, not of the solution's accuracy.
+
+The state is the universal variable ``u`` of :mod:`.cavitation`; the Newton
+Jacobian has the stencil of a periodic block-tridiagonal matrix and is factored by
+:mod:`.blocksolve`. All functions here are pure array kernels: inputs a
+:class:`FilmProblem` (constant per film and operating point) and a
+:class:`FilmWork` of preallocated arrays that they overwrite.
+
+References
+----------
+.. [1] H. G. Elrod, "A cavitation algorithm", J. Lubr. Technol. 103 (1981) 350-354.
+.. [2] T. Woloszynski, P. Podsiadlo, G. W. Stachowiak, Tribol. Lett. 58 (2015) 18.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numba as nb
+import numpy as np
+
+from turborotor.bearing.film.blocksolve import factor_cyclic, solve_cyclic
+
+__all__ = [
+    "FilmProblem",
+    "FilmWork",
+    "evaluate",
+    "factor_jacobian",
+    "make_work",
+    "newton",
+    "set_kinematics",
+    "solve_factored",
+]
+
+# model codes, equal to Cavitation.value
+NONE, HALF_SOMMERFELD, SWIFT_STIEBER, JFO = 0, 1, 2, 3
+# a cavitated JFO row with no transport (no rotation, no squeeze) has a zero
+# Jacobian diagonal; this fraction of the row conductance keeps the Newton matrix
+# regular without touching the residual, so the converged solution is unchanged
+_REGULARISE = 1e-8
+
+
+class FilmProblem(NamedTuple):
+    """Constant data of one film at one operating point (SI; shapes n = n_theta, m = n_z)."""
+
+    radius: float
+    d_theta: float
+    d_z: float
+    cos_c: np.ndarray  # (n,) cos theta at cell centres
+    sin_c: np.ndarray
+    cos_f: np.ndarray  # (n,) at theta-faces j - 1/2
+    sin_f: np.ndarray
+    c_cell: np.ndarray  # (n, m) clearance at cell centres
+    c_thf: np.ndarray  # (n, m) at theta-faces
+    c_zf: np.ndarray  # (n, m + 1) at z-faces
+    mu_cell: np.ndarray  # (n, m) viscosity
+    mu_thf: np.ndarray
+    mu_zf: np.ndarray
+    groove: np.ndarray  # (n, m) int64, -1 for film cells
+    u_fixed: np.ndarray  # (n, m) universal variable held in groove cells
+    u_end: np.ndarray  # (2,) universal variable at z = 0 and z = L
+    u_mean: float  # Couette velocity R (omega_j + omega_b) / 2, m/s
+    u_rel: float  # sliding velocity R (omega_j - omega_b), m/s
+    model: int  # Cavitation code
+    p_scale: float  # P_s, Pa
+    p_cav: float  # cavitation pressure, Pa
+
+
+class FilmWork(NamedTuple):
+    """Preallocated work arrays of one film; every kernel overwrites them."""
+
+    h: np.ndarray  # (n, m) film thickness at cell centres
+    h_thf: np.ndarray  # (n, m)
+    h_zf: np.ndarray  # (n, m + 1)
+    g_thf: np.ndarray  # (n, m) h^3 / (12 mu) at theta-faces
+    g_zf: np.ndarray  # (n, m + 1)
+    hdot: np.ndarray  # (n, m) squeeze velocity dh/dt
+    scale: np.ndarray  # (n, m) row conductance times P_s
+    p: np.ndarray  # (n, m) pressure above p_cav
+    theta: np.ndarray  # (n, m) film content
+    dp: np.ndarray  # (n, m) dp/du
+    dth: np.ndarray  # (n, m) dtheta/du
+    q_theta: np.ndarray  # (n, m) flow per unit length, theta-faces
+    q_z: np.ndarray  # (n, m + 1)
+    res: np.ndarray  # (n, m) cell residuals, m^3/s
+    A: np.ndarray  # Jacobian blocks, see blocksolve
+    Bd: np.ndarray
+    Bl: np.ndarray
+    Bu: np.ndarray
+    C: np.ndarray
+    Minv: np.ndarray  # (n, m, m)
+    G: np.ndarray  # (n, m, m)
+    Sinv: np.ndarray  # (m, m)
+    rhs: np.ndarray  # (n, m)
+    du: np.ndarray
+    u_trial: np.ndarray
+    active: np.ndarray  # (n, m) int64 active set of the factored Jacobian
+    flags: np.ndarray  # (1,) int64: 1 when the factorisation matches kinematics
+
+
+def make_work(n_theta: int, n_z: int) -> FilmWork:
+    """Allocate the work arrays for an ``n_theta x n_z`` grid."""
+    n, m = n_theta, n_z
+    shapes = dict.fromkeys(FilmWork._fields, (n, m))
+    shapes.update(h_zf=(n, m + 1), g_zf=(n, m + 1), q_z=(n, m + 1))
+    shapes.update(Minv=(n, m, m), G=(n, m, m), Sinv=(m, m), flags=(1,))
+    integer = {"active", "flags"}
+    return FilmWork(
+        **{
+            name: np.zeros(shape, dtype=np.int64 if name in integer else np.float64)
+            for name, shape in shapes.items()
+        }
+    )
+
+
+@nb.njit(cache=True)
+def set_kinematics(prob, work, ex, ey, vx, vy):
+    r"""Film thickness, conductances and squeeze velocity for a journal state.
+
+    .. math:: h = c - e_x \cos\theta - e_y \sin\theta, \qquad
+              \dot h = -\dot e_x \cos\theta - \dot e_y \sin\theta
+
+    Returns the smallest film thickness (cells and faces), m; the caller must
+    reject a state with a non-positive value.
+    """
+    n, m = prob.c_cell.shape
+    hmin = np.inf
+    for j in range(n):
+        cc, sc = prob.cos_c[j], prob.sin_c[j]
+        cf, sf = prob.cos_f[j], prob.sin_f[j]
+        for k in range(m):
+            h = prob.c_cell[j, k] - ex * cc - ey * sc
+            hf = prob.c_thf[j, k] - ex * cf - ey * sf
+            work.h[j, k] = h
+            work.h_thf[j, k] = hf
+            work.g_thf[j, k] = hf * hf * hf / (12.0 * prob.mu_thf[j, k])
+            work.hdot[j, k] = -(vx * cc + vy * sc)
+            hmin = min(hmin, h, hf)
+        for k in range(m + 1):
+            hz = prob.c_zf[j, k] - ex * cc - ey * sc
+            work.h_zf[j, k] = hz
+            work.g_zf[j, k] = hz * hz * hz / (12.0 * prob.mu_zf[j, k])
+            hmin = min(hmin, hz)
+    ath = prob.d_z / (prob.radius * prob.d_theta)
+    az = prob.radius * prob.d_theta / prob.d_z
+    for j in range(n):
+        jp = (j + 1) % n
+        for k in range(m):
+            cond = (work.g_thf[jp, k] + work.g_thf[j, k]) * ath
+            cond += work.g_zf[j, k] * az * (2.0 if k == 0 else 1.0)
+            cond += work.g_zf[j, k + 1] * az * (2.0 if k == m - 1 else 1.0)
+            work.scale[j, k] = cond * prob.p_scale
+    work.flags[0] = 0
+    return hmin
+
+
+@nb.njit(cache=True)
+def _update_state(prob, work, u):
+    n, m = u.shape
+    linear = prob.model <= HALF_SOMMERFELD
+    jfo = prob.model == JFO
+    for j in range(n):
+        for k in range(m):
+            if prob.groove[j, k] >= 0:
+                work.p[j, k] = prob.p_scale * prob.u_fixed[j, k]
+                work.theta[j, k] = 1.0
+                work.dp[j, k] = 0.0
+                work.dth[j, k] = 0.0
+            elif linear or u[j, k] >= 0.0:
+                work.p[j, k] = prob.p_scale * u[j, k]
+                work.theta[j, k] = 1.0
+                work.dp[j, k] = prob.p_scale
+                work.dth[j, k] = 0.0
+            else:
+                work.p[j, k] = 0.0
+                work.dp[j, k] = 0.0
+                work.theta[j, k] = 1.0 + u[j, k] if jfo else 1.0
+                work.dth[j, k] = 1.0 if jfo else 0.0
+
+
+@nb.njit(cache=True)
+def _fluxes(prob, work):
+    n, m = work.p.shape
+    p, th = work.p, work.theta
+    r_dth = prob.radius * prob.d_theta
+    half = 0.5 * prob.d_z
+    pb0 = prob.p_scale * prob.u_end[0]
+    pb1 = prob.p_scale * prob.u_end[1]
+    um = prob.u_mean
+    for j in range(n):
+        jm = (j - 1) % n
+        for k in range(m):
+            up = th[jm, k] if um >= 0.0 else th[j, k]
+            work.q_theta[j, k] = (
+                -work.g_thf[j, k] * (p[j, k] - p[jm, k]) / r_dth + um * work.h_thf[j, k] * up
+            )
+        work.q_z[j, 0] = -work.g_zf[j, 0] * (p[j, 0] - pb0) / half
+        for k in range(1, m):
+            work.q_z[j, k] = -work.g_zf[j, k] * (p[j, k] - p[j, k - 1]) / prob.d_z
+        work.q_z[j, m] = -work.g_zf[j, m] * (pb1 - p[j, m - 1]) / half
+
+
+@nb.njit(cache=True)
+def evaluate(prob, work, u):
+    """Pressure, content, face flows and cell residuals at ``u``.
+
+    Returns ``(norm, merit)``: the largest residual scaled by its row conductance
+    (dimensionless, like ``u``) and the sum of squares of the scaled residuals.
+    """
+    _update_state(prob, work, u)
+    _fluxes(prob, work)
+    n, m = u.shape
+    r_dth = prob.radius * prob.d_theta
+    area = r_dth * prob.d_z
+    ss = prob.model == SWIFT_STIEBER
+    norm = 0.0
+    merit = 0.0
+    for j in range(n):
+        jp = (j + 1) % n
+        for k in range(m):
+            if prob.groove[j, k] >= 0:
+                r = u[j, k] - prob.u_fixed[j, k]
+                work.res[j, k] = r
+            else:
+                r = (work.q_theta[jp, k] - work.q_theta[j, k]) * prob.d_z
+                r += (work.q_z[j, k + 1] - work.q_z[j, k]) * r_dth
+                r += work.theta[j, k] * work.hdot[j, k] * area
+                if ss and u[j, k] < 0.0:
+                    r += work.scale[j, k] * u[j, k]
+                work.res[j, k] = r
+                r /= work.scale[j, k]
+            norm = max(norm, abs(r))
+            merit += r * r
+    return norm, merit
+
+
+@nb.njit(cache=True)
+def _active_code(work, j, k):
+    return (1 if work.dp[j, k] != 0.0 else 0) + (2 if work.dth[j, k] != 0.0 else 0)
+
+
+@nb.njit(cache=True)
+def factor_is_current(work):
+    """Whether the stored factorisation is the Jacobian at the present state."""
+    if work.flags[0] == 0:
+        return False
+    n, m = work.p.shape
+    for j in range(n):
+        for k in range(m):
+            if work.active[j, k] != _active_code(work, j, k):
+                return False
+    return True
+
+
+@nb.njit(cache=True)
+def factor_jacobian(prob, work, u):
+    """Assemble and factor the (generalised) Jacobian dr/du at the present state.
+
+    Needs :func:`evaluate` at ``u`` first (it uses the state arrays ``dp``, ``dth``).
+    """
+    n, m = u.shape
+    ath = prob.d_z / (prob.radius * prob.d_theta)
+    az = prob.radius * prob.d_theta / prob.d_z
+    area = prob.radius * prob.d_theta * prob.d_z
+    um = prob.u_mean
+    jfo = prob.model == JFO
+    ss = prob.model == SWIFT_STIEBER
+    dp, dth = work.dp, work.dth
+    for j in range(n):
+        jp, jm = (j + 1) % n, (j - 1) % n
+        for k in range(m):
+            work.active[j, k] = _active_code(work, j, k)
+            if prob.groove[j, k] >= 0:
+                work.Bd[j, k] = 1.0
+                work.A[j, k] = 0.0
+                work.C[j, k] = 0.0
+                work.Bl[j, k] = 0.0
+                work.Bu[j, k] = 0.0
+                continue
+            ae = work.g_thf[jp, k] * ath
+            aw = work.g_thf[j, k] * ath
+            a_s = work.g_zf[j, k] * az * (2.0 if k == 0 else 1.0)
+            a_n = work.g_zf[j, k + 1] * az * (2.0 if k == m - 1 else 1.0)
+            diag = (ae + aw + a_s + a_n) * dp[j, k]
+            west = -aw * dp[jm, k]
+            east = -ae * dp[jp, k]
+            work.Bl[j, k] = -a_s * dp[j, k - 1] if k > 0 else 0.0
+            work.Bu[j, k] = -a_n * dp[j, k + 1] if k < m - 1 else 0.0
+            if jfo:
+                if um >= 0.0:
+                    diag += um * work.h_thf[jp, k] * prob.d_z * dth[j, k]
+                    west -= um * work.h_thf[j, k] * prob.d_z * dth[jm, k]
+                else:
+                    east += um * work.h_thf[jp, k] * prob.d_z * dth[jp, k]
+                    diag -= um * work.h_thf[j, k] * prob.d_z * dth[j, k]
+                diag += work.hdot[j, k] * area * dth[j, k]
+                if dth[j, k] != 0.0 and abs(diag) < _REGULARISE * work.scale[j, k]:
+                    diag = _REGULARISE * work.scale[j, k]
+            if ss and dp[j, k] == 0.0:
+                diag += work.scale[j, k]
+            work.Bd[j, k] = diag
+            work.A[j, k] = west
+            work.C[j, k] = east
+    factor_cyclic(work.A, work.Bd, work.Bl, work.Bu, work.C, work.Minv, work.G, work.Sinv)
+    work.flags[0] = 1
+
+
+@nb.njit(cache=True)
+def solve_factored(work, rhs, x):
+    """``x = J^{-1} rhs`` with the stored factorisation."""
+    solve_cyclic(work.A, work.C, work.Minv, work.G, work.Sinv, rhs, x)
+
+
+@nb.njit(cache=True)
+def newton(prob, work, u, tol, max_iter):
+    """Solve the film equations for ``u`` in place (semismooth Newton, line search).
+
+    The residual is continuous and piecewise linear in ``u`` (linear for ``NONE``
+    and ``HALF_SOMMERFELD``), so a step taken with the right active set is exact;
+    the Armijo line search on the sum of squared scaled residuals guards the steps
+    that change it. :func:`set_kinematics` must have been called.
+
+    Returns
+    -------
+    converged : bool
+    iterations : int
+        Newton steps taken (factorisations are reused while the active set and the
+        kinematics do not change).
+    norm : float
+        Largest scaled residual at the returned ``u``.
+    """
+    n, m = u.shape
+    for j in range(n):
+        for k in range(m):
+            if prob.groove[j, k] >= 0:
+                u[j, k] = prob.u_fixed[j, k]
+    norm, merit = evaluate(prob, work, u)
+    it = 0
+    while norm > tol and it < max_iter:
+        if not factor_is_current(work):
+            factor_jacobian(prob, work, u)
+        for j in range(n):
+            for k in range(m):
+                work.rhs[j, k] = -work.res[j, k]
+        solve_factored(work, work.rhs, work.du)
+        alpha = 1.0
+        accepted = False
+        for _ in range(40):
+            for j in range(n):
+                for k in range(m):
+                    work.u_trial[j, k] = u[j, k] + alpha * work.du[j, k]
+            norm_t, merit_t = evaluate(prob, work, work.u_trial)
+            if merit_t <= (1.0 - 1e-4 * alpha) * merit or norm_t <= tol:
+                accepted = True
+                break
+            alpha *= 0.5
+        it += 1
+        if not accepted:
+            norm, merit = evaluate(prob, work, u)
+            break
+        u[:, :] = work.u_trial
+        norm, merit = norm_t, merit_t
+    return norm <= tol, it, norm
+
+
+@nb.njit(cache=True)
+def content_guess(prob, work, u):
+    """Turn a Swift-Stieber state into a starting JFO state, in place.
+
+    In each axial row the film content of the cavitated cells is carried from the
+    last full cell upstream with the Couette flow conserved face to face,
+    ``vartheta_j h_{j+1/2} = vartheta_{j-1} h_{j-1/2}`` (axial inflow neglected),
+    which is the JFO content where the cavitated film only streams. Needs
+    :func:`evaluate` at ``u``.
+    """
+    n, m = u.shape
+    step = 1 if prob.u_mean >= 0.0 else -1
+    for k in range(m):
+        start = -1
+        for j in range(n):
+            if prob.groove[j, k] >= 0 or u[j, k] >= 0.0:
+                start = j
+                break
+        if start < 0:
+            continue
+        content = 1.0
+        j = start
+        for _ in range(n):
+            j = (j + step) % n
+            if prob.groove[j, k] >= 0 or u[j, k] >= 0.0:
+                content = 1.0
+                continue
+            jn = (j + 1) % n
+            h_in = work.h_thf[j, k] if step > 0 else work.h_thf[jn, k]
+            h_out = work.h_thf[jn, k] if step > 0 else work.h_thf[j, k]
+            content = min(content * h_in / h_out, 1.0)
+            u[j, k] = min(content - 1.0, -1e-12)

@@ -1,0 +1,452 @@
+"""Steady (and quasi-static) solution of one fluid film: ``solve_film``.
+
+Given the journal position (or the load it carries) and velocity, solve the
+Reynolds equation with the chosen cavitation model on a finite-volume grid and
+return pressure, content, flows, force, friction and, on request, the linearised
+stiffness and damping (see :mod:`.reynolds`, :mod:`.cavitation`,
+:mod:`.coefficients`).
+
+A cold solve starts from a hierarchy of coarser grids (each about half the size
+of the next): the full-film solution on the coarsest grid, then the
+Swift-Stieber and JFO problems, each level starting from the interpolated
+solution of the one below. The semismooth Newton method moves a cavitation
+boundary by about one cell per step from a poor start, so the nesting keeps the
+number of steps on the fine grid small and nearly independent of its size. A warm
+start (``initial=`` a previous solution) skips it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from functools import lru_cache
+
+import numpy as np
+
+from turborotor.bearing.film.cavitation import Cavitation
+from turborotor.bearing.film.closed_form import (
+    long_bearing_force,
+    short_bearing_attitude,
+    short_bearing_load,
+)
+from turborotor.bearing.film.coefficients import linearise
+from turborotor.bearing.film.geometry import FilmGeometry
+from turborotor.bearing.film.grid import FilmGrid
+from turborotor.bearing.film.problem import build_problem, check_viscosity
+from turborotor.bearing.film.reynolds import (
+    content_guess,
+    evaluate,
+    make_work,
+    newton,
+    set_kinematics,
+)
+from turborotor.bearing.film.solution import FilmSolution
+from turborotor.bearing.film.surface import film_loads, surface_fields
+
+__all__ = ["FilmConvergenceError", "solve_film"]
+
+# the coarsest level of the nested start has at least this many cells around
+_COARSEST = 24
+
+
+class FilmConvergenceError(RuntimeError):
+    """The equilibrium search failed; ``solution`` holds the last state reached."""
+
+    def __init__(self, message: str, solution: FilmSolution | None = None) -> None:
+        super().__init__(message)
+        self.solution = solution
+
+
+@lru_cache(maxsize=64)
+def _interpolation(n_from: int, n_to: int, periodic: bool) -> np.ndarray:
+    """Linear interpolation matrix between cell-centred uniform grids, (n_to, n_from)."""
+    s = (np.arange(n_to) + 0.5) * n_from / n_to - 0.5
+    out = np.zeros((n_to, n_from))
+    if n_from == 1:
+        out[:, 0] = 1.0
+        return out
+    if not periodic:
+        s = np.clip(s, 0.0, n_from - 1.0)
+    i0 = np.minimum(np.floor(s).astype(int), n_from - 1 if periodic else n_from - 2)
+    w = s - i0
+    rows = np.arange(n_to)
+    np.add.at(out, (rows, i0 % n_from), 1.0 - w)
+    np.add.at(out, (rows, (i0 + 1) % n_from), w)
+    return out
+
+
+def _regrid(field: np.ndarray, grid: FilmGrid) -> np.ndarray:
+    """Interpolate a cell field onto ``grid`` (periodic in theta)."""
+    i_theta = _interpolation(field.shape[0], grid.n_theta, True)
+    i_z = _interpolation(field.shape[1], grid.n_z, False)
+    return i_theta @ field @ i_z.T
+
+
+@dataclasses.dataclass(slots=True)
+class _Film:
+    """A film prepared for repeated solves (problem data, work arrays, settings)."""
+
+    geometry: FilmGeometry
+    grid: FilmGrid
+    viscosity: np.ndarray
+    omega_journal: float
+    omega_bearing: float
+    cavitation: Cavitation
+    squeeze_speed: float
+    tol: float
+    max_iter: int
+    problem: object = None
+    owner: np.ndarray = None
+    work: object = None
+
+    def __post_init__(self) -> None:
+        self.problem, self.owner = build_problem(
+            self.geometry,
+            self.grid,
+            viscosity=self.viscosity,
+            omega_journal=self.omega_journal,
+            omega_bearing=self.omega_bearing,
+            cavitation=self.cavitation,
+            squeeze_speed=self.squeeze_speed,
+        )
+        self.work = make_work(*self.grid.shape)
+
+    def coarser(self) -> _Film | None:
+        """The same film on a grid of about half the size, or None at the coarsest level."""
+        if self.grid.n_theta < 2 * _COARSEST:
+            return None
+        grid = FilmGrid((self.grid.n_theta + 1) // 2, max(1, (self.grid.n_z + 1) // 2))
+        geometry = self.geometry
+        if geometry.clearance_field is not None:
+            geometry = dataclasses.replace(
+                geometry, clearance_field=_regrid(geometry.clearance_field, grid)
+            )
+        return dataclasses.replace(
+            self, geometry=geometry, grid=grid, viscosity=_regrid(self.viscosity, grid)
+        )
+
+    def set_state(self, e: np.ndarray, v: np.ndarray) -> None:
+        hmin = set_kinematics(self.problem, self.work, e[0], e[1], v[0], v[1])
+        if not hmin > 0:
+            raise ValueError(
+                f"eccentricity ({e[0]:.4g}, {e[1]:.4g}) m lies at or outside the clearance: "
+                f"the film thickness reaches {hmin:.3g} m"
+            )
+
+    def newton(self, u: np.ndarray, model: Cavitation | None = None) -> tuple[bool, int, float]:
+        problem = self.problem
+        if model is not None:
+            problem = problem._replace(model=model.value)
+        return newton(problem, self.work, u, self.tol, self.max_iter)
+
+    def cold_solve(self, e: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, int]:
+        """Solve from no previous state (nested grids); returns ``(u, fine-grid steps)``."""
+        coarse = self.coarser()
+        if coarse is not None:
+            u_coarse, _ = coarse.cold_solve(e, v)
+            u = _regrid(u_coarse, self.grid)
+            self.set_state(e, v)
+        else:
+            u = np.zeros(self.grid.shape)
+            self.set_state(e, v)
+            self.newton(u, Cavitation.NONE)
+            if self.cavitation is Cavitation.JFO:
+                self.newton(u, Cavitation.SWIFT_STIEBER)
+                content_guess(self.problem, self.work, u)
+        _, steps, _ = self.newton(u)
+        return u, steps
+
+
+def _attitude(e: np.ndarray, load: np.ndarray, rotation: float) -> float:
+    """Angle from the load line to the line of centres, positive with rotation, rad."""
+    if not (np.any(e) and np.any(load)):
+        return math.nan
+    angle = math.atan2(e[1], e[0]) - math.atan2(load[1], load[0])
+    angle = (angle + math.pi) % (2 * math.pi) - math.pi
+    return -angle if rotation < 0 else angle
+
+
+def _flows(film: _Film) -> tuple[np.ndarray, np.ndarray, float]:
+    """Side flows, groove flows and squeeze storage from the face flows of the state."""
+    prob, work = film.problem, film.work
+    r_dth = prob.radius * prob.d_theta
+    q_t, q_z = work.q_theta, work.q_z
+    outflow = (np.roll(q_t, -1, axis=0) - q_t) * prob.d_z + (q_z[:, 1:] - q_z[:, :-1]) * r_dth
+    side = np.array([-q_z[:, 0].sum(), q_z[:, -1].sum()]) * r_dth
+    grooves = np.array([outflow[film.owner == i].sum() for i in range(len(film.geometry.grooves))])
+    film_cells = film.owner < 0
+    storage = float(np.sum((work.theta * work.hdot)[film_cells])) * r_dth * prob.d_z
+    return side, grooves, storage
+
+
+def _assemble(film: _Film, e, v, u, status, want_coefficients: bool) -> FilmSolution:
+    """Evaluate every output of the solved state ``u`` (status: converged, steps, residual)."""
+    prob, work = film.problem, film.work
+    evaluate(prob, work, u)
+    K = C = None
+    if want_coefficients:
+        K, C = np.empty((2, 2)), np.empty((2, 2))
+        linearise(prob, work, u, K, C)
+    film_cells = film.owner < 0
+    if film.cavitation is Cavitation.HALF_SOMMERFELD:
+        # outputs of the clipped (Gumbel) field: evaluate it as a state with no content
+        evaluate(prob._replace(model=Cavitation.SWIFT_STIEBER.value), work, np.maximum(u, 0.0))
+    cavitated = (u < 0) & film_cells
+    if film.cavitation is Cavitation.NONE:
+        cavitated[:] = False
+    fields = [np.empty(film.grid.shape) for _ in range(4)]
+    surface_fields(prob, work, *fields)
+    fx, fy, t_j, t_b = film_loads(prob, work)
+    side, grooves, storage = _flows(film)
+    force = np.array([fx, fy])
+    area = prob.radius * prob.d_theta * prob.d_z
+    return FilmSolution(
+        grid=film.grid,
+        theta=film.grid.theta(),
+        z=film.grid.z(film.geometry.length),
+        cavitation=film.cavitation,
+        pressure=work.p + prob.p_cav,
+        fraction=work.theta.copy(),
+        cavitated=cavitated,
+        h=work.h.copy(),
+        flux_theta=work.q_theta.copy(),
+        flux_z=work.q_z.copy(),
+        side_flow=side,
+        groove_flow=grooves,
+        squeeze_flow=storage,
+        force=force,
+        load=-force,
+        eccentricity=np.array(e, dtype=float),
+        squeeze_velocity=np.array(v, dtype=float),
+        eccentricity_ratio=float(np.hypot(*e) / film.geometry.clearance),
+        attitude_angle=_attitude(e, -force, film.omega_journal + film.omega_bearing),
+        friction_torque_journal=t_j,
+        friction_torque_bearing=t_b,
+        drag_power=-(t_j * film.omega_journal + t_b * film.omega_bearing),
+        power_loss=float(fields[2].sum() * area),
+        dissipation=fields[2],
+        shear_rate=fields[3],
+        converged=bool(status[0]),
+        iterations=int(status[1]),
+        residual=float(status[2]),
+        K=K,
+        C=C,
+        state=u.copy(),
+    )
+
+
+def _pair(name: str, value) -> np.ndarray:
+    arr = np.asarray(value, dtype=float)
+    if arr.shape != (2,) or not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be a finite (x, y) pair, got {value!r}")
+    return arr
+
+
+def _initial_eccentricity(film: _Film, load: np.ndarray) -> np.ndarray:
+    """Equilibrium estimate: capacity ``1 / (1/W_short + 1/W_long)``, short-bearing attitude.
+
+    Each closed form neglects one leakage path and so overestimates the capacity
+    of a finite bearing; their harmonic combination is a serviceable start for any
+    L/D (it only has to land in Newton's basin).
+    """
+    w = float(np.hypot(*load))
+    omega = film.omega_journal + film.omega_bearing
+    geo = film.geometry
+    if w == 0.0:
+        return np.zeros(2)
+    if omega == 0.0:
+        eps = 0.1
+    else:
+        mu = float(np.mean(film.viscosity))
+        r, length, c = geo.radius, geo.length, geo.clearance
+        eps_grid = np.linspace(0.01, 0.95, 95)
+        w_short = mu * abs(omega) * r * length**3 / c**2 * short_bearing_load(eps_grid)
+        w_long = np.array([np.hypot(*long_bearing_force(x, half=True)) for x in eps_grid])
+        w_long *= mu * abs(omega) * r**3 / c**2 * length
+        capacity = 1.0 / (1.0 / w_short + 1.0 / w_long)
+        eps = float(np.interp(w, capacity, eps_grid))
+    phi = float(short_bearing_attitude(eps)) * (1.0 if omega >= 0 else -1.0)
+    direction = math.atan2(load[1], load[0]) + phi
+    radius = eps * min(geo.clearance, geo.min_clearance(film.grid))
+    return radius * np.array([math.cos(direction), math.sin(direction)])
+
+
+def _limited(e: np.ndarray, step: np.ndarray, c_min: float) -> np.ndarray:
+    """Scale a step so that it goes at most halfway from |e| to the wall."""
+    target = e + step
+    reach = 0.5 * (float(np.hypot(*e)) + c_min)
+    size = float(np.hypot(*target))
+    if size <= reach:
+        return step
+    # largest alpha with |e + alpha step| = reach (e lies inside the circle)
+    a = float(step @ step)
+    b = 2.0 * float(e @ step)
+    cc = float(e @ e) - reach**2
+    alpha = (-b + math.sqrt(b * b - 4 * a * cc)) / (2 * a)
+    return alpha * step
+
+
+def _solve_at(film: _Film, e, v, u: np.ndarray | None) -> tuple[np.ndarray, tuple]:
+    """Solve the film at one state, warm (from ``u``) or cold; returns ``(u, status)``."""
+    film.set_state(e, v)
+    if u is None:
+        u, steps = film.cold_solve(e, v)
+        status = film.newton(u)
+        return u, (status[0], steps + status[1], status[2])
+    u = u.copy()
+    return u, film.newton(u)
+
+
+def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
+    """Newton search for the eccentricity where the film force balances ``load``.
+
+    Returns ``(e, u, status, message)``; ``message`` is empty on success.
+    """
+    c_min = film.geometry.min_clearance(film.grid)
+    scale = max(float(np.hypot(*load)), 1e-3 * film.problem.p_scale * film.geometry.radius**2)
+    e = e0.copy()
+    u, status = _solve_at(film, e, v, u)
+    steps = status[1]
+    K, C = np.empty((2, 2)), np.empty((2, 2))
+    for _ in range(max_steps):
+        force = np.array(film_loads(film.problem, film.work)[:2])
+        miss = float(np.hypot(*(force + load)))
+        if miss <= load_tol * scale and status[0]:
+            return e, u, (True, steps, status[2]), ""
+        linearise(film.problem, film.work, u, K, C)
+        try:
+            step = _limited(e, np.linalg.solve(K, force + load), c_min)
+        except np.linalg.LinAlgError:
+            return e, u, (False, steps, status[2]), "the film stiffness is singular"
+        for _ in range(30):
+            u_new, status_new = _solve_at(film, e + step, v, u)
+            steps += status_new[1]
+            force_new = np.array(film_loads(film.problem, film.work)[:2])
+            if status_new[0] and np.hypot(*(force_new + load)) < miss:
+                break
+            step *= 0.5
+        else:
+            film.set_state(e, v)
+            evaluate(film.problem, film.work, u)
+            return e, u, (False, steps, status[2]), "no step reduced the force imbalance"
+        e, u, status = e + step, u_new, status_new
+    return e, u, (False, steps, status[2]), f"no equilibrium within {max_steps} steps"
+
+
+def solve_film(
+    geometry: FilmGeometry,
+    *,
+    viscosity: float | np.ndarray,
+    omega_journal: float,
+    omega_bearing: float = 0.0,
+    eccentricity: tuple[float, float] | np.ndarray | None = None,
+    load: tuple[float, float] | np.ndarray | None = None,
+    squeeze_velocity: tuple[float, float] | np.ndarray = (0.0, 0.0),
+    cavitation: Cavitation = Cavitation.JFO,
+    grid: FilmGrid = FilmGrid(72, 16),  # noqa: B008 - frozen, so a shared default is safe
+    coefficients: bool = False,
+    initial: FilmSolution | None = None,
+    tol: float = 1e-10,
+    max_iter: int = 200,
+    load_tol: float = 1e-8,
+    max_load_steps: int = 50,
+) -> FilmSolution:
+    r"""Solve one fluid film at a given eccentricity, or find the eccentricity for a load.
+
+    Solves, on the finite-volume grid, the mass balance of spec page 02,
+
+    .. math::
+
+        \frac{1}{R^2}\frac{\partial}{\partial\theta}
+        \left(\frac{h^3}{12\mu}\frac{\partial p}{\partial\theta}\right)
+        + \frac{\partial}{\partial z}\left(\frac{h^3}{12\mu}\frac{\partial p}{\partial z}\right)
+        = \frac{\omega_j + \omega_b}{2}\frac{\partial (\vartheta h)}{\partial\theta}
+        + \vartheta \frac{\partial h}{\partial t},
+
+    ``h = c - e_x cos theta - e_y sin theta``, with the cavitation model's
+    complementarity between ``p - p_cav`` and ``1 - vartheta`` (:mod:`.cavitation`).
+    The squeeze term is quasi-static: the content has no memory of earlier states.
+
+    Parameters
+    ----------
+    geometry : FilmGeometry
+    viscosity : float or ndarray of shape (n_theta, n_z)
+        Pa s, > 0.
+    omega_journal, omega_bearing : float
+        Rotation speeds of the journal and the bearing surface, rad/s.
+    eccentricity : (float, float), optional
+        Journal centre relative to the bearing centre, m, ``|e| < c``.
+    load : (float, float), optional
+        External static load on the journal, N; the solver finds the eccentricity
+        where the film force balances it (Newton with the linearised stiffness,
+        steps limited to half the remaining clearance, backtracking). Give exactly
+        one of ``eccentricity`` and ``load``.
+    squeeze_velocity : (float, float)
+        Journal centre velocity, m/s.
+    cavitation : Cavitation
+    grid : FilmGrid
+    coefficients : bool
+        Also compute the linearised stiffness and damping at the solution.
+    initial : FilmSolution, optional
+        A previous solution on the same grid to warm-start from (its state, and for
+        a load its eccentricity).
+    tol : float
+        Largest scaled mass-balance residual (relative to the pressure scale).
+    max_iter : int
+        Newton steps of the film equations per solve.
+    load_tol : float
+        Relative force imbalance at which the equilibrium search stops.
+    max_load_steps : int
+        Newton steps of the equilibrium search.
+
+    Returns
+    -------
+    FilmSolution
+
+    Raises
+    ------
+    ValueError
+        For invalid input (the message names the field).
+    FilmConvergenceError
+        If the equilibrium search for a ``load`` fails (the last state is attached).
+        A film solve at a given eccentricity that does not converge returns with
+        ``converged=False`` instead.
+    """
+    if not isinstance(geometry, FilmGeometry):
+        raise ValueError(f"geometry must be a FilmGeometry, got {geometry!r}")
+    if (eccentricity is None) == (load is None):
+        raise ValueError("give exactly one of eccentricity and load")
+    v = _pair("squeeze_velocity", squeeze_velocity)
+    mu = check_viscosity(viscosity, grid)
+    film = _Film(
+        geometry=geometry,
+        grid=grid,
+        viscosity=mu,
+        omega_journal=float(omega_journal),
+        omega_bearing=float(omega_bearing),
+        cavitation=cavitation,
+        squeeze_speed=float(np.hypot(*v)),
+        tol=tol,
+        max_iter=max_iter,
+    )
+    u0 = None
+    if initial is not None and initial.state is not None and initial.state.shape == grid.shape:
+        u0 = np.array(initial.state)
+    if eccentricity is not None:
+        e = _pair("eccentricity", eccentricity)
+        if np.hypot(*e) >= geometry.clearance:
+            raise ValueError(
+                f"eccentricity |e| = {np.hypot(*e):.4g} m must be less than the clearance "
+                f"{geometry.clearance:.4g} m"
+            )
+        u, status = _solve_at(film, e, v, u0)
+        return _assemble(film, e, v, u, status, coefficients)
+    w = _pair("load", load)
+    e0 = _initial_eccentricity(film, w)
+    if u0 is not None and initial is not None:
+        e0 = np.array(initial.eccentricity, dtype=float)
+    e, u, status, message = _equilibrium(film, w, v, e0, u0, load_tol, max_load_steps)
+    solution = _assemble(film, e, v, u, status, coefficients)
+    if message:
+        raise FilmConvergenceError(f"solve_film: {message} (load {w} N)", solution)
+    return solution

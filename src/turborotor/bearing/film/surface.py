@@ -1,0 +1,135 @@
+r"""Compiled integrals of a solved film: force, friction torques, dissipation, shear rate.
+
+With ``y`` across the film from the bearing (speed ``U_b``) to the journal
+(``U_j``), the Couette-Poiseuille profile gives the shear stresses in the
+direction of rotation that the film exerts on the two surfaces [1]_:
+
+.. math::
+
+    \tau_j = -\frac{h}{2} \frac{\partial p}{R\,\partial\theta}
+              - \vartheta \frac{\mu (U_j - U_b)}{h}, \qquad
+    \tau_b = -\frac{h}{2} \frac{\partial p}{R\,\partial\theta}
+              + \vartheta \frac{\mu (U_j - U_b)}{h},
+
+and the dissipation per unit area (spec page 02, ``Phi``)
+
+.. math::
+
+    \Phi = \frac{h^3}{12 \mu} |\nabla p|^2 + \vartheta \frac{\mu (U_j - U_b)^2}{h},
+
+where the film content ``vartheta`` confines the Couette shear of a cavitated
+cell to its oil streamers (``vartheta = 1`` for the models without a content).
+The dissipation-equivalent (root-mean-square over the film) shear rate is
+``gamma = sqrt(Phi / (vartheta mu h))`` in the oil, i.e.
+
+.. math:: \gamma = \sqrt{(U_j - U_b)^2 / h^2 + h^2 |\nabla p|^2 / (12 \mu^2)}.
+
+Grooves are deep: their cells carry no shear and no dissipation. The film force
+on the journal is ``F = -int p (cos theta, sin theta) R dtheta dz``, evaluated with
+the same cell weights as the squeeze term of the mass balance (so the damping
+matrix of a full film is symmetric to round-off).
+
+References
+----------
+.. [1] B. J. Hamrock, S. R. Schmid, B. O. Jacobson, *Fundamentals of Fluid Film
+   Lubrication*, 2nd ed., Marcel Dekker, 2004, ch. 7.
+"""
+
+from __future__ import annotations
+
+import numba as nb
+import numpy as np
+
+from turborotor.bearing.film.reynolds import HALF_SOMMERFELD
+
+__all__ = ["film_loads", "surface_fields"]
+
+
+@nb.njit(cache=True)
+def effective_pressure(prob, work, j, k):
+    """Pressure above cavitation that acts on the surfaces (clipped for Gumbel)."""
+    p = work.p[j, k]
+    if prob.model == HALF_SOMMERFELD and p < 0.0:
+        return 0.0
+    return p
+
+
+@nb.njit(cache=True)
+def _gradient(prob, work, j, k):
+    n, m = work.p.shape
+    jp, jm = (j + 1) % n, (j - 1) % n
+    pc = effective_pressure(prob, work, j, k)
+    px = (effective_pressure(prob, work, jp, k) - effective_pressure(prob, work, jm, k)) / (
+        2.0 * prob.radius * prob.d_theta
+    )
+    if k == 0:
+        south = (pc - prob.p_scale * prob.u_end[0]) / (0.5 * prob.d_z)
+    else:
+        south = (pc - effective_pressure(prob, work, j, k - 1)) / prob.d_z
+    if k == m - 1:
+        north = (prob.p_scale * prob.u_end[1] - pc) / (0.5 * prob.d_z)
+    else:
+        north = (effective_pressure(prob, work, j, k + 1) - pc) / prob.d_z
+    return px, 0.5 * (south + north)
+
+
+@nb.njit(cache=True)
+def surface_fields(prob, work, tau_j, tau_b, phi, gamma):
+    """Shear stresses on journal and bearing, dissipation and shear rate per cell.
+
+    Outputs, each of shape (n_theta, n_z): ``tau_j``, ``tau_b`` in Pa (positive in
+    the direction of rotation), ``phi`` in W/m^2, ``gamma`` in 1/s. Needs the state
+    of :func:`~.reynolds.evaluate`.
+    """
+    n, m = work.p.shape
+    du = prob.u_rel
+    for j in range(n):
+        for k in range(m):
+            if prob.groove[j, k] >= 0:
+                tau_j[j, k] = 0.0
+                tau_b[j, k] = 0.0
+                phi[j, k] = 0.0
+                gamma[j, k] = 0.0
+                continue
+            h = work.h[j, k]
+            mu = prob.mu_cell[j, k]
+            th = work.theta[j, k]
+            px, pz = _gradient(prob, work, j, k)
+            grad2 = px * px + pz * pz
+            couette = mu * du / h
+            poiseuille = 0.5 * h * px
+            tau_j[j, k] = -poiseuille - th * couette
+            tau_b[j, k] = -poiseuille + th * couette
+            phi[j, k] = h * h * h / (12.0 * mu) * grad2 + th * couette * du
+            gamma[j, k] = np.sqrt((du / h) ** 2 + h * h * grad2 / (12.0 * mu * mu))
+
+
+@nb.njit(cache=True)
+def film_loads(prob, work):
+    """Film force on the journal and friction torques on journal and bearing.
+
+    Returns ``(F_x, F_y, T_j, T_b)`` in N and N m; the torques act on each surface
+    about its axis, positive in the direction of rotation.
+    """
+    n, m = work.p.shape
+    area = prob.radius * prob.d_theta * prob.d_z
+    fx = 0.0
+    fy = 0.0
+    tj = 0.0
+    tb = 0.0
+    du = prob.u_rel
+    for j in range(n):
+        sx = 0.0
+        for k in range(m):
+            p = effective_pressure(prob, work, j, k)
+            sx += p
+            if prob.groove[j, k] >= 0:
+                continue
+            px, _ = _gradient(prob, work, j, k)
+            h = work.h[j, k]
+            couette = work.theta[j, k] * prob.mu_cell[j, k] * du / h
+            tj += -0.5 * h * px - couette
+            tb += -0.5 * h * px + couette
+        fx -= sx * prob.cos_c[j]
+        fy -= sx * prob.sin_c[j]
+    return fx * area, fy * area, tj * area * prob.radius, tb * area * prob.radius
