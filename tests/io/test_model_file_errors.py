@@ -137,6 +137,13 @@ CASES = [
         "analysis.unbalance.allowed_station",
         "must be a station, not 'ground'",
     ),
+    (
+        'speeds = { start = "20 krpm"',
+        'speeds = { start = "333 Hz"',
+        0,
+        "analysis.speeds.start",
+        "write shaft speeds in rpm, krpm, rps or rad/s",
+    ),
     ('grade = "100 mm/s"', 'grade = "100 mm"', 0, "analysis.balance.grade", "is not a velocity"),
 ]
 
