@@ -218,7 +218,7 @@ def _manufactured_errors(grid: RingGrid, z_plane: float) -> dict[str, float]:
         "face_T": np.max(np.abs(res.face_min_temperature - _t_exact(RR, TH2, z0))),
         "bore_Q": abs(res.bore_heat_total - q["bore"]),
         "outer_Q": abs(res.outer_heat_total - q["outer"]),
-        "face_Q": abs(res.face_max_heat_total - q["face_max"]),
+        "face_Q": abs(res.face_min_heat_total - q["face_min"]),
         "plane_Q": abs(res.axial_heat_flow(z_plane) - q["plane"]),
     }
 
