@@ -89,6 +89,23 @@ def parse_model(text: str, *, path: str = "<string>") -> Turbocharger:
     top = Table(ctx, data, ())
     name = top.string("name", Path(path).stem)
     description = top.string("description", "")
+    system, bodies = _read_system(top)
+    analysis = read_analysis(top.table("analysis", None), system, bodies)
+    if top.has("bearing"):
+        top.raw("bearing")
+        top.fail("bearing", "the [bearing] section is reserved and not read by this version")
+    top.finish()
+    return Turbocharger(
+        name=name,
+        description=description,
+        system=system,
+        analysis=analysis,
+        source=ModelSource(path=path, text=text),
+    )
+
+
+def _read_system(top: Table) -> tuple[RotorSystem, dict[str, BodyIndex]]:
+    """Materials, bodies, imbalances, coefficient tables, films and springs."""
     materials = _read_materials(top.table("materials"))
 
     rotor_table = top.table("rotor")
@@ -122,18 +139,7 @@ def parse_model(text: str, *, path: str = "<string>") -> Turbocharger:
             rotor=rotor, ring=ring, connections=tuple(connections), imbalances=imbalances
         ),
     )
-    analysis = read_analysis(top.table("analysis", None), system, bodies)
-    if top.has("bearing"):
-        top.raw("bearing")
-        top.fail("bearing", "the [bearing] section is reserved and not read by this version")
-    top.finish()
-    return Turbocharger(
-        name=name,
-        description=description,
-        system=system,
-        analysis=analysis,
-        source=ModelSource(path=path, text=text),
-    )
+    return system, bodies
 
 
 # -- materials and bodies ------------------------------------------------------
