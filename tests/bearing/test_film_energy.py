@@ -2,7 +2,6 @@
 
 import dataclasses
 import math
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -181,20 +180,27 @@ def _random_flow(rng, n_theta, n_z, *, cavitated_share=0.0):
 
     Every z-face carries positive flow (the stream function's axial part stays
     below the base throughflow; sources leave towards +z, sinks draw from -z),
-    so every cell traces back to the inlet at z = 0.
+    so every cell traces back to the inlet at z = 0. Sources lie in grooves (some
+    grooves hold several cells); sinks lie in grooves or, as oil drawn off at the
+    cell temperature, outside them.
     """
     dz, dtheta = L / n_z, 2 * math.pi / n_theta
     q0 = rng.uniform(1e-7, 1e-6)
     psi = rng.uniform(-0.4, 0.4, (n_theta, n_z + 1)) * q0 * R * dtheta  # m^3/s
     f_theta = (psi[:, 1:] - psi[:, :-1]) + rng.uniform(-1, 1) * q0 * dz * 50
     f_z = -(np.roll(psi, -1, axis=0) - psi) + q0 * R * dtheta
-    for _ in range(rng.integers(1, 6)):  # sources (> 0) and sinks (< 0)
+    grooves = np.full((n_theta, n_z), -1)
+    for _ in range(rng.integers(1, 8)):
         j, k = rng.integers(n_theta), rng.integers(n_z)
         strength = rng.uniform(-0.5, 1.0) * q0 * R * dtheta
+        label = grooves.max() + 1 if rng.random() < 0.6 or grooves.max() < 0 else grooves.max()
         if strength > 0:
             f_z[j, k + 1 :] += strength
+            grooves[j, k] = label if grooves[j, k] < 0 else grooves[j, k]
         else:
             f_z[j, : k + 1] -= strength
+            if grooves[j, k] < 0 and rng.random() < 0.5:
+                grooves[j, k] = label
     fraction = np.where(rng.random((n_theta, n_z)) < cavitated_share, rng.uniform(0.2, 0.9), 1.0)
     return FilmFlow(
         radius=R,
@@ -206,6 +212,7 @@ def _random_flow(rng, n_theta, n_z, *, cavitated_share=0.0):
         speed_1=rng.uniform(0, 100),
         speed_2=rng.uniform(0, 5),
         fraction=fraction,
+        grooves=grooves,
     )
 
 
@@ -221,7 +228,7 @@ def test_global_balance_closes_to_roundoff_for_random_fields(seed, cavitation, s
     conditions = FilmThermalConditions(
         wall_temperature_1=rng.uniform(150, 220, shape),
         wall_temperature_2=rng.uniform(100, 160, shape),
-        supply_temperature=rng.uniform(100, 130, shape),
+        supply_temperature=rng.uniform(100, 130, flow.n_grooves),
         inlet_temperature_start=rng.uniform(100, 130, shape[0]),
         inlet_temperature_end=rng.uniform(100, 130, shape[0]),
     )
@@ -229,6 +236,7 @@ def test_global_balance_closes_to_roundoff_for_random_fields(seed, cavitation, s
     assert sol.status is EnergyStatus.SOLVED
     assert sol.relative_balance_residual < BALANCE_ROUNDOFF
     # Mass: what enters leaves (the random fluxes conserve it exactly).
+    assert sol.unbalanced.flow == 0.0
     into = sol.inlet_start.flow + sol.inlet_end.flow + sol.sources.flow
     out = sol.exit_start.flow + sol.exit_end.flow + sol.sinks.flow
     assert out == pytest.approx(into, rel=1e-12)
@@ -252,40 +260,79 @@ def test_adiabatic_film_mixed_exit_obeys_first_law(seed):
     assert sol.total_heat_wall_2 == 0.0
 
 
-def test_groove_mixes_recirculated_oil_with_supply():
-    # One circumferential ring of cells: Couette flow leaks axially out of every
-    # cell and the groove (cell 0) supplies the leakage. The groove holds the
-    # classical mixing temperature (Q_rec T_rec + Q_sup T_sup) / (Q_rec + Q_sup).
-    n, leak = 36, 2e-9  # m^3/s per cell
-    dz, dtheta = L, 2 * math.pi / n
-    # Face j lies between cells j-1 and j: face 1 leaves the groove with the most
-    # flow, each cell loses one leak, face 0 brings the rest back into the groove.
-    f_theta = 1e-7 - leak * np.mod(np.arange(n) - 1, n)
+@pytest.mark.parametrize("supplies", [True, False])
+def test_groove_mixes_the_oil_it_takes_in_with_its_supply(supplies):
+    # One circumferential ring of cells with a groove under cells 0-2. Cell 0
+    # passes most of the recirculated oil into the groove; cells 1 and 2 take the
+    # mixture out. Film cells leak axially (the groove supplies the leaks) or are
+    # fed axially at the supply temperature (the groove returns the excess). The
+    # groove holds the classical mixing temperature
+    # (sum Q_in T_in + Q_sup T_sup) / (sum Q_in + Q_sup).
+    n, leak, t_sup = 36, 2e-9, 100.0  # leak in m^3/s per film cell
+    sign = 1.0 if supplies else -1.0
+    big = 1e-7
+    f_theta = np.empty(n)  # face j lies between cells j-1 and j
+    f_theta[3:] = big - sign * leak * np.arange(n - 3)  # film cells gain or lose a leak
+    f_theta[0] = big - sign * leak * (n - 3)  # back into the groove
+    f_theta[1], f_theta[2] = 0.2 * f_theta[0], 0.5 * big  # inside the groove
     f_z = np.zeros((n, 2))
-    f_z[:, 1] = leak
+    f_z[3:, 1 if supplies else 0] = leak  # out through z = L, or in through z = 0
     phi = np.full((n, 1), 5e4)
-    phi[0] = 0.0  # the groove is deep: no dissipation in it
+    grooves = np.full((n, 1), -1)
+    grooves[:3] = 0
     flow = FilmFlow(
         radius=R,
         length=L,
         thickness=np.full((n, 1), H_FILM),
-        flux_theta=(f_theta / dz)[:, None],
-        flux_z=f_z / (R * dtheta),
+        flux_theta=(f_theta / L)[:, None],
+        flux_z=f_z / (R * 2 * math.pi / n),
+        viscosity=MU,
+        speed_1=0.0,
+        speed_2=0.0,
+        grooves=grooves,
+    )
+    sol = solve_film_energy(
+        flow, _conditions(0.0, 0.0, t_sup), OIL, convection=ADIABATIC, dissipation=phi
+    )
+    t = sol.temperature[:, 0]
+    taken_in = f_theta[0] - f_theta[1]  # cell 0's net inflow passes to the groove
+    assert taken_in > 0
+    q_sup = (n - 3) * leak if supplies else 0.0
+    given_out = taken_in + q_sup if supplies else taken_in - (n - 3) * leak
+    mix = (taken_in * t[0] + q_sup * t_sup) / given_out if supplies else t[0]
+    assert sol.groove_temperature[0] == pytest.approx(mix, rel=1e-13)
+    assert sol.sources.flow == pytest.approx(q_sup, rel=1e-12)
+    out = sol.exit_end if supplies else sol.sinks
+    assert out.flow == pytest.approx((n - 3) * leak, rel=1e-10)
+    assert out.temperature - t_sup == pytest.approx(
+        sol.drag_power / (RHO_CP * (n - 3) * leak), rel=1e-12
+    )
+
+
+def test_unbalanced_flow_enters_at_the_cell_temperature():
+    # A flux that grows along z without a groove (as a cavitation model that does
+    # not conserve mass gives): the extra oil brings no enthalpy of its own, so
+    # rho c_p F_in,k (T_k - T_k-1) = Phi A in each cell (the advective form).
+    n_z, phi = 8, 2e4
+    q = 1e-6 * (1.0 + 0.1 * np.arange(n_z + 1))
+    flow = FilmFlow(
+        radius=R,
+        length=L,
+        thickness=np.full((1, n_z), H_FILM),
+        flux_theta=np.zeros((1, n_z)),
+        flux_z=q[None, :],
         viscosity=MU,
         speed_1=0.0,
         speed_2=0.0,
     )
     sol = solve_film_energy(
-        flow, _conditions(0.0, 0.0, 100.0), OIL, convection=ADIABATIC, dissipation=phi
+        flow, _conditions(0.0, 0.0, 120.0), OIL, convection=ADIABATIC, dissipation=phi
     )
-    q_rec, t_rec, q_sup = f_theta[0], sol.temperature[-1, 0], n * leak
-    assert q_rec > 0  # oil does recirculate into the groove
-    assert sol.sources.flow == pytest.approx(q_sup, rel=1e-12)
-    mix = (q_rec * t_rec + q_sup * 100.0) / (q_rec + q_sup)
-    assert sol.temperature[0, 0] == pytest.approx(mix, rel=1e-13)
-    assert sol.exit_end.temperature - 100.0 == pytest.approx(
-        sol.drag_power / (RHO_CP * q_sup), rel=1e-12
-    )
+    area, width = flow.cell_area, 2 * math.pi * R
+    expected = 120.0 + np.cumsum(phi * area / (RHO_CP * q[:-1] * width))
+    np.testing.assert_allclose(sol.temperature[0], expected, rtol=1e-13)
+    assert sol.unbalanced.flow == pytest.approx((q[-1] - q[0]) * width, rel=1e-12)
+    assert sol.relative_balance_residual < BALANCE_ROUNDOFF
 
 
 def test_cavitated_cells_exchange_no_heat():
@@ -340,23 +387,52 @@ def test_dry_cells_are_pinned_and_reported():
     assert sol.relative_balance_residual < BALANCE_ROUNDOFF
 
 
-def test_adapter_reads_a_film_solution():
-    rng = np.random.default_rng(3)
-    flow = _random_flow(rng, 10, 5)
-    solution = SimpleNamespace(
-        h=flow.thickness,
-        fraction=flow.fraction,
-        flux_theta=flow.flux_theta,
-        flux_z=flow.flux_z,
-        pressure=np.zeros(flow.shape),
-        geometry=SimpleNamespace(radius=R, length=L),
+@pytest.mark.parametrize("model", ["JFO", "SWIFT_STIEBER"])
+def test_film_solver_solution_feeds_the_energy_balance(model):
+    # Case A's inner film at 240 krpm on the film solver (four axial grooves at
+    # supply pressure): the oil the grooves supply is what leaves the sides, the
+    # energy balance closes, and the drag power agrees with the film solver's.
+    film = pytest.importorskip("turborotor.bearing.film.solve")
+    from turborotor.bearing.film.cavitation import Cavitation
+    from turborotor.bearing.film.geometry import FilmGeometry, Groove
+    from turborotor.bearing.film.grid import FilmGrid
+
+    c, width, mu = 7.5e-6, math.radians(20.0), OIL.viscosity(150.0)
+    grooves = tuple(
+        Groove(
+            theta_start=math.radians(45 + 90 * i) - width / 2,
+            theta_end=math.radians(45 + 90 * i) + width / 2,
+            z_start=0.0,
+            z_end=L,
+            pressure=3e5,
+        )
+        for i in range(4)
     )
-    adapted = FilmFlow.from_solution(
-        solution, viscosity=flow.viscosity, speed_1=flow.speed_1, speed_2=flow.speed_2
+    geometry = FilmGeometry(radius=R, length=L, clearance=c, grooves=grooves)
+    omega = 240e3 * 2 * math.pi / 60
+    solution = film.solve_film(
+        geometry,
+        viscosity=mu,
+        omega_journal=omega,
+        eccentricity=(0.0, -0.6 * c),
+        cavitation=Cavitation[model],
+        grid=FilmGrid(48, 8),
     )
-    a = solve_film_energy(adapted, _conditions(200.0, 130.0, 120.0), OIL)
-    b = solve_film_energy(flow, _conditions(200.0, 130.0, 120.0), OIL)
-    np.testing.assert_array_equal(a.temperature, b.temperature)
+    flow = FilmFlow.from_solution(solution, geometry, viscosity=mu, speed_1=omega * R, speed_2=0.0)
+    sol = solve_film_energy(flow, _conditions(213.0, 150.0, 120.0), OIL)
+    assert sol.status is EnergyStatus.SOLVED
+    assert sol.relative_balance_residual < BALANCE_ROUNDOFF
+    # Same fluxes, so the same groove and side flows up to round-off of the sums.
+    scale = np.abs(solution.groove_flow).max()
+    np.testing.assert_allclose(sol.groove_flow, solution.groove_flow, rtol=0, atol=1e-12 * scale)
+    net_sides = [sol.exit_start.flow - sol.inlet_start.flow, sol.exit_end.flow - sol.inlet_end.flow]
+    np.testing.assert_allclose(net_sides, solution.side_flow, rtol=0, atol=1e-12 * scale)
+    # JFO conserves mass, Swift-Stieber does not: only the latter leaves flow unbalanced.
+    assert (sol.unbalanced.flow == 0.0) == (model == "JFO")
+    # Two discretisations of the integral of Phi (cell-centre velocities from face
+    # fluxes here, the film solver's own there) differ near the cavitation and
+    # groove edges: measured below 3e-4 on grids from 48 x 8 to 192 x 32.
+    assert sol.drag_power == pytest.approx(solution.power_loss, rel=1e-3)
 
 
 def test_dataset_round_trip(tmp_path):

@@ -26,16 +26,25 @@ the shaft and wall 2 the ring bore this is the spec's :math:`\\Phi_i`; with wall
 the ring and wall 2 the casing it is :math:`\\Phi_o`, whose Couette term is
 present only when the ring spins.
 
-Oil enters through inflow faces of the axial boundaries (inlet temperatures) and
-wherever the flow has a net outflow from a cell, i.e. at the film solver's
-sources (grooves, feed holes), at the supply temperature; there it mixes with the
-oil arriving from upstream, which is the groove mixing temperature. A net inflow
-(oil taken back by a groove) leaves at the cell temperature. Cavitated cells
-(fraction < 1) carry only the film fraction (the fluxes do) and, by default,
+Grooves (feed holes, axial grooves, supply planes) are well-mixed volumes under
+their cells: a groove takes in the oil its cells pass to it (their net inflow),
+adds its supply at the supply temperature and feeds the mixture, at the groove
+mixing temperature
+
+.. math::
+
+    T_{mix} = \\frac{\\sum Q_{in} T + Q_{sup} T_{sup}}{\\sum Q_{in} + Q_{sup}},
+
+to the cells with a net outflow [2]_. Oil also enters through inflow faces of the
+axial boundaries at given inlet temperatures. Outside grooves a cell's net
+outflow can only come from a cavitation model that does not conserve mass; it
+enters at the cell's own temperature (the advective form), and is reported.
+Cavitated cells carry only the film fraction (the fluxes do) and, by default,
 insulate the walls, as the spec's ring conduction assumes.
 
-The system is linear in T for fixed viscosity and is solved directly (sparse LU).
-Summing the cell equations every interior face cancels, so the solution closes
+The system is linear in T for fixed viscosity and is solved directly (sparse LU,
+see :mod:`turborotor.bearing._film_energy_network`). Summing the cell equations
+every interior flow cancels, so the solution closes
 :math:`E + Q_{out} = P + Q_{in}` to round-off;
 :attr:`FilmEnergySolution.balance_residual` reports it, computed from the
 boundary streams.
@@ -46,8 +55,6 @@ References
    ch. 5 (control volumes, upwind scheme).
 .. [2] O. Pinkus, "Thermal Aspects of Fluid Film Tribology", ASME Press (1990)
    (film energy equation, dissipation function, groove mixing).
-.. [3] P. N. Shivakumar and K. H. Chew, "A sufficient condition for nonvanishing
-   of determinants", Proc. Amer. Math. Soc. 43 (1974) 63-66.
 """
 
 from __future__ import annotations
@@ -58,10 +65,8 @@ from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 import numpy as np
-import scipy.sparse
-import scipy.sparse.csgraph
-import scipy.sparse.linalg
 
+from turborotor.bearing import _film_energy_network as network
 from turborotor.bearing.convection import ConvectionModel, prandtl_number
 from turborotor.bearing.lubricant import Lubricant
 from turborotor.model._validate import require_positive
@@ -77,12 +82,12 @@ __all__ = [
     "solve_film_energy",
 ]
 
-#: Relative continuity residual of a cell below which it is not a source or sink.
-_CONTINUITY_ROUNDOFF = 1e-10
+#: Film content below which a cell counts as cavitated by default.
+_FULL_FILM = 1.0 - 1e-9
 
 
 class CavitationExchange(enum.Enum):
-    """Heat exchange of cavitated cells (fraction < 1) with the walls.
+    """Heat exchange of cavitated cells with the walls.
 
     ``INSULATED`` (default): none, as spec page 02 states for the ring bore under a
     cavitated film. ``SCALED``: the coefficient times the film fraction (the oil
@@ -126,11 +131,10 @@ class FilmFlow:
         Film thickness h at cell centres, m.
     flux_theta : array_like, shape (n_theta, n_z)
         Volumetric flow per unit axial length through the theta-face j-1/2 of cell
-        j (periodic: face 0 lies between cells n_theta-1 and 0), m^2/s, positive
-        in +theta.
+        j (periodic: face 0 lies between cells n_theta-1 and 0), m^2/s, +theta.
     flux_z : array_like, shape (n_theta, n_z + 1)
         Volumetric flow per unit circumferential length through the z-faces
-        (face k lies at z = k dz), m^2/s, positive in +z.
+        (face k lies at z = k dz), m^2/s, +z.
     viscosity : float or array_like, shape (n_theta, n_z)
         mu, Pa s.
     speed_1, speed_2 : float
@@ -138,6 +142,12 @@ class FilmFlow:
         outer film) and wall 2 (ring bore, or casing) in +theta, m/s.
     fraction : float or array_like, shape (n_theta, n_z)
         Film content (1 in the full film, < 1 where cavitated).
+    cavitated : array_like of bool, shape (n_theta, n_z), optional
+        Cells at the cavitation pressure; default ``fraction < 1 - 1e-9`` (give it
+        for cavitation models without a film content, e.g. Swift-Stieber).
+    grooves : array_like of int, shape (n_theta, n_z), optional
+        Groove of each cell (0, 1, ...; -1 outside grooves), as the film solver's
+        ``groove_map``; default no grooves.
     """
 
     radius: float
@@ -149,6 +159,8 @@ class FilmFlow:
     speed_1: float
     speed_2: float
     fraction: np.ndarray = 1.0
+    cavitated: np.ndarray | None = None
+    grooves: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         require_positive("film radius", self.radius)
@@ -179,11 +191,36 @@ class FilmFlow:
         for name in ("speed_1", "speed_2"):
             if not math.isfinite(getattr(self, name)):
                 raise ValueError(f"film {name} must be a finite number (m/s)")
+        for name, dtype in (("cavitated", bool), ("grooves", np.int64)):
+            given = getattr(self, name)
+            if given is not None:
+                if np.shape(given) != shape:
+                    raise ValueError(f"film {name} must have shape {shape}, got {np.shape(given)}")
+                mask = np.array(given, dtype=dtype)
+                mask.setflags(write=False)
+                object.__setattr__(self, name, mask)
+        if self.grooves is not None and np.any(self.grooves < -1):
+            raise ValueError("film grooves must be -1 (no groove) or a groove number >= 0")
 
     @property
     def shape(self) -> tuple[int, int]:
         """(n_theta, n_z)."""
         return self.thickness.shape
+
+    @property
+    def cavitated_cells(self) -> np.ndarray:
+        """``cavitated``, or where the film content is below 1 (bool, (n_theta, n_z))."""
+        return self.fraction < _FULL_FILM if self.cavitated is None else self.cavitated
+
+    @property
+    def groove_labels(self) -> np.ndarray:
+        """``grooves``, or -1 everywhere (int, (n_theta, n_z))."""
+        return np.full(self.shape, -1) if self.grooves is None else self.grooves
+
+    @property
+    def n_grooves(self) -> int:
+        """Number of grooves (largest label + 1)."""
+        return int(self.groove_labels.max()) + 1
 
     @property
     def cell_area(self) -> float:
@@ -193,21 +230,26 @@ class FilmFlow:
 
     @classmethod
     def from_solution(
-        cls, solution: Any, *, viscosity: Any, speed_1: float, speed_2: float
+        cls, solution: Any, geometry: Any, *, viscosity: Any, speed_1: float, speed_2: float
     ) -> FilmFlow:
-        """The flow of a film solver's ``FilmSolution`` (duck-typed).
+        """The flow of a film solver's ``FilmSolution`` on its ``FilmGeometry``.
 
-        Reads ``h``, ``fraction``, ``flux_theta``, ``flux_z`` and
-        ``geometry.radius`` / ``geometry.length``; viscosity and wall speeds are
-        given here because the energy solve is one step of the THD iteration.
+        Reads ``h``, ``fraction``, ``cavitated``, ``flux_theta``, ``flux_z`` and
+        ``grid`` of the solution, ``radius``, ``length`` and the grooves of the
+        geometry. Viscosity and wall speeds are given here because the energy
+        solve is one step of the THD iteration.
         """
+        from turborotor.bearing.film.geometry import groove_map
+
         return cls(
-            radius=solution.geometry.radius,
-            length=solution.geometry.length,
+            radius=geometry.radius,
+            length=geometry.length,
             thickness=solution.h,
             flux_theta=solution.flux_theta,
             flux_z=solution.flux_z,
             fraction=solution.fraction,
+            cavitated=solution.cavitated,
+            grooves=groove_map(geometry, solution.grid),
             viscosity=viscosity,
             speed_1=speed_1,
             speed_2=speed_2,
@@ -217,7 +259,7 @@ class FilmFlow:
 class _Temperatures(NamedTuple):
     wall_1: np.ndarray  # (n_theta, n_z)
     wall_2: np.ndarray  # (n_theta, n_z)
-    supply: np.ndarray  # (n_theta, n_z)
+    supply: np.ndarray  # (n_grooves,)
     start: np.ndarray  # (n_theta,) inflow at z = 0
     end: np.ndarray  # (n_theta,) inflow at z = L
 
@@ -229,13 +271,12 @@ class FilmThermalConditions:
     Parameters
     ----------
     wall_temperature_1, wall_temperature_2 : float or array_like (n_theta, n_z)
-        Surface temperatures of wall 1 and wall 2 (scalars or fields).
-    supply_temperature : float or array_like (n_theta, n_z)
-        Temperature of oil entering at sources of the flow field (grooves, feed
-        holes).
+        Surface temperatures of wall 1 and wall 2.
+    supply_temperature : float or array_like (n_grooves,)
+        Temperature of the oil each groove is supplied with.
     inlet_temperature_start, inlet_temperature_end : float, array_like (n_theta,) or None
-        Temperature of oil flowing in through the face z = 0 and z = L;
-        ``None`` takes ``supply_temperature`` (its boundary row when a field).
+        Temperature of oil flowing in through the face z = 0 and z = L; ``None``
+        takes ``supply_temperature`` (which must then be one number).
     """
 
     wall_temperature_1: Any
@@ -244,24 +285,30 @@ class FilmThermalConditions:
     inlet_temperature_start: Any = None
     inlet_temperature_end: Any = None
 
-    def resolved(self, shape: tuple[int, int]) -> _Temperatures:
-        """The temperatures as validated arrays on a grid of ``shape``."""
-        supply = _field("supply_temperature", self.supply_temperature, shape)
-        start, end = self.inlet_temperature_start, self.inlet_temperature_end
+    def resolved(self, shape: tuple[int, int], n_grooves: int) -> _Temperatures:
+        """The temperatures as validated arrays for a grid of ``shape``."""
+        supply = self.supply_temperature
+        inlets = {}
+        for end in ("start", "end"):
+            value = getattr(self, f"inlet_temperature_{end}")
+            if value is None and np.ndim(supply) != 0:
+                raise ValueError(
+                    f"inlet_temperature_{end} is needed when supply_temperature is given per groove"
+                )
+            inlets[end] = _field(
+                f"inlet_temperature_{end}", supply if value is None else value, shape[:1]
+            )
         return _Temperatures(
             wall_1=_field("wall_temperature_1", self.wall_temperature_1, shape),
             wall_2=_field("wall_temperature_2", self.wall_temperature_2, shape),
-            supply=supply,
-            start=_field(
-                "inlet_temperature_start", supply[:, 0] if start is None else start, shape[:1]
-            ),
-            end=_field("inlet_temperature_end", supply[:, -1] if end is None else end, shape[:1]),
+            supply=_field("supply_temperature", supply, (n_grooves,)),
+            **inlets,
         )
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class OilStream:
-    """Oil crossing a boundary of the film: total flow (m^3/s) and its mixing
+    """Oil crossing the film's boundary: total flow (m^3/s) and its mixing
     (flow-weighted) temperature (degC; NaN when nothing flows)."""
 
     flow: float
@@ -271,13 +318,17 @@ class OilStream:
     def mixed(cls, flows: np.ndarray, temperatures: np.ndarray) -> OilStream:
         """The stream of parallel flows (>= 0) at their temperatures."""
         total = float(flows.sum())
-        carried = float((flows * temperatures).sum())
+        carried = float((flows * temperatures).sum()) if total > 0 else 0.0
         return cls(flow=total, temperature=carried / total if total > 0 else math.nan)
 
     @property
     def enthalpy(self) -> float:
         """flow x temperature, m^3 degC / s (0 without flow); times rho c_p gives W."""
         return self.flow * self.temperature if self.flow > 0 else 0.0
+
+
+_STREAMS_IN = ("inlet_start", "inlet_end", "sources", "unbalanced")
+_STREAMS_OUT = ("exit_start", "exit_end", "sinks")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -293,20 +344,25 @@ class FilmEnergySolution:
     dissipation : ndarray (n_theta, n_z)
         Heat dissipated in each cell, Phi A, W.
     heat_transfer_coefficient : ndarray (n_theta, n_z)
-        H used for both walls (zero in insulating cavitated cells), W/(m^2 K).
+        H of both walls (zero in insulating cavitated cells), W/(m^2 K).
+    groove_temperature : ndarray (n_grooves,)
+        Mixing temperature of each groove, degC.
+    groove_flow : ndarray (n_grooves,)
+        Net oil each groove supplies to the film (< 0: takes back), m^3/s.
     energy_carried : float
         E: enthalpy flow of the oil leaving minus that of the oil entering, W.
-    inlet_start, inlet_end, sources : OilStream
-        Oil entering through z = 0, through z = L and at the sources.
+    inlet_start, inlet_end, sources, unbalanced : OilStream
+        Oil entering through z = 0, through z = L, as groove supply, and as net
+        outflow of cells outside grooves (flows that do not conserve mass).
     exit_start, exit_end, sinks : OilStream
-        Oil leaving through z = 0, through z = L and into the sinks; their
-        temperatures are the exit (mixing) temperatures.
+        Oil leaving through z = 0, through z = L (exit temperatures) and into
+        sinks (grooves that take oil back, cells outside grooves with a net inflow).
     balance_residual : float
         E + Q_out - P - Q_in, W (round-off when solved).
     status : EnergyStatus
     message : str
-    radius, length : float
-        Grid of the film, m.
+    length : float
+        Film length, m (for the z coordinate of the dataset).
     """
 
     temperature: np.ndarray
@@ -314,17 +370,19 @@ class FilmEnergySolution:
     heat_wall_2: np.ndarray
     dissipation: np.ndarray
     heat_transfer_coefficient: np.ndarray
+    groove_temperature: np.ndarray
+    groove_flow: np.ndarray
     energy_carried: float
     inlet_start: OilStream
     inlet_end: OilStream
     sources: OilStream
+    unbalanced: OilStream
     exit_start: OilStream
     exit_end: OilStream
     sinks: OilStream
     balance_residual: float
     status: EnergyStatus
     message: str
-    radius: float
     length: float
 
     @property
@@ -350,7 +408,7 @@ class FilmEnergySolution:
         return abs(self.balance_residual) / scale if scale > 0 else 0.0
 
     def to_dataset(self) -> Any:
-        """The solution as an ``xarray.Dataset`` with dims ``theta`` (rad) and ``z`` (m)."""
+        """The solution as an ``xarray.Dataset`` with dims ``theta`` (rad), ``z`` (m)."""
         import xarray as xr
 
         n_theta, n_z = self.temperature.shape
@@ -360,16 +418,18 @@ class FilmEnergySolution:
             name: (("theta", "z"), getattr(self, name), {"units": units.get(name, "W")})
             for name in (*fields, "heat_transfer_coefficient")
         }
+        data["groove_temperature"] = ("groove", self.groove_temperature, {"units": "degC"})
+        data["groove_flow"] = ("groove", self.groove_flow, {"units": "m^3/s"})
         for name in ("drag_power", "total_heat_wall_1", "total_heat_wall_2", "energy_carried"):
             data[name] = ((), getattr(self, name), {"units": "W"})
-        for name in ("inlet_start", "inlet_end", "sources", "exit_start", "exit_end", "sinks"):
+        for name in (*_STREAMS_IN, *_STREAMS_OUT):
             stream = getattr(self, name)
             data[f"{name}_flow"] = ((), stream.flow, {"units": "m^3/s"})
             data[f"{name}_temperature"] = ((), stream.temperature, {"units": "degC"})
         theta = (np.arange(n_theta) + 0.5) * 2.0 * math.pi / n_theta
         z = (np.arange(n_z) + 0.5) * self.length / n_z
         attrs = {"status": self.status.value, "message": self.message}
-        attrs |= {"balance_residual_W": self.balance_residual, "radius_m": self.radius}
+        attrs |= {"balance_residual_W": self.balance_residual}
         attrs |= {"relative_balance_residual": self.relative_balance_residual}
         coords = {"theta": ("theta", theta, {"units": "rad"}), "z": ("z", z, {"units": "m"})}
         return xr.Dataset(data, coords=coords, attrs=attrs)
@@ -398,118 +458,38 @@ def dissipation_function(flow: FilmFlow) -> np.ndarray:
         \\Phi = \\phi\\,\\frac{12 \\mu}{h}\\left[ W^2 + \\frac{(U_1 - U_2)^2}{12}
                 + (U - U_m)^2 \\right]
 
-    (spec page 02, the module docstring). Its integral is the mechanical drag
-    power: wall shear times wall speed plus flow times pressure drop.
+    (spec page 02, the module docstring); cavitated cells keep only the Couette
+    term (no pressure flow at the cavitation pressure), grooves none (deep,
+    hardly sheared). Its integral is the mechanical drag power: wall shear times wall
+    speed plus flow times pressure drop.
     """
     u, w = _cell_velocities(flow)
     u_mean = 0.5 * (flow.speed_1 + flow.speed_2)
     couette = (flow.speed_1 - flow.speed_2) ** 2 / 12.0
-    shear = 12.0 * flow.viscosity / flow.thickness
-    return flow.fraction * shear * (w**2 + couette + (u - u_mean) ** 2)
+    # At the cavitation pressure there is no pressure flow: the streamers only shear.
+    poiseuille = np.where(flow.cavitated_cells, 0.0, w**2 + (u - u_mean) ** 2)
+    # Over a groove the gap is deep: its shear, and so its dissipation, is negligible.
+    shear = np.where(flow.groove_labels >= 0, 0.0, 12.0 * flow.viscosity / flow.thickness)
+    return flow.fraction * shear * (couette + poiseuille)
 
 
-class _Flows(NamedTuple):
-    """Volumetric flows, m^3/s, of the faces and of what crosses the film's boundary."""
-
-    theta: np.ndarray  # (n_theta, n_z) through theta-face j-1/2, +theta
-    z: np.ndarray  # (n_theta, n_z + 1) through z-faces, +z
-    supplied: np.ndarray  # (n_theta, n_z) entering at sources
-    sunk: np.ndarray  # (n_theta, n_z) leaving into sinks
-    in_start: np.ndarray  # (n_theta,) entering through z = 0
-    in_end: np.ndarray  # (n_theta,) entering through z = L
-
-    @property
-    def leaving(self) -> np.ndarray:
-        """Flow leaving each cell across the film's boundary (sinks, z = 0, z = L)."""
-        out = self.sunk.copy()
-        out[:, 0] += np.maximum(-self.z[:, 0], 0.0)
-        out[:, -1] += np.maximum(self.z[:, -1], 0.0)
-        return out
-
-
-def _face_flows(flow: FilmFlow) -> _Flows:
-    """Face flows and sources: a cell's net outflow is oil supplied to it (< 0: sunk)."""
-    n_theta, n_z = flow.shape
-    f_theta = flow.flux_theta * (flow.length / n_z)
-    f_z = flow.flux_z * (flow.radius * 2.0 * math.pi / n_theta)
-    f_next = np.roll(f_theta, -1, axis=0)
-    source = f_next - f_theta + f_z[:, 1:] - f_z[:, :-1]
-    # A continuity residual at round-off level of the cell's throughflow is no
-    # groove: dropping it keeps noise out of the sink and source flows.
-    through = np.abs(f_theta) + np.abs(f_next) + np.abs(f_z[:, 1:]) + np.abs(f_z[:, :-1])
-    source[np.abs(source) <= _CONTINUITY_ROUNDOFF * through] = 0.0
-    return _Flows(
-        theta=f_theta,
-        z=f_z,
-        supplied=np.maximum(source, 0.0),
-        sunk=np.maximum(-source, 0.0),
-        in_start=np.maximum(f_z[:, 0], 0.0),
-        in_end=np.maximum(-f_z[:, -1], 0.0),
-    )
-
-
-def _interior_faces(flows: _Flows) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Upstream cell, downstream cell and |flow| (m^3/s) of every interior face.
-
-    Cells are numbered ``j * n_z + k``; the theta-faces include the periodic one.
-    """
-    f_theta, f_int = flows.theta, flows.z[:, 1:-1]
-    index = np.arange(f_theta.size).reshape(f_theta.shape)
-    before = np.roll(index, 1, axis=0)  # cell j-1 across theta-face j
-    left, right = index[:, :-1], index[:, 1:]
-    up = np.concatenate(
-        [np.where(f_theta > 0, before, index).ravel(), np.where(f_int > 0, left, right).ravel()]
-    )
-    down = np.concatenate(
-        [np.where(f_theta > 0, index, before).ravel(), np.where(f_int > 0, right, left).ravel()]
-    )
-    flow = np.concatenate([np.abs(f_theta).ravel(), np.abs(f_int).ravel()])
-    keep = (flow > 0) & (up != down)
-    return up[keep], down[keep], flow[keep]
-
-
-def _assemble(
-    faces: tuple[np.ndarray, np.ndarray, np.ndarray], diagonal: np.ndarray
-) -> scipy.sparse.csc_matrix:
-    """Upwind matrix of the cell balances, W/K.
-
-    ``faces`` from :func:`_interior_faces` with the flows times rho c_p;
-    ``diagonal`` holds rho c_p times the flow leaving each cell across the film's
-    boundary plus (H_1 + H_2) A. A face with flow F from cell u to cell d adds
-    rho c_p F to (u, u) and -rho c_p F to (d, u): the oil leaves u and enters d at
-    the temperature of u.
-    """
-    up, down, flow = faces
-    n = diagonal.size
-    rows = np.concatenate([up, down, np.arange(n)])
-    cols = np.concatenate([up, up, np.arange(n)])
-    vals = np.concatenate([flow, -flow, diagonal.ravel()])
-    return scipy.sparse.coo_matrix((vals, (rows, cols)), shape=(n, n)).tocsc()
-
-
-def _determined(
-    faces: tuple[np.ndarray, np.ndarray, np.ndarray], anchored: np.ndarray
+def _wall_coefficient(
+    flow: FilmFlow,
+    lubricant: Lubricant,
+    convection: ConvectionModel,
+    cavitation: CavitationExchange,
 ) -> np.ndarray:
-    """Cells whose temperature the system fixes: those downstream of an anchor.
-
-    An anchored cell exchanges heat with a wall or receives oil from outside (its
-    matrix row is strictly diagonally dominant); every other row is weakly
-    dominant. The matrix is nonsingular exactly when each cell's upstream chain
-    reaches an anchor (a weakly chained diagonally dominant M-matrix, [3]_);
-    a region of closed streamlines that is insulated and fed by nothing fails it.
-    """
-    up, down, _ = faces
-    n = anchored.size
-    anchors = np.flatnonzero(anchored)
-    tails = np.concatenate([up, np.full(anchors.size, n)])  # node n feeds every anchor
-    heads = np.concatenate([down, anchors])
-    graph = scipy.sparse.coo_matrix(
-        (np.ones(tails.size), (tails, heads)), shape=(n + 1, n + 1)
-    ).tocsr()
-    reached = scipy.sparse.csgraph.breadth_first_order(graph, n, return_predecessors=False)
-    determined = np.zeros(n + 1, dtype=bool)
-    determined[reached] = True
-    return determined[:n].reshape(anchored.shape)
+    """H per cell from the local Re = rho |U| h / mu and Pr, cavitation applied."""
+    u, w = _cell_velocities(flow)
+    re = lubricant.density * np.hypot(u, w) * flow.thickness / flow.viscosity
+    pr = prandtl_number(lubricant.specific_heat, flow.viscosity, lubricant.conductivity)
+    h_wall = convection.coefficient(re, pr, flow.thickness, lubricant.conductivity)
+    cavitated = flow.cavitated_cells
+    if cavitation is CavitationExchange.INSULATED:
+        h_wall[cavitated] = 0.0
+    else:
+        h_wall[cavitated] *= flow.fraction[cavitated]
+    return h_wall
 
 
 def solve_film_energy(
@@ -520,15 +500,14 @@ def solve_film_energy(
     convection: ConvectionModel | None = None,
     cavitation: CavitationExchange = CavitationExchange.INSULATED,
     dissipation: Any = None,
-    full_film: float = 1.0 - 1e-9,
 ) -> FilmEnergySolution:
     """Solve the upwinded energy balance of a film for its temperature field.
 
     Parameters
     ----------
     flow : FilmFlow
-        Geometry, fluxes, fraction, viscosity and wall speeds (fixed: the energy
-        equation is then linear in T).
+        Geometry, fluxes, fraction, grooves, viscosity and wall speeds (fixed: the
+        energy equation is then linear in T).
     conditions : FilmThermalConditions
         Wall, supply and inlet temperatures, degC.
     lubricant : Lubricant
@@ -537,11 +516,10 @@ def solve_film_energy(
         Film-wall coefficients; default :class:`ConvectionModel` (laminar plane
         channel, Gnielinski above the transition).
     cavitation : CavitationExchange
-        Wall exchange of cavitated cells (fraction below ``full_film``).
+        Wall exchange of the cells ``flow.cavitated_cells``.
     dissipation : array_like (n_theta, n_z), optional
-        Dissipation per unit area, W/m^2, replacing :func:`dissipation_function`.
-    full_film : float
-        Cells with fraction below this count as cavitated.
+        Dissipation per unit area, W/m^2, replacing :func:`dissipation_function`
+        (e.g. the film solver's own ``dissipation`` field).
 
     Returns
     -------
@@ -550,102 +528,93 @@ def solve_film_energy(
         streamlines neither exchanges heat nor receives inflow.
     """
     convection = ConvectionModel() if convection is None else convection
-    temps = conditions.resolved(flow.shape)
+    n_theta, n_z = flow.shape
+    temps = conditions.resolved(flow.shape, flow.n_grooves)
     area = flow.cell_area
     rho_cp = lubricant.density * lubricant.specific_heat
     phi = dissipation_function(flow) if dissipation is None else dissipation
     phi = _field("dissipation", phi, flow.shape)
-    h_wall = _wall_coefficient(flow, lubricant, convection, cavitation, full_film)
-    flows = _face_flows(flow)
-    rhs = phi * area + h_wall * area * (temps.wall_1 + temps.wall_2)
-    rhs += rho_cp * flows.supplied * temps.supply
-    rhs[:, 0] += rho_cp * flows.in_start * temps.start
-    rhs[:, -1] += rho_cp * flows.in_end * temps.end
-    temperature, status, message = _linear_solve(
-        flows, rho_cp, 2.0 * h_wall * area, rhs, 0.5 * (temps.wall_1 + temps.wall_2)
+    h_wall = _wall_coefficient(flow, lubricant, convection, cavitation)
+    flows = network.cell_flows(
+        flow.flux_theta * (flow.length / n_z),
+        flow.flux_z * (flow.radius * 2.0 * math.pi / n_theta),
+        flow.groove_labels,
+        flow.n_grooves,
     )
-    return _collect(flow, temperature, status, message, temps, h_wall, phi * area, rho_cp, flows)
-
-
-def _linear_solve(
-    flows: _Flows, rho_cp: float, exchange: np.ndarray, rhs: np.ndarray, wall_mean: np.ndarray
-) -> tuple[np.ndarray, EnergyStatus, str]:
-    """Temperature from the cell balances; cells that touch nothing are pinned."""
-    up, down, face_flow = _interior_faces(flows)
-    faces = (up, down, rho_cp * face_flow)
-    anchored = (exchange > 0) | (flows.supplied > 0)
-    anchored[:, 0] |= flows.in_start > 0
-    anchored[:, -1] |= flows.in_end > 0
-    leaving = flows.leaving
-    # A cell without flow or wall contact holds no oil that moves and touches no
-    # other cell: pin it to the wall mean (it drops out of the balance).
-    empty = ~anchored & (leaving == 0)
-    empty.flat[np.concatenate([up, down])] = False
-    undetermined = ~(_determined(faces, anchored) | empty)
-    note = f"; {int(empty.sum())} cells without flow or wall contact" if empty.any() else ""
-    if np.any(undetermined):
-        message = (
-            f"{int(undetermined.sum())} cells lie on closed streamlines with no inflow and no "
-            f"wall exchange: their temperature has no steady state{note}"
-        )
-        return np.full(rhs.shape, math.nan), EnergyStatus.SINGULAR, message
-    diagonal = np.where(empty, 1.0, rho_cp * leaving + exchange)
-    rhs = np.where(empty, wall_mean, rhs)
-    try:
-        temperature = scipy.sparse.linalg.splu(_assemble(faces, diagonal)).solve(rhs.ravel())
-    except RuntimeError as exc:  # guarded by _determined; kept for exact zero pivots
-        return np.full(rhs.shape, math.nan), EnergyStatus.SINGULAR, f"sparse LU: {exc}{note}"
-    return temperature.reshape(rhs.shape), EnergyStatus.SOLVED, f"sparse LU solve{note}"
-
-
-def _wall_coefficient(
-    flow: FilmFlow,
-    lubricant: Lubricant,
-    convection: ConvectionModel,
-    cavitation: CavitationExchange,
-    full_film: float,
-) -> np.ndarray:
-    """H per cell from the local Re = rho |U| h / mu and Pr, cavitation applied."""
-    u, w = _cell_velocities(flow)
-    re = lubricant.density * np.hypot(u, w) * flow.thickness / flow.viscosity
-    pr = prandtl_number(lubricant.specific_heat, flow.viscosity, lubricant.conductivity)
-    h_wall = convection.coefficient(re, pr, flow.thickness, lubricant.conductivity)
-    cavitated = flow.fraction < full_film
-    if cavitation is CavitationExchange.INSULATED:
-        h_wall[cavitated] = 0.0
-    else:
-        h_wall[cavitated] *= flow.fraction[cavitated]
-    return h_wall
+    edges = network.network_edges(flows)
+    boundary = network.boundary_terms(flows, temps.start, temps.end, temps.supply)
+    no_grooves = np.zeros(flow.n_grooves)
+    nodes, solved, message = network.solve_network(
+        edges,
+        boundary,
+        rho_cp,
+        exchange=np.concatenate([(2.0 * h_wall * area).ravel(), no_grooves]),
+        source=np.concatenate(
+            [(phi * area + h_wall * area * (temps.wall_1 + temps.wall_2)).ravel(), no_grooves]
+        ),
+        pinned_value=np.concatenate([(0.5 * (temps.wall_1 + temps.wall_2)).ravel(), temps.supply]),
+    )
+    status = EnergyStatus.SOLVED if solved else EnergyStatus.SINGULAR
+    temperature, groove_temperature = (
+        nodes[: n_theta * n_z].reshape(flow.shape),
+        nodes[n_theta * n_z :],
+    )
+    return _collect(
+        flow,
+        temperature,
+        groove_temperature,
+        status,
+        message,
+        temps,
+        h_wall,
+        phi * area,
+        rho_cp,
+        flows,
+    )
 
 
 def _collect(
     flow: FilmFlow,
     temperature: np.ndarray,
+    groove_temperature: np.ndarray,
     status: EnergyStatus,
     message: str,
     temps: _Temperatures,
     h_wall: np.ndarray,
     dissipated: np.ndarray,
     rho_cp: float,
-    flows: _Flows,
+    flows: network.CellFlows,
 ) -> FilmEnergySolution:
     """Heat flows, boundary streams and the global balance residual."""
     area = flow.cell_area
     heat_1 = h_wall * area * (temps.wall_1 - temperature)
     heat_2 = h_wall * area * (temps.wall_2 - temperature)
+    returned = np.maximum(-flows.groove_net, 0.0)
     streams = {
         "inlet_start": OilStream.mixed(flows.in_start, temps.start),
         "inlet_end": OilStream.mixed(flows.in_end, temps.end),
-        "sources": OilStream.mixed(flows.supplied, temps.supply),
-        "exit_start": OilStream.mixed(np.maximum(-flows.z[:, 0], 0.0), temperature[:, 0]),
-        "exit_end": OilStream.mixed(np.maximum(flows.z[:, -1], 0.0), temperature[:, -1]),
-        "sinks": OilStream.mixed(flows.sunk, temperature),
+        "sources": OilStream.mixed(np.maximum(flows.groove_net, 0.0), temps.supply),
+        "unbalanced": OilStream.mixed(flows.appearing, temperature),
+        "exit_start": OilStream.mixed(flows.out_start, temperature[:, 0]),
+        "exit_end": OilStream.mixed(flows.out_end, temperature[:, -1]),
+        "sinks": OilStream.mixed(
+            np.concatenate([flows.vanishing.ravel(), returned]),
+            np.concatenate([temperature.ravel(), groove_temperature]),
+        ),
     }
-    out = sum(streams[name].enthalpy for name in ("exit_start", "exit_end", "sinks"))
-    into = sum(streams[name].enthalpy for name in ("inlet_start", "inlet_end", "sources"))
+    out = sum(streams[name].enthalpy for name in _STREAMS_OUT)
+    into = sum(streams[name].enthalpy for name in _STREAMS_IN)
     carried = rho_cp * (out - into)
     residual = carried - float(dissipated.sum()) - float(heat_1.sum()) - float(heat_2.sum())
-    for arr in (temperature, heat_1, heat_2, dissipated, h_wall):
+    for arr in (
+        temperature,
+        groove_temperature,
+        heat_1,
+        heat_2,
+        dissipated,
+        h_wall,
+        flows.groove_net,
+    ):
         arr.setflags(write=False)
     return FilmEnergySolution(
         temperature=temperature,
@@ -653,11 +622,12 @@ def _collect(
         heat_wall_2=heat_2,
         dissipation=dissipated,
         heat_transfer_coefficient=h_wall,
+        groove_temperature=groove_temperature,
+        groove_flow=flows.groove_net,
         energy_carried=carried,
         balance_residual=residual,
         status=status,
         message=message,
-        radius=flow.radius,
         length=flow.length,
         **streams,
     )
