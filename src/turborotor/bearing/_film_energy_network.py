@@ -224,7 +224,17 @@ def solve_network(
         (np.concatenate([a, -a, diagonal]), (rows, cols)), shape=(n, n)
     ).tocsc()
     try:
-        temperature = scipy.sparse.linalg.splu(matrix).solve(rhs)
+        # A nonsingular M-matrix factors without pivoting under any symmetric
+        # ordering, with bounded growth (it is diagonally dominant): that lets
+        # SuperLU use a fill-reducing ordering of A + A^T, about twice as fast
+        # here as its default column ordering with partial pivoting.
+        lu = scipy.sparse.linalg.splu(
+            matrix,
+            permc_spec="MMD_AT_PLUS_A",
+            diag_pivot_thresh=0.0,
+            options={"SymmetricMode": True},
+        )
+        temperature = lu.solve(rhs)
     except RuntimeError as exc:  # _determined rules this out; kept for exact zero pivots
         return np.full(n, math.nan), False, f"sparse LU: {exc}{note}"
     return temperature, True, f"sparse LU solve{note}"
