@@ -144,6 +144,13 @@ CASES = [
         "analysis.speeds.start",
         "write shaft speeds in rpm, krpm, rps or rad/s",
     ),
+    (
+        'speeds = { start = "20 krpm", stop = "220 krpm", count = 101 }',
+        'speeds = ["3 krpm", "2 krpm"]',
+        0,
+        "analysis.unbalance.speeds",
+        "strictly increasing; entry 1 ('2 krpm') does not exceed entry 0 ('3 krpm')",
+    ),
     ('grade = "100 mm/s"', 'grade = "100 mm"', 0, "analysis.balance.grade", "is not a velocity"),
 ]
 

@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-from turborotor.io._reader import MISSING, Table
+from turborotor.io._reader import MISSING, Table, check_speeds
 from turborotor.io._stations import BodyIndex, station_ref
 from turborotor.model import (
     AnalysisSettings,
@@ -27,10 +27,12 @@ def read_speeds(tab: Table, key: str, default: Any = MISSING) -> np.ndarray:
     value = tab.raw(key, default)
     if key not in tab.data:
         return value
+    written = None
     if isinstance(value, list):
         if not value:
             tab.fail(key, "must hold at least one speed")
         speeds = np.array([tab.convert((key, i), v, "speed") for i, v in enumerate(value)])
+        written = value
     elif isinstance(value, dict):
         sub = tab.table(key)
         if sub.has("values"):
@@ -41,6 +43,7 @@ def read_speeds(tab: Table, key: str, default: Any = MISSING) -> np.ndarray:
                 if isinstance(item, bool) or not isinstance(item, int | float):
                     sub.fail(("values", i), f"entry {i} is {item!r}, expected a number")
             speeds = np.asarray(numbers, dtype=float) * scale
+            written = [f"{n:g} {unit}" for n in numbers]
         else:
             start = sub.quantity("start", "speed", sign="nonnegative")
             stop = sub.quantity("stop", "speed", sign="nonnegative")
@@ -53,14 +56,7 @@ def read_speeds(tab: Table, key: str, default: Any = MISSING) -> np.ndarray:
         tab.fail(key, f"expected a list of speeds or a table, got {value!r}")
     if speeds.size == 0:
         tab.fail(key, "must hold at least one speed")
-    if speeds[0] < 0:
-        tab.fail(key, "speeds must not be negative")
-    steps = np.diff(speeds) <= 0
-    if np.any(steps):
-        i = int(np.argmax(steps)) + 1
-        tab.fail(
-            key, f"speeds must be strictly increasing; entry {i} does not exceed entry {i - 1}"
-        )
+    check_speeds(tab, key, speeds, written)
     return speeds
 
 

@@ -18,7 +18,7 @@ from typing import Any, NoReturn
 from turborotor.io._toml_lines import LineMap, Path
 from turborotor.units import UnitError, parse_quantity
 
-__all__ = ["MISSING", "Context", "ModelFileError", "Table", "format_path"]
+__all__ = ["MISSING", "Context", "ModelFileError", "Table", "check_speeds", "format_path"]
 
 MISSING: Any = object()
 
@@ -245,3 +245,20 @@ def check_value(
         table.fail(key, f"must be positive, got {shown}")
     if sign == "nonnegative" and value < 0:
         table.fail(key, f"must not be negative, got {shown}")
+
+
+def check_speeds(table: Table, key: str, speeds, written: list[Any] | None = None) -> None:
+    """Raise at ``key`` unless ``speeds`` are non-negative and strictly increasing.
+
+    ``written`` are the values as the file gives them, quoted in the message.
+    """
+    shown = written if written is not None else [f"{s:g} rad/s" for s in speeds]
+    if speeds[0] < 0:
+        table.fail(key, f"speeds must not be negative, got {shown[0]!r}")
+    for i in range(1, len(speeds)):
+        if speeds[i] <= speeds[i - 1]:
+            table.fail(
+                key,
+                f"speeds must be strictly increasing; entry {i} ({shown[i]!r}) does not "
+                f"exceed entry {i - 1} ({shown[i - 1]!r})",
+            )

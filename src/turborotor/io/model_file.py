@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from turborotor.io._analysis_section import read_analysis
-from turborotor.io._reader import Context, ModelFileError, Table
+from turborotor.io._reader import Context, ModelFileError, Table, check_speeds
 from turborotor.io._stations import BodyIndex, station_index, station_ref
 from turborotor.io._toml_lines import LineMap
 from turborotor.model import (
@@ -308,16 +308,7 @@ def read_coefficients(tab: Table) -> CoefficientTable:
         column = tab.array("speed")
         speeds = _column(tab, "speed", len(column)) * scale
         size = speeds.size
-        if speeds[0] < 0:
-            tab.fail("speed", f"speeds must not be negative, got {column[0]!r}")
-        steps = np.diff(speeds) <= 0
-        if np.any(steps):
-            i = int(np.argmax(steps)) + 1
-            tab.fail(
-                "speed",
-                f"speeds must be strictly increasing; entry {i} ({column[i]!r}) does not "
-                f"exceed entry {i - 1} ({column[i - 1]!r})",
-            )
+        check_speeds(tab, "speed", speeds, column)
     values = {"k": np.zeros((speeds.size, 2, 2)), "c": np.zeros((speeds.size, 2, 2))}
     for kind, matrix in values.items():
         for suffix, (i, j) in _COMPONENTS.items():
