@@ -382,7 +382,7 @@ def test_dry_cells_are_pinned_and_reported():
     dry = dataclasses.replace(flow, flux_z=flux_z, fraction=fraction)
     sol = solve_film_energy(dry, _conditions(180.0, 140.0, 120.0), OIL)
     assert sol.status is EnergyStatus.SOLVED
-    assert "4 cells without flow or wall contact" in sol.message
+    assert "4 cells or grooves without flow or wall contact" in sol.message
     np.testing.assert_array_equal(sol.temperature[2], 160.0)
     assert sol.relative_balance_residual < BALANCE_ROUNDOFF
 

@@ -155,10 +155,21 @@ def boundary_terms(
     )
 
 
-def _determined(edges: tuple[np.ndarray, ...], anchored: np.ndarray) -> np.ndarray:
-    """Nodes downstream of an anchor (breadth-first search from a virtual source)."""
+def _classify(
+    edges: tuple[np.ndarray, ...], boundary: Boundary, exchange: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Empty nodes (no flow, no wall) and undetermined ones (no anchor upstream).
+
+    An anchor touches a wall or receives oil at a given temperature; a node's
+    temperature is fixed when a breadth-first search from a virtual source that
+    feeds every anchor reaches it along the flow.
+    """
     up, down, _ = edges
-    n = anchored.size
+    n = exchange.size
+    anchored = boundary.anchored | (exchange > 0)
+    touched = np.zeros(n, dtype=bool)
+    touched[up] = touched[down] = True
+    empty = ~anchored & ~touched & (boundary.leaving == 0)
     anchors = np.flatnonzero(anchored)
     tails = np.concatenate([up, np.full(anchors.size, n)])
     heads = np.concatenate([down, anchors])
@@ -168,7 +179,7 @@ def _determined(edges: tuple[np.ndarray, ...], anchored: np.ndarray) -> np.ndarr
     reached = scipy.sparse.csgraph.breadth_first_order(graph, n, return_predecessors=False)
     determined = np.zeros(n + 1, dtype=bool)
     determined[reached] = True
-    return determined[:n]
+    return empty, ~(determined[:n] | empty)
 
 
 def solve_network(
@@ -203,12 +214,10 @@ def solve_network(
     """
     up, down, flow = edges
     n = exchange.size
-    anchored = boundary.anchored | (exchange > 0)
-    touched = np.zeros(n, dtype=bool)
-    touched[up] = touched[down] = True
-    empty = ~anchored & ~touched & (boundary.leaving == 0)
-    note = f"; {int(empty.sum())} cells without flow or wall contact" if empty.any() else ""
-    undetermined = ~(_determined(edges, anchored) | empty)
+    empty, undetermined = _classify(edges, boundary, exchange)
+    note = (
+        f"; {int(empty.sum())} cells or grooves without flow or wall contact" if empty.any() else ""
+    )
     if np.any(undetermined):
         message = (
             f"{int(undetermined.sum())} cells lie on closed streamlines with no inflow and no "
@@ -235,6 +244,6 @@ def solve_network(
             options={"SymmetricMode": True},
         )
         temperature = lu.solve(rhs)
-    except RuntimeError as exc:  # _determined rules this out; kept for exact zero pivots
+    except RuntimeError as exc:  # _classify rules this out; kept for exact zero pivots
         return np.full(n, math.nan), False, f"sparse LU: {exc}{note}"
     return temperature, True, f"sparse LU solve{note}"

@@ -528,46 +528,40 @@ def solve_film_energy(
         streamlines neither exchanges heat nor receives inflow.
     """
     convection = ConvectionModel() if convection is None else convection
-    n_theta, n_z = flow.shape
     temps = conditions.resolved(flow.shape, flow.n_grooves)
-    area = flow.cell_area
     rho_cp = lubricant.density * lubricant.specific_heat
     phi = dissipation_function(flow) if dissipation is None else dissipation
-    phi = _field("dissipation", phi, flow.shape)
+    dissipated = _field("dissipation", phi, flow.shape) * flow.cell_area
     h_wall = _wall_coefficient(flow, lubricant, convection, cavitation)
+    n_theta, n_z = flow.shape
     flows = network.cell_flows(
         flow.flux_theta * (flow.length / n_z),
         flow.flux_z * (flow.radius * 2.0 * math.pi / n_theta),
         flow.groove_labels,
         flow.n_grooves,
     )
-    edges = network.network_edges(flows)
-    boundary = network.boundary_terms(flows, temps.start, temps.end, temps.supply)
+    conductance = h_wall * flow.cell_area
     no_grooves = np.zeros(flow.n_grooves)
     nodes, solved, message = network.solve_network(
-        edges,
-        boundary,
+        network.network_edges(flows),
+        network.boundary_terms(flows, temps.start, temps.end, temps.supply),
         rho_cp,
-        exchange=np.concatenate([(2.0 * h_wall * area).ravel(), no_grooves]),
+        exchange=np.concatenate([2.0 * conductance.ravel(), no_grooves]),
         source=np.concatenate(
-            [(phi * area + h_wall * area * (temps.wall_1 + temps.wall_2)).ravel(), no_grooves]
+            [(dissipated + conductance * (temps.wall_1 + temps.wall_2)).ravel(), no_grooves]
         ),
         pinned_value=np.concatenate([(0.5 * (temps.wall_1 + temps.wall_2)).ravel(), temps.supply]),
     )
+    cells = nodes[: flow.thickness.size].reshape(flow.shape)
     status = EnergyStatus.SOLVED if solved else EnergyStatus.SINGULAR
-    temperature, groove_temperature = (
-        nodes[: n_theta * n_z].reshape(flow.shape),
-        nodes[n_theta * n_z :],
-    )
     return _collect(
         flow,
-        temperature,
-        groove_temperature,
+        (cells, nodes[cells.size :]),
         status,
         message,
         temps,
         h_wall,
-        phi * area,
+        dissipated,
         rho_cp,
         flows,
     )
@@ -575,8 +569,7 @@ def solve_film_energy(
 
 def _collect(
     flow: FilmFlow,
-    temperature: np.ndarray,
-    groove_temperature: np.ndarray,
+    nodes: tuple[np.ndarray, np.ndarray],
     status: EnergyStatus,
     message: str,
     temps: _Temperatures,
@@ -585,7 +578,11 @@ def _collect(
     rho_cp: float,
     flows: network.CellFlows,
 ) -> FilmEnergySolution:
-    """Heat flows, boundary streams and the global balance residual."""
+    """Heat flows, boundary streams and the global balance residual.
+
+    ``nodes`` holds the cell temperatures (n_theta, n_z) and the groove ones.
+    """
+    temperature, groove_temperature = nodes
     area = flow.cell_area
     heat_1 = h_wall * area * (temps.wall_1 - temperature)
     heat_2 = h_wall * area * (temps.wall_2 - temperature)
