@@ -273,7 +273,12 @@ def planar_matrices(
     if np.any(finite):
         K_s = np.einsum("nq,nqi,nqj->nij", wL, gamma, gamma)
         K[finite] += K_s[finite] * kGA[finite, None, None]
-    return M_t, M_r, K
+    # exact symmetry (the quadrature sums differ in the last bit between i-j and j-i)
+    return _sym(M_t), _sym(M_r), _sym(K)
+
+
+def _sym(a: np.ndarray) -> np.ndarray:
+    return 0.5 * (a + np.swapaxes(a, -1, -2))
 
 
 def element_matrices(

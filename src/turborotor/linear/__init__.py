@@ -1,0 +1,35 @@
+"""Linear rotordynamics of the assembled rotor + ring model.
+
+=================  ===========================================================
+module             contents
+=================  ===========================================================
+``freefree``       :func:`free_free_modes`: elastic modes of one body alone
+``eigen``          :func:`damped_modes`, :func:`campbell`: complex modes,
+                   damping and stability versus speed (:class:`EigenMethod`)
+``unbalance``      :func:`unbalance_response`: synchronous response to the
+                   imbalances; :func:`imbalance_forces`
+``classify``       whirl direction and shape labels of modes
+                   (:func:`whirl_direction`, :class:`ModeClassifier`)
+``balance``        :func:`balance_quality`: ISO 1940 permissible imbalance
+                   (:class:`BalanceQuality`)
+=================  ===========================================================
+"""
+
+from turborotor.linear.balance import BalanceQuality, balance_quality
+from turborotor.linear.classify import ModeClassifier, whirl_direction
+from turborotor.linear.eigen import EigenMethod, campbell, damped_modes
+from turborotor.linear.freefree import free_free_modes
+from turborotor.linear.unbalance import imbalance_forces, unbalance_response
+
+__all__ = [
+    "BalanceQuality",
+    "EigenMethod",
+    "ModeClassifier",
+    "balance_quality",
+    "campbell",
+    "damped_modes",
+    "free_free_modes",
+    "imbalance_forces",
+    "unbalance_response",
+    "whirl_direction",
+]

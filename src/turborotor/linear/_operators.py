@@ -1,0 +1,100 @@
+"""Per-speed system matrices on one fixed sparsity pattern.
+
+The linear analyses need, at every shaft speed Omega, combinations such as
+
+.. math::
+
+    Z(\\Omega) = K + K_c(\\Omega) - \\Omega^2 M + i \\Omega \\left(C_c(\\Omega) + \\Omega G\\right)
+
+(the dynamic stiffness of the synchronous response) or
+``K_t = K + K_c`` and ``C_t = C_c + Omega G`` (the eigenproblem). Adding sparse
+matrices speed by speed would rebuild index arrays every time; instead every
+matrix is stored as a data vector aligned with the union pattern of M, K, G and
+the connections, so that a combination at one speed is a few vector operations
+and one CSC constructor.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+
+from turborotor.rotor import AssembledModel
+
+__all__ = ["SpeedOperators", "node_coords", "speed_coords"]
+
+
+def node_coords(model: AssembledModel) -> dict[str, tuple]:
+    """Coordinates ``body``, ``station``, ``z`` on the dimension ``node``."""
+    dm = model.dof_map
+    return {
+        "node": ("node", np.arange(dm.n_nodes)),
+        "body": ("node", dm.node_body.astype(str)),
+        "station": ("node", dm.node_station.astype(int)),
+        "z": ("node", dm.node_z.astype(float)),
+    }
+
+
+def speed_coords(speeds: np.ndarray) -> dict[str, tuple]:
+    """Coordinates ``speed`` (rpm) and ``speed_rad_s`` on the dimension ``speed``."""
+    return {
+        "speed": ("speed", speeds * 60.0 / (2.0 * np.pi), {"units": "rpm"}),
+        "speed_rad_s": ("speed", speeds, {"units": "rad/s"}),
+    }
+
+
+class SpeedOperators:
+    """Aligned data of M, K, G and the connection entries of a model.
+
+    Parameters
+    ----------
+    model : AssembledModel
+    """
+
+    def __init__(self, model: AssembledModel) -> None:
+        n = model.n_dof
+        pat = model.pattern
+        ones = sp.csr_matrix((np.ones(pat.rows.size), (pat.rows, pat.cols)), shape=(n, n))
+        union = (abs(model.M) + abs(model.K) + abs(model.G) + ones).tocsc()
+        union.sort_indices()
+        self.n = n
+        self.indices = union.indices.copy()
+        self.indptr = union.indptr.copy()
+        cols = np.repeat(np.arange(n), np.diff(self.indptr))
+        self._keys = cols.astype(np.int64) * n + self.indices
+        self.M = self._align(model.M)
+        self.K = self._align(model.K)
+        self.G = self._align(model.G)
+        self._conn_pos = self._positions(pat.rows, pat.cols)
+        self._pattern = pat
+        self._M_csr = model.M.tocsr()
+
+    def _positions(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+        keys = cols.astype(np.int64) * self.n + rows
+        pos = np.searchsorted(self._keys, keys)
+        if pos.size and not np.array_equal(self._keys[np.minimum(pos, self._keys.size - 1)], keys):
+            raise RuntimeError("matrix entry outside the union pattern")
+        return pos
+
+    def _align(self, mat: sp.spmatrix) -> np.ndarray:
+        coo = mat.tocoo()
+        out = np.zeros(self._keys.size)
+        np.add.at(out, self._positions(coo.row, coo.col), coo.data)
+        return out
+
+    def coefficients(self, speeds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Connection coefficients K and C at each speed, shape (n_speeds, n_conn, 2, 2)."""
+        return self._pattern.coefficients(speeds)
+
+    def aligned(self, coefficients: np.ndarray) -> np.ndarray:
+        """Aligned data of ``sum B K B^T`` for coefficients of shape (n_conn, 2, 2)."""
+        vals = self._pattern.values(coefficients)
+        return np.bincount(self._conn_pos, weights=vals, minlength=self._keys.size)
+
+    def csc(self, data: np.ndarray) -> sp.csc_matrix:
+        """A CSC matrix of the union pattern holding ``data``."""
+        return sp.csc_matrix((data, self.indices, self.indptr), shape=(self.n, self.n))
+
+    def mass_matvec(self, x: np.ndarray) -> np.ndarray:
+        """``M @ x``."""
+        return self._M_csr @ x

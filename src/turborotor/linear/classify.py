@@ -1,0 +1,163 @@
+"""Whirl direction and shape labels of complex modes.
+
+A mode ``q(t) = Re(Q e^{lambda t})`` with ``lambda = -zeta omega + i omega``
+(omega > 0) moves each station on an ellipse. With the complex amplitudes X and Y
+of the translations, the motion splits into two circles,
+
+.. math::
+
+    x + i y = \\tfrac12 (X + iY) e^{i\\omega t}
+            + \\tfrac12 \\overline{(X - iY)}\\, e^{-i\\omega t},
+
+a forward one (turning positively about +z, with the shaft) of radius
+``|X + iY| / 2`` and a backward one of radius ``|X - iY| / 2``. The orbit turns
+forward when the forward circle is the larger, i.e. when ``Im(conj(X) Y) < 0``
+(the mean angular momentum ``x y' - y x' = -omega Im(conj(X) Y)`` is positive).
+The whirl of a mode is that of its dominant station, the node with the largest
+translational amplitude ``|X|^2 + |Y|^2``; a straight-line orbit has none (0).
+
+The shape label combines the body that holds most of the mode's kinetic
+energy ``Q_b^H M_b Q_b`` (rotor or ring) with a shape of that body's lateral
+motion ``w(z)`` (the dominant circle, ``X + iY`` for a forward mode,
+``X - iY`` for a backward one):
+
+- ``bending`` when more than :data:`BENDING_FRACTION` of the mass-weighted
+  norm of ``w`` lies outside its best rigid-body fit ``a + b (z - z_m)``
+  (mass-weighted least squares, ``z_m`` the centre of mass);
+- otherwise ``cylindrical`` when the rigid fit moves the two ends of the body in
+  phase (``Re(w_0 conj(w_1)) > 0``: no node between the ends), and ``conical``
+  when it moves them in opposition (a node between the ends).
+
+These rules name the usual modes of a rotor on bearings and of a floating ring;
+they are labels for plots and tables, not a modal decomposition.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from turborotor.rotor import AssembledModel
+
+__all__ = ["BENDING_FRACTION", "PLANAR_TOL", "ModeClassifier", "whirl_direction"]
+
+#: share of the mass-weighted squared norm of w outside the rigid fit above which
+#: a shape is called bending (0.25: a quarter of the kinetic energy is elastic)
+BENDING_FRACTION = 0.25
+
+
+#: an orbit whose swept area 2 |Im(conj(X) Y)| is below this share of
+#: |X|^2 + |Y|^2 is a straight line (no whirl sense); 1e-6 is far above round-off
+#: and far below the ellipticity of any physical whirl
+PLANAR_TOL = 1e-6
+
+
+def whirl_direction(shapes: np.ndarray) -> np.ndarray:
+    """+1 (forward) or -1 (backward) for each mode, from its dominant station.
+
+    Parameters
+    ----------
+    shapes : ndarray, complex, shape (n_modes, n_nodes, 4)
+        Mode shapes in the node DOFs ``[x, y, theta_x, theta_y]``.
+
+    Returns
+    -------
+    ndarray of int, shape (n_modes,)
+        +1 forward, -1 backward, 0 for a (nearly) straight-line orbit, which has no
+        sense of whirl (a planar mode of a non-spinning isotropic system, whose
+        degenerate pair the solver may return in any combination).
+    """
+    X, Y = shapes[..., 0], shapes[..., 1]
+    dominant = np.argmax(np.abs(X) ** 2 + np.abs(Y) ** 2, axis=-1)
+    Xd = np.take_along_axis(X, dominant[:, None], axis=-1)[:, 0]
+    Yd = np.take_along_axis(Y, dominant[:, None], axis=-1)[:, 0]
+    h = np.imag(np.conj(Xd) * Yd)
+    planar = np.abs(h) <= PLANAR_TOL * (np.abs(Xd) ** 2 + np.abs(Yd) ** 2)
+    return np.where(planar, 0, np.where(h < 0.0, 1, -1))
+
+
+class ModeClassifier:
+    """Whirl and shape labels of the modes of one model (body data computed once).
+
+    Parameters
+    ----------
+    model : AssembledModel
+    """
+
+    def __init__(self, model: AssembledModel) -> None:
+        dm = model.dof_map
+        roles = {model.system.rotor.name: "rotor"}
+        if model.system.ring is not None:
+            roles[model.system.ring.name] = "ring"
+        self._bodies = []
+        for name in dm.bodies:
+            M = model.body_matrices(name).M.tocsr()
+            x = np.arange(0, M.shape[0], 4)
+            # row sums of the x-x block: each station's share of the translating mass
+            masses = np.asarray(M[x][:, x].sum(axis=1)).ravel()
+            z = dm.node_z[dm.body_nodes(name)]
+            self._bodies.append((roles.get(name, name), dm.body_dofs(name), M, z, masses))
+
+    def energy_shares(self, shapes: np.ndarray) -> np.ndarray:
+        """Share of each body in ``Q^H M Q`` for each mode.
+
+        Parameters
+        ----------
+        shapes : ndarray, complex, shape (n_modes, n_dof)
+
+        Returns
+        -------
+        ndarray, shape (n_modes, n_bodies)
+            Rows sum to 1; columns in the order of the model's bodies.
+        """
+        energies = []
+        for _, dofs, M, _, _ in self._bodies:
+            q = shapes[:, dofs]
+            energies.append(np.real(np.sum(np.conj(q) * (M @ q.T).T, axis=-1)))
+        e = np.stack(energies, axis=-1)
+        return e / np.sum(e, axis=-1, keepdims=True)
+
+    def shapes(self, shapes: np.ndarray, whirl: np.ndarray) -> np.ndarray:
+        """Labels such as ``"rotor conical"`` or ``"ring cylindrical"``.
+
+        Parameters
+        ----------
+        shapes : ndarray, complex, shape (n_modes, n_dof)
+        whirl : ndarray of int, shape (n_modes,)
+            +1 forward, -1 backward, 0 planar (selects the circle ``X + iY`` or
+            ``X - iY`` that describes each station).
+
+        Returns
+        -------
+        ndarray of str, shape (n_modes,)
+        """
+        owner = np.argmax(self.energy_shares(shapes), axis=-1)
+        labels = np.empty(shapes.shape[0], dtype=object)
+        for b, (role, dofs, _, z, masses) in enumerate(self._bodies):
+            sel = np.flatnonzero(owner == b)
+            if sel.size == 0:
+                continue
+            q = shapes[sel][:, dofs].reshape(sel.size, -1, 4)
+            sign = np.where(whirl[sel] < 0, -1.0, 1.0)[:, None]
+            elastic, ends = _rigid_shape(q[..., 0] + 1j * sign * q[..., 1], z, masses)
+            kind = np.where(
+                elastic > BENDING_FRACTION,
+                "bending",
+                np.where(ends > 0.0, "cylindrical", "conical"),
+            )
+            labels[sel] = [f"{role} {k}" for k in kind]
+        return labels.astype(str)
+
+
+def _rigid_shape(w: np.ndarray, z: np.ndarray, m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Elastic fraction and end-phase product of lateral shapes ``w`` (n_modes, n_st)."""
+    z_m = np.sum(m * z) / np.sum(m)
+    basis = np.stack([np.ones_like(z), z - z_m], axis=-1)  # (n_st, 2)
+    sw = np.sqrt(m)[:, None]
+    coef, *_ = np.linalg.lstsq(sw * basis, (sw * w.T), rcond=None)  # (2, n_modes)
+    fit = (basis @ coef).T
+    norm = np.sum(m * np.abs(w) ** 2, axis=-1)
+    resid = np.sum(m * np.abs(w - fit) ** 2, axis=-1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        elastic = np.where(norm > 0.0, resid / norm, 0.0)
+    ends = np.real(fit[:, 0] * np.conj(fit[:, -1]))
+    return elastic, ends
