@@ -488,3 +488,26 @@ def test_bad_temperature_shape():
     )
     with pytest.raises(ValueError, match="wall_temperature_1 must be a number or an array"):
         solve_film_energy(flow, conditions, OIL)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"wall_temperature_1": math.nan}, "wall_temperature_1 holds non-finite"),
+        ({"supply_temperature": "hot"}, "supply_temperature must be a number"),
+        ({"inlet_temperature_end": [120.0, math.inf]}, "inlet_temperature_end holds non-finite"),
+    ],
+)
+def test_bad_temperatures_are_refused_at_construction(kwargs, message):
+    base = {"wall_temperature_1": 200.0, "wall_temperature_2": 150.0, "supply_temperature": 120.0}
+    with pytest.raises(ValueError, match=message):
+        FilmThermalConditions(**(base | kwargs))
+
+
+def test_per_groove_supply_needs_inlet_temperatures():
+    flow = _uniform_flow(4, 3, q_z=1e-6, grooves=np.zeros((4, 3), int))
+    conditions = FilmThermalConditions(
+        wall_temperature_1=200.0, wall_temperature_2=150.0, supply_temperature=[120.0]
+    )
+    with pytest.raises(ValueError, match="inlet_temperature_start is needed"):
+        solve_film_energy(flow, conditions, OIL)

@@ -285,6 +285,15 @@ class FilmThermalConditions:
     inlet_temperature_start: Any = None
     inlet_temperature_end: Any = None
 
+    def __post_init__(self) -> None:
+        # Shapes depend on the grid and are checked by resolved(); values here.
+        for name in ("wall_temperature_1", "wall_temperature_2", "supply_temperature"):
+            _field(name, getattr(self, name), np.shape(getattr(self, name)))
+        for name in ("inlet_temperature_start", "inlet_temperature_end"):
+            value = getattr(self, name)
+            if value is not None:
+                _field(name, value, np.shape(value))
+
     def resolved(self, shape: tuple[int, int], n_grooves: int) -> _Temperatures:
         """The temperatures as validated arrays for a grid of ``shape``."""
         supply = self.supply_temperature
