@@ -106,7 +106,8 @@ def test_long_bearing_drag_power_is_sommerfeld_friction_power(eps):
     # circumferential flow is q = U c (1 - eps^2) / (2 + eps^2) and the journal
     # friction power per unit length is
     # 4 pi mu U^2 R (1 + 2 eps^2) / (c sqrt(1 - eps^2) (2 + eps^2))
-    # (Hamrock, Fundamentals of Fluid Film Lubrication, ch. 10). The midpoint
+    # (the classical full-Sommerfeld friction, e.g. Hamrock, Schmid & Jacobson,
+    # Fundamentals of Fluid Film Lubrication, 2nd ed., 2004). The midpoint
     # rule is spectrally accurate for this smooth periodic integrand (error ratio
     # per cell ((1 - sqrt(1 - eps^2)) / eps) <= 0.5): on 128 cells only round-off
     # of the sum remains, hence 1e-12.
