@@ -11,11 +11,13 @@ pint is imported lazily so that ``import turborotor`` stays fast.
 
 from __future__ import annotations
 
+import math
 import re
 from functools import lru_cache
 
 __all__ = ["UnitError", "parse_quantity", "registry"]
 
+_ROTATIONAL = re.compile(r"rad|rev|rpm|rps|deg|cycle|turn")
 _NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
 
 #: target dimension name -> SI unit string understood by pint
@@ -91,6 +93,8 @@ def parse_quantity(text: str | float | int, dimension: str) -> float:
     7.5e-06
     >>> round(parse_quantity("240 krpm", "speed"), 3)
     25132.741
+    >>> round(parse_quantity("4 kHz", "speed"), 3)
+    25132.741
     """
     if isinstance(text, bool):
         raise UnitError(f"expected a quantity with a unit, got {text!r}")
@@ -126,6 +130,10 @@ def parse_quantity(text: str | float | int, dimension: str) -> float:
                 return value
             return float(ureg.Quantity(value, unit).to(target).magnitude)
         quantity = ureg.Quantity(value, unit)
+        if dimension == "speed" and not _ROTATIONAL.search(unit):
+            # pint holds the radian dimensionless, so "4 kHz" would become 4,000 rad/s;
+            # a shaft speed in Hz means revolutions per second.
+            return float(quantity.to("Hz").magnitude) * 2.0 * math.pi
         return float(quantity.to(SI_UNITS[dimension]).magnitude)
     except KeyError:
         raise ValueError(f"unknown dimension {dimension!r}") from None
