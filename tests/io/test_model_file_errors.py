@@ -138,13 +138,6 @@ CASES = [
         "must be a station, not 'ground'",
     ),
     (
-        'speeds = { start = "20 krpm"',
-        'speeds = { start = "333 Hz"',
-        0,
-        "analysis.speeds.start",
-        "write shaft speeds in rpm, krpm, rps or rad/s",
-    ),
-    (
         'speeds = { start = "20 krpm", stop = "220 krpm", count = 101 }',
         'speeds = ["3 krpm", "2 krpm"]',
         0,

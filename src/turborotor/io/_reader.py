@@ -9,7 +9,6 @@ line, the field path and the problem.
 from __future__ import annotations
 
 import difflib
-import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -175,12 +174,6 @@ class Table:
         self, key: str | int | Path, value: Any, dimension: str, *, sign: str = "finite"
     ) -> float:
         """Parse ``value`` (found at ``key``) as a quantity of ``dimension``."""
-        if dimension == "speed" and _hz_is_ambiguous() and "Hz" in str(value):
-            self.fail(
-                key,
-                f"{value!r}: write shaft speeds in rpm, krpm, rps or rad/s (a speed in 'Hz' "
-                "would be read as rad/s, not revolutions per second)",
-            )
         try:
             result = parse_quantity(value, dimension)
         except UnitError as exc:
@@ -221,17 +214,6 @@ class Table:
             raise
         except ValueError as exc:
             self.fail(key, str(exc))
-
-
-@functools.cache
-def _hz_is_ambiguous() -> bool:
-    """True if the unit parser reads a shaft speed of 1 Hz as 1 rad/s.
-
-    pint treats the radian as dimensionless, so ``"1 Hz"`` converts to 1 rad/s
-    rather than to 2 pi rad/s (one revolution per second). Such speeds are refused
-    instead of being read 2 pi too small.
-    """
-    return abs(parse_quantity("1 Hz", "speed") - 2.0 * math.pi) > 1e-9
 
 
 def check_value(

@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from turborotor.io._analysis_section import read_analysis
+from turborotor.io._bearing_section import read_bearing
 from turborotor.io._reader import Context, ModelFileError, Table, check_speeds
 from turborotor.io._stations import BodyIndex, station_index, station_ref
 from turborotor.io._toml_lines import LineMap
@@ -91,9 +92,10 @@ def parse_model(text: str, *, path: str = "<string>") -> Turbocharger:
     description = top.string("description", "")
     system, bodies = _read_system(top)
     analysis = read_analysis(top.table("analysis", None), system, bodies)
-    if top.has("bearing"):
-        top.raw("bearing")
-        top.fail("bearing", "the [bearing] section is reserved and not read by this version")
+    bearing_tab = top.table("bearing", None)
+    bearing = None
+    if bearing_tab is not None:
+        bearing = read_bearing(bearing_tab, _read_materials(top.table("materials")))
     top.finish()
     return Turbocharger(
         name=name,
@@ -101,6 +103,7 @@ def parse_model(text: str, *, path: str = "<string>") -> Turbocharger:
         system=system,
         analysis=analysis,
         source=ModelSource(path=path, text=text),
+        bearing=bearing,
     )
 
 

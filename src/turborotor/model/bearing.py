@@ -22,12 +22,20 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import dataclass
+from typing import Any
 
-from turborotor.model._validate import require_nonnegative, require_positive
+import numpy as np
+
+from turborotor.model._validate import (
+    require_increasing,
+    require_nonnegative,
+    require_positive,
+)
 from turborotor.model.materials import Material
 
 __all__ = [
     "BearingGeometry",
+    "BearingModel",
     "BearingSystem",
     "OperatingConditions",
     "RingKind",
@@ -77,6 +85,12 @@ class BearingGeometry:
         Angle of the first groove's centre from +x, rad.
     outer_groove_extent, outer_groove_center : float
         The half-moon casing groove: angular extent and centre, rad.
+    inner_groove_length, outer_groove_length : float
+        Axial extent of the bore grooves and of the casing groove as a fraction of
+        their film's length, centred on the film (0 < f <= 1). Not published for
+        Case A: the defaults (0.75 and 0.5) are assumptions. A groove shorter than
+        its film leaves lands at both ends, so that the supply does not discharge
+        straight into the ambient end planes.
     shaft_temperature : float or None
         Shaft surface temperature, degC; ``None`` uses the empirical relation
         T_S = T_SUP + theta_S (T_turbine - T_SUP) with ``shaft_theta``.
@@ -93,6 +107,8 @@ class BearingGeometry:
     inner_groove_offset: float = math.radians(45.0)
     outer_groove_extent: float = math.radians(140.0)
     outer_groove_center: float = math.radians(270.0)
+    inner_groove_length: float = 0.75
+    outer_groove_length: float = 0.5
     shaft_temperature: float | None = None
     shaft_theta: float = 0.0
 
@@ -109,6 +125,13 @@ class BearingGeometry:
             raise ValueError(f"bearing {self.name}: inner grooves cover more than the bore")
         if not 0 <= self.outer_groove_extent < 2 * math.pi:
             raise ValueError(f"bearing {self.name}: outer_groove_extent must lie in [0, 360) deg")
+        for attr in ("inner_groove_length", "outer_groove_length"):
+            value = getattr(self, attr)
+            if not (isinstance(value, int | float) and 0 < value <= 1):
+                raise ValueError(
+                    f"bearing {self.name}: {attr} is a fraction of the film length and must "
+                    f"lie in (0, 1], got {value!r}"
+                )
         if self.shaft_temperature is None and self.shaft_theta <= 0:
             raise ValueError(
                 f"bearing {self.name}: give shaft_temperature or a positive shaft_theta"
@@ -287,3 +310,33 @@ class OperatingConditions:
             return bearing.shaft_temperature
         t_sup = self.supply_temperature
         return t_sup + bearing.shaft_theta * (self.turbine_temperature - t_sup)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class BearingModel:
+    """Everything the THD analysis of a model file needs.
+
+    Parameters
+    ----------
+    system : BearingSystem
+    lubricant : turborotor.bearing.Lubricant
+    conditions : OperatingConditions
+    speeds : ndarray
+        Shaft speeds of the THD sweep, rad/s, increasing.
+    settings : turborotor.bearing.thd.THDSettings or None
+        Grids and tolerances; ``None`` takes the defaults.
+    """
+
+    system: BearingSystem
+    lubricant: Any
+    conditions: OperatingConditions
+    speeds: np.ndarray
+    settings: Any = None
+
+    def __post_init__(self) -> None:
+        speeds = np.atleast_1d(np.asarray(self.speeds, dtype=float))
+        require_increasing("bearing speeds", speeds)
+        if speeds[0] <= 0:
+            raise ValueError("bearing speeds must be positive")
+        speeds.setflags(write=False)
+        object.__setattr__(self, "speeds", speeds)

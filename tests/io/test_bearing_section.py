@@ -1,0 +1,113 @@
+"""The [bearing] section of the model file: Case A values and bad input."""
+
+import math
+from pathlib import Path
+
+import pytest
+
+from turborotor.io import ModelFileError, parse_model
+from turborotor.model.bearing import RingKind, RingSupport
+
+ROOT = Path(__file__).resolve().parents[2]
+STRUCTURE = (ROOT / "examples" / "tc_sfrb.toml").read_text()
+SECTION = (Path(__file__).parent / "bearing_section.toml").read_text()
+
+
+def _parse(section: str = SECTION):
+    return parse_model(STRUCTURE + section, path="case_a.toml")
+
+
+def test_case_a_section_reads_into_si():
+    bearing = _parse().bearing
+    system = bearing.system
+    # spec page 05, Case A: c_i = 7.5 um and c_o = 40 um follow from the diameters
+    assert system.inner_clearance == pytest.approx(7.5e-6, rel=1e-9)
+    assert system.outer_clearance == pytest.approx(40e-6, rel=1e-9)
+    assert system.bearing("TB").specific_load == pytest.approx(36e3)
+    assert system.ring.conductivity == pytest.approx(58.1)
+    assert system.ring_kind is RingKind.SEMI_FLOATING
+    assert system.ring_support is RingSupport.EQUIVALENT_SPIN
+    assert bearing.lubricant.reference_viscosity == pytest.approx(6.39e-3)
+    assert bearing.speeds[-1] == pytest.approx(240e3 * 2 * math.pi / 60)
+    # empirical shaft temperature of spec page 02: 120 + 0.16 (700 - 120) = 212.8 degC
+    assert bearing.conditions.shaft_temperature(system.bearing("TB")) == pytest.approx(212.8)
+
+
+def test_lubricant_preset_fields_can_be_overridden():
+    section = SECTION.replace(
+        'preset = "10W30 THD"', 'preset = "10W30 THD"\nviscosity_coefficient = "0.014 1/K"'
+    )
+    assert _parse(section).bearing.lubricant.viscosity_coefficient == pytest.approx(0.014)
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "field", "problem"),
+    [
+        (
+            'preset = "10W30 THD"',
+            'preset = "20W50"',
+            "bearing.lubricant.preset",
+            "unknown lubricant",
+        ),
+        (
+            'ring_bore = "6.015 mm"',
+            'ring_bore = "5.9 mm"',
+            "bearing",
+            "inner clearance is not positive",
+        ),
+        (
+            'ring_length = "26 mm"',
+            'ring_length = "26 kg"',
+            "bearing.ring_length",
+            "is not a length",
+        ),
+        (
+            'ring_material = "brass"',
+            'ring_material = "bronze"',
+            "bearing.ring_material",
+            "unknown material",
+        ),
+        (
+            "shaft_theta = 0.16\n",
+            "",
+            "bearing.bearings[0]",
+            "shaft_temperature or a positive shaft_theta",
+        ),
+        (
+            'inner_length = "4.3 mm"',
+            'inner_length = "-4.3 mm"',
+            "bearing.bearings[0].inner_length",
+            "must be positive",
+        ),
+        ('casing_bore = "11 mm"', 'casing_bor = "11 mm"', "bearing.casing_bor", "did you mean"),
+        (
+            "[bearing.thrust]",
+            '[bearing.thrust]\nring_kind = "x"',
+            "bearing.thrust.ring_kind",
+            "unknown field",
+        ),
+    ],
+)
+def test_bad_bearing_input_names_field_and_problem(old, new, field, problem):
+    assert old in SECTION
+    with pytest.raises(ModelFileError, match=problem) as info:
+        _parse(SECTION.replace(old, new, 1))
+    assert info.value.file == "case_a.toml"
+    assert info.value.field == field
+    assert info.value.line is not None
+
+
+def test_unknown_ring_kind_lists_the_choices():
+    section = SECTION.replace(
+        'casing_material = "cast_iron"', 'casing_material = "cast_iron"\nring_kind = "spinning"'
+    )
+    with pytest.raises(ModelFileError, match="'semi_floating', 'floating'"):
+        _parse(section)
+
+
+def test_material_without_thermal_data_is_refused():
+    section = SECTION.replace('shaft_material = "steel"', 'shaft_material = "plain"') + (
+        '\n[materials.plain]\ndensity = "7800 kg/m^3"\nyoung_modulus = "200 GPa"\n'
+    )
+    with pytest.raises(ModelFileError, match="needs a conductivity"):
+        _parse(section)
