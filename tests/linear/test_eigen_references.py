@@ -100,6 +100,7 @@ def test_overhung_disk_gyroscopic_whirl(models):
     model = assemble(models.overhung_rotor(), theory=BeamTheory.EULER_BERNOULLI)
     (k11, k12), (_, k22) = models.overhung_tip_stiffness()
     m, It, Ip = p["m"], p["It"], p["Ip"]
+    conical = {}
     for rpm in (0.0, 3e3, 3e4):
         omega = rpm * RPM
         poly = [
@@ -117,5 +118,6 @@ def test_overhung_disk_gyroscopic_whirl(models):
         if rpm:
             expected_whirl = np.sign(w)[np.argsort(np.abs(w))]
             assert np.array_equal(ds.whirl.values[0], expected_whirl)
-        # the gyroscopic moment stiffens forward and softens backward conical whirl
-    assert ds.natural_frequency.values[0][3] > exact[2] * 0 + ds.natural_frequency.values[0][2]
+        conical[rpm] = (got[2], got[3])  # the second (tilt-dominated) pair
+    # the gyroscopic moment stiffens forward and softens backward tilting whirl
+    assert conical[3e4][1] > conical[0.0][1] > conical[3e4][0]

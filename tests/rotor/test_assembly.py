@@ -3,6 +3,8 @@
 import numpy as np
 import pytest
 import scipy.sparse as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from turborotor.model import (
     Body,
@@ -235,3 +237,31 @@ def test_elements_without_stiffness_are_refused():
     )
     with pytest.raises(ValueError, match=r"body 'rotor', element 0: material 'foam'"):
         assemble(RotorSystem(rotor=body))
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    segments=st.lists(
+        st.tuples(
+            st.floats(1e-3, 2e-2),  # length
+            st.floats(4e-3, 2e-2),  # outer diameter
+            st.floats(0.0, 0.8),  # bore / outer diameter
+            st.floats(50.0, 9000.0),  # density
+        ),
+        min_size=1,
+        max_size=8,
+    ),
+    disk_mass=st.floats(0.0, 0.1),
+)
+def test_mass_and_centre_of_mass_are_conserved_for_any_stepped_body(segments, disk_mass):
+    # property: for any stepped, hollow, mixed-density body the assembled M carries
+    # exactly the parts' mass and first moment (rigid motions are interpolated exactly)
+    els = tuple(
+        ShaftElement(length=L, outer_diameter=d, inner_diameter=r * d, material=STEEL, density=rho)
+        for L, d, r, rho in segments
+    )
+    body = Body(name="b", elements=els, disks=(Disk(station=len(els), mass=disk_mass),), z0=0.01)
+    M = body_matrices(body).M.toarray()
+    R = _rigid_motions(body.positions, 0.0)
+    assert R[:, 0] @ M @ R[:, 0] == pytest.approx(body.mass, rel=1e-12)
+    assert R[:, 0] @ M @ R[:, 2] / body.mass == pytest.approx(body.center_of_mass, rel=1e-12)

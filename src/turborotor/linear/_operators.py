@@ -21,7 +21,17 @@ import scipy.sparse as sp
 
 from turborotor.rotor import AssembledModel
 
-__all__ = ["SpeedOperators", "node_coords", "speed_coords"]
+__all__ = ["SpeedOperators", "first_peak", "node_coords", "speed_coords"]
+
+
+def first_peak(mags: np.ndarray) -> np.ndarray:
+    """Index along the last axis of the largest entry, the first of any tied to 1e-6.
+
+    Mode shapes are scaled by such an entry; taking the first of entries equal to
+    round-off (a circular orbit has ``|X| = |Y|``, a symmetric body mirror
+    stations) makes the scaling independent of the solver's round-off.
+    """
+    return np.argmax(mags >= (1.0 - 1e-6) * mags.max(axis=-1, keepdims=True), axis=-1)
 
 
 def node_coords(model: AssembledModel) -> dict[str, tuple]:

@@ -25,6 +25,7 @@ import numpy as np
 import scipy.linalg as sla
 import xarray as xr
 
+from turborotor.linear._operators import first_peak
 from turborotor.model import Body
 from turborotor.rotor import BeamTheory, ShearCoefficient, body_matrices
 
@@ -87,7 +88,8 @@ def free_free_modes(
     xarray.Dataset
         ``freefree_frequency`` (dim ``mode``, Hz) and ``mode_shape`` (dims
         ``mode``, ``station``; lateral displacement, real, scaled to
-        ``max |.| = 1`` with that entry positive; coordinate ``z`` on ``station``,
+        ``max |.| = 1`` with that entry positive (the one nearest station 0 if
+        several tie); coordinate ``z`` on ``station``,
         m). ``attrs["rigid_modes"]`` is the number of rigid-body modes dropped
         (in three dimensions: two per plane).
     """
@@ -103,19 +105,23 @@ def free_free_modes(
     n_rigid = int(np.count_nonzero(rigid))
     lam, V = lam[~rigid][:n_modes], V[:, ~rigid][:, :n_modes]
     shape = V[0::2].T  # lateral displacement x at each station, (mode, station)
-    peak = shape[np.arange(shape.shape[0]), np.argmax(np.abs(shape), axis=1)]
+    peak = shape[np.arange(shape.shape[0]), first_peak(np.abs(shape))]
     shape = shape / peak[:, None]
     freq = np.sqrt(np.maximum(lam, 0.0)) / (2.0 * np.pi)
     status = "ok" if lam.size == n_modes else f"only {lam.size} elastic modes in this mesh"
+    return _dataset(body, freq, shape, n_rigid, status, theory, shear)
+
+
+def _dataset(body, freq, shape, n_rigid, status, theory, shear) -> xr.Dataset:
     return xr.Dataset(
         {
             "freefree_frequency": ("mode", freq, {"units": "Hz"}),
             "mode_shape": (("mode", "station"), shape, {"units": "1"}),
         },
         coords={
-            "mode": np.arange(lam.size),
+            "mode": np.arange(freq.size),
             "station": np.arange(body.n_stations),
-            "z": ("station", np.asarray(z, dtype=float), {"units": "m"}),
+            "z": ("station", np.asarray(body.positions, dtype=float), {"units": "m"}),
         },
         attrs={
             "analysis": "free_free_modes",
