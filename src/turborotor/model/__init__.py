@@ -8,7 +8,7 @@ module             contents
                    :class:`Body`
 ``connections``    :class:`CoefficientTable`, :class:`Connection`,
                    :class:`ConnectionKind`, :class:`StationRef`
-``system``         :class:`RotorSystem`
+``system``         :class:`RotorSystem`, :func:`replace_film_coefficients`
 ``analysis``       :class:`AnalysisSettings` and the settings of each analysis
 ``turbocharger``   :class:`Turbocharger`, :class:`ModelSource`
 =================  ===========================================================
@@ -25,7 +25,7 @@ from turborotor.model.analysis import (
 from turborotor.model.connections import CoefficientTable, Connection, ConnectionKind, StationRef
 from turborotor.model.materials import Material
 from turborotor.model.rotor import Body, Disk, Imbalance, ShaftElement
-from turborotor.model.system import RotorSystem
+from turborotor.model.system import RotorSystem, replace_film_coefficients
 from turborotor.model.turbocharger import ModelSource, Turbocharger
 
 __all__ = [
@@ -47,4 +47,5 @@ __all__ = [
     "StationRef",
     "Turbocharger",
     "UnbalanceSettings",
+    "replace_film_coefficients",
 ]

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import dataclasses
+from collections.abc import Mapping
 from dataclasses import dataclass
 
-from turborotor.model.connections import Connection
+from turborotor.model.connections import CoefficientTable, Connection, ConnectionKind
 from turborotor.model.rotor import Body, Imbalance
 
-__all__ = ["RotorSystem"]
+__all__ = ["RotorSystem", "replace_film_coefficients"]
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -58,3 +60,47 @@ class RotorSystem:
         if self.ring is not None:
             out[self.ring.name] = self.ring
         return out
+
+
+def replace_film_coefficients(
+    system: RotorSystem, tables: Mapping[str, Mapping[str, CoefficientTable]]
+) -> RotorSystem:
+    """``system`` with the film coefficients of ``tables`` in place of its own.
+
+    Parameters
+    ----------
+    system : RotorSystem
+    tables : mapping
+        ``tables[bearing]["inner" | "outer"]``, e.g. from
+        :func:`turborotor.bearing.thd.coefficient_tables`. Each film connection whose
+        ``bearing`` label and kind match an entry takes that table; other
+        connections are kept.
+
+    Returns
+    -------
+    RotorSystem
+
+    Raises
+    ------
+    ValueError
+        If an entry of ``tables`` matches no film connection (a misnamed bearing
+        would otherwise leave placeholder coefficients in place silently).
+    """
+    kinds = {ConnectionKind.INNER_FILM: "inner", ConnectionKind.OUTER_FILM: "outer"}
+    used: set[tuple[str, str]] = set()
+    connections = []
+    for conn in system.connections:
+        film = kinds.get(conn.kind)
+        table = tables.get(conn.bearing, {}).get(film) if film else None
+        if table is not None:
+            conn = dataclasses.replace(conn, coefficients=table)
+            used.add((conn.bearing, film))
+        connections.append(conn)
+    unused = [(b, f) for b, films in tables.items() for f in films if (b, f) not in used]
+    if unused:
+        raise ValueError(
+            "computed film coefficients match no film connection: "
+            + ", ".join(f"{b} {f}" for b, f in unused)
+            + " (give each [[films]] entry its bearing name and kind)"
+        )
+    return dataclasses.replace(system, connections=tuple(connections))
