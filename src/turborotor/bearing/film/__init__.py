@@ -15,8 +15,11 @@ module             contents
                    discrete equations
 ``solve``          :func:`solve_film`: one film at an eccentricity or a load
 ``solution``       :class:`FilmSolution` (and its ``to_dataset``)
-``kernel``         :class:`FilmKernel`, :func:`film_force`: warm-started forces
-                   and Jacobians for time integration
+``force``          :func:`film_force`, the one compiled entry point of an
+                   evaluation (kinematics, Newton, coefficients, loads)
+``kernel``         :class:`FilmKernel`: warm-started forces and Jacobians for
+                   time integration
+``reference``      readable NumPy/SciPy version of the scheme, for the tests
 ``closed_form``    short-bearing (Ocvirk) and long-bearing (Sommerfeld) formulas
 =================  ==============================================================
 
@@ -30,9 +33,10 @@ from turborotor.bearing.film.closed_form import (
     short_bearing_force,
     short_bearing_load,
 )
+from turborotor.bearing.film.force import film_force, with_speeds
 from turborotor.bearing.film.geometry import FilmGeometry, Groove
 from turborotor.bearing.film.grid import FilmGrid
-from turborotor.bearing.film.kernel import FilmKernel, film_force, with_speeds
+from turborotor.bearing.film.kernel import FilmKernel
 from turborotor.bearing.film.solution import FilmSolution
 from turborotor.bearing.film.solve import FilmConvergenceError, solve_film
 

@@ -3,7 +3,7 @@
 The nonlinear transient (spec page 04) needs the film force, the friction torques
 and often their Jacobians at the current relative position ``e`` and velocity
 ``de/dt`` of journal and bearing, hundreds of thousands of times per run-up.
-:func:`film_force` does one such evaluation entirely in compiled code, with the
+:func:`~.force.film_force` does one such evaluation entirely in compiled code, with the
 discretisation, cavitation models and perturbation coefficients of
 :func:`~.solve.solve_film` (it calls the same kernels), starting Newton from the
 state of the previous call, which in a time step loop is a few Newton steps away.
@@ -17,94 +17,17 @@ code, plus a plain Python call for tests and small scripts.
 
 from __future__ import annotations
 
-import numba as nb
 import numpy as np
 
 from turborotor.bearing.film.cavitation import Cavitation
-from turborotor.bearing.film.coefficients import linearise
+from turborotor.bearing.film.force import NOT_CONVERGED, OUTSIDE_CLEARANCE, film_force
 from turborotor.bearing.film.geometry import FilmGeometry
 from turborotor.bearing.film.grid import FilmGrid
 from turborotor.bearing.film.problem import build_problem
-from turborotor.bearing.film.reynolds import FilmProblem, make_work, newton, set_kinematics
+from turborotor.bearing.film.reynolds import make_work
 from turborotor.bearing.film.solve import _Film
-from turborotor.bearing.film.surface import film_loads
 
-__all__ = ["FilmKernel", "film_force", "with_speeds"]
-
-#: status codes of :func:`film_force`
-OK, NOT_CONVERGED, OUTSIDE_CLEARANCE = 0, 1, 2
-
-
-@nb.njit(cache=True)
-def with_speeds(prob, omega_journal, omega_bearing):
-    """The problem with new surface speeds (a floating ring's spin changes per step).
-
-    The pressure scale is kept: it only sets the units of the residual.
-    """
-    return FilmProblem(
-        prob.radius,
-        prob.d_theta,
-        prob.d_z,
-        prob.cos_c,
-        prob.sin_c,
-        prob.cos_f,
-        prob.sin_f,
-        prob.c_cell,
-        prob.c_thf,
-        prob.c_zf,
-        prob.mu_cell,
-        prob.mu_thf,
-        prob.mu_zf,
-        prob.groove,
-        prob.u_fixed,
-        prob.u_end,
-        0.5 * prob.radius * (omega_journal + omega_bearing),
-        prob.radius * (omega_journal - omega_bearing),
-        prob.model,
-        prob.p_scale,
-        prob.p_cav,
-    )
-
-
-@nb.njit(cache=True)
-def film_force(prob, work, u, ex, ey, vx, vy, tol, max_iter, out, K, C, jacobian):
-    """Film force and torques at a journal state; optionally their Jacobians.
-
-    Parameters
-    ----------
-    prob, work : FilmProblem, FilmWork
-        From :class:`FilmKernel` (``kernel.problem``, ``kernel.work``).
-    u : ndarray, shape (n_theta, n_z)
-        Film state, updated in place (the warm start of the next call).
-    ex, ey, vx, vy : float
-        Journal centre relative to the bearing centre, m, and its velocity, m/s.
-    tol, max_iter : float, int
-        Newton tolerance (scaled residual) and step limit.
-    out : ndarray, shape (4,)
-        Output ``(F_x, F_y, T_j, T_b)``: film force on the journal, N, and the
-        friction torques on journal and bearing, N m (positive with rotation).
-    K, C : ndarray, shape (2, 2)
-        Output when ``jacobian``: ``K = -dF/de``, ``C = -dF/dv``.
-    jacobian : bool
-
-    Returns
-    -------
-    int
-        0 converged; 1 Newton did not converge (outputs hold the last iterate);
-        2 the state lies outside the clearance (outputs untouched).
-    """
-    hmin = set_kinematics(prob, work, ex, ey, vx, vy)
-    if not hmin > 0.0:
-        return OUTSIDE_CLEARANCE
-    converged, _, _ = newton(prob, work, u, tol, max_iter)
-    fx, fy, tj, tb = film_loads(prob, work)
-    out[0] = fx
-    out[1] = fy
-    out[2] = tj
-    out[3] = tb
-    if jacobian:
-        linearise(prob, work, u, K, C)
-    return OK if converged else NOT_CONVERGED
+__all__ = ["FilmKernel"]
 
 
 class FilmKernel:
@@ -115,8 +38,7 @@ class FilmKernel:
     geometry : FilmGeometry
     viscosity : float or ndarray of shape (n_theta, n_z)
     omega_journal, omega_bearing : float
-        Surface speeds, rad/s (change them inside compiled code with
-        :func:`with_speeds`).
+        Surface speeds, rad/s.
     cavitation : Cavitation
     grid : FilmGrid
     tol : float
@@ -129,7 +51,8 @@ class FilmKernel:
     Notes
     -----
     ``kernel.problem``, ``kernel.work`` and ``kernel.state`` are the arguments of
-    :func:`film_force` in compiled code. The work arrays are overwritten by every
+    :func:`~.force.film_force` in compiled code (change the surface speeds there
+    with :func:`~.force.with_speeds`). The work arrays are overwritten by every
     call, so one kernel serves one thread.
 
     Examples
@@ -208,10 +131,22 @@ class FilmKernel:
         vx, vy = (float(x) for x in velocity)
         out = np.empty(4)
         K, C = np.empty((2, 2)), np.empty((2, 2))
-        status = film_force(
-            self.problem, self.work, self.state, ex, ey, vx, vy,
-            self.tol, self.max_iter, out, K, C, coefficients,
-        )  # fmt: skip
+        status, _, _ = film_force(
+            self.problem,
+            self.work,
+            self.state,
+            ex,
+            ey,
+            vx,
+            vy,
+            self.tol,
+            self.max_iter,
+            1,
+            out,
+            K,
+            C,
+            bool(coefficients),
+        )
         if status == OUTSIDE_CLEARANCE:
             raise ValueError(f"eccentricity ({ex:.4g}, {ey:.4g}) m lies outside the clearance")
         if status == NOT_CONVERGED:

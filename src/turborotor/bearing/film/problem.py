@@ -46,17 +46,22 @@ def pressure_scale(
 
     .. math::
 
-        P_s = \max\left(\frac{6 \bar\mu |U_m| R}{c^2},
-                          \frac{12 \bar\mu |\dot e| R^2}{c^3},
-                          \max(p_{groove}, p_{end}) - p_{cav}, 1\,\mathrm{Pa}\right)
+        P_s = \max\left(\frac{6 \bar\mu |U_m| R}{c^2} \frac{\lambda^2}{1 + \lambda^2},
+                          \frac{12 \bar\mu |\dot e| R^2}{c^3} \frac{\lambda^2}{1 + \lambda^2},
+                          \max(p_{groove}, p_{end}) - p_{cav}, 1\,\mathrm{Pa}\right),
+        \qquad \lambda = L / D,
 
-    the orders of the wedge, squeeze and supply pressures; it fixes the units of
-    the Newton residual (tolerances are relative to it) and nothing else.
+    the orders of the wedge, squeeze and supply pressures (the factor in
+    ``lambda`` bridges the long-bearing scale and the short-bearing one, which is
+    smaller by ``(L/D)^2``). It fixes the units of the Newton residual: the
+    tolerance is relative to it.
     """
     mu_bar = float(np.mean(mu))
     c, r = geometry.clearance, geometry.radius
-    wedge = 6.0 * mu_bar * abs(u_mean) * r / c**2
-    squeeze = 12.0 * mu_bar * abs(squeeze_speed) * r**2 / c**3
+    aspect = (geometry.length / (2 * r)) ** 2
+    leakage = aspect / (1 + aspect)
+    wedge = 6.0 * mu_bar * abs(u_mean) * r / c**2 * leakage
+    squeeze = 12.0 * mu_bar * abs(squeeze_speed) * r**2 / c**3 * leakage
     held = [g.pressure for g in geometry.grooves] + list(geometry.end_pressures)
     supply = max(held) - geometry.cavitation_pressure
     return max(wedge, squeeze, supply, 1.0)

@@ -51,6 +51,7 @@ from turborotor.bearing.film.blocksolve import factor_cyclic, solve_cyclic
 __all__ = [
     "FilmProblem",
     "FilmWork",
+    "assemble_jacobian",
     "evaluate",
     "factor_jacobian",
     "make_work",
@@ -123,6 +124,7 @@ class FilmWork(NamedTuple):
     u_trial: np.ndarray
     active: np.ndarray  # (n, m) int64 active set of the factored Jacobian
     flags: np.ndarray  # (1,) int64: 1 when the factorisation matches kinematics
+    kin: np.ndarray  # (5,) the kinematics (e_x, e_y, v_x, v_y) last set and their h_min
 
 
 def make_work(n_theta: int, n_z: int) -> FilmWork:
@@ -130,14 +132,16 @@ def make_work(n_theta: int, n_z: int) -> FilmWork:
     n, m = n_theta, n_z
     shapes = dict.fromkeys(FilmWork._fields, (n, m))
     shapes.update(h_zf=(n, m + 1), g_zf=(n, m + 1), q_z=(n, m + 1))
-    shapes.update(Minv=(n, m, m), G=(n, m, m), Sinv=(m, m), flags=(1,))
+    shapes.update(Minv=(n, m, m), G=(n, m, m), Sinv=(m, m), flags=(1,), kin=(5,))
     integer = {"active", "flags"}
-    return FilmWork(
+    work = FilmWork(
         **{
             name: np.zeros(shape, dtype=np.int64 if name in integer else np.float64)
             for name, shape in shapes.items()
         }
     )
+    work.kin[:] = np.nan
+    return work
 
 
 @nb.njit(cache=True)
@@ -148,8 +152,13 @@ def set_kinematics(prob, work, ex, ey, vx, vy):
               \dot h = -\dot e_x \cos\theta - \dot e_y \sin\theta
 
     Returns the smallest film thickness (cells and faces), m; the caller must
-    reject a state with a non-positive value.
+    reject a state with a non-positive value. Setting the kinematics already set
+    is free and keeps the factorisation (a work belongs to one film: geometry and
+    viscosity must not change under it).
     """
+    kin = work.kin
+    if kin[0] == ex and kin[1] == ey and kin[2] == vx and kin[3] == vy:
+        return kin[4]
     n, m = prob.c_cell.shape
     hmin = np.inf
     for j in range(n):
@@ -178,13 +187,14 @@ def set_kinematics(prob, work, ex, ey, vx, vy):
             cond += work.g_zf[j, k + 1] * az * (2.0 if k == m - 1 else 1.0)
             work.scale[j, k] = cond * prob.p_scale
     work.flags[0] = 0
+    kin[0], kin[1], kin[2], kin[3], kin[4] = ex, ey, vx, vy, hmin
     return hmin
 
 
 @nb.njit(cache=True)
-def _update_state(prob, work, u):
+def _update_state(prob, work, u, clip):
     n, m = u.shape
-    linear = prob.model <= HALF_SOMMERFELD
+    linear = prob.model <= HALF_SOMMERFELD and not clip
     jfo = prob.model == JFO
     for j in range(n):
         for k in range(m):
@@ -228,13 +238,15 @@ def _fluxes(prob, work):
 
 
 @nb.njit(cache=True)
-def evaluate(prob, work, u):
+def evaluate(prob, work, u, clip=False):
     """Pressure, content, face flows and cell residuals at ``u``.
 
     Returns ``(norm, merit)``: the largest residual scaled by its row conductance
     (dimensionless, like ``u``) and the sum of squares of the scaled residuals.
+    ``clip`` evaluates the Gumbel output state of a linear solve: pressures below
+    cavitation replaced, no content (its residuals are not a balance).
     """
-    _update_state(prob, work, u)
+    _update_state(prob, work, u, clip)
     _fluxes(prob, work)
     n, m = u.shape
     r_dth = prob.radius * prob.d_theta
@@ -285,6 +297,14 @@ def factor_jacobian(prob, work, u):
 
     Needs :func:`evaluate` at ``u`` first (it uses the state arrays ``dp``, ``dth``).
     """
+    assemble_jacobian(prob, work, u)
+    factor_cyclic(work.A, work.Bd, work.Bl, work.Bu, work.C, work.Minv, work.G, work.Sinv)
+    work.flags[0] = 1
+
+
+@nb.njit(cache=True)
+def assemble_jacobian(prob, work, u):
+    """The blocks ``A, Bd, Bl, Bu, C`` of the generalised Jacobian dr/du (see blocksolve)."""
     n, m = u.shape
     ath = prob.d_z / (prob.radius * prob.d_theta)
     az = prob.radius * prob.d_theta / prob.d_z
@@ -328,8 +348,6 @@ def factor_jacobian(prob, work, u):
             work.Bd[j, k] = diag
             work.A[j, k] = west
             work.C[j, k] = east
-    factor_cyclic(work.A, work.Bd, work.Bl, work.Bu, work.C, work.Minv, work.G, work.Sinv)
-    work.flags[0] = 1
 
 
 @nb.njit(cache=True)
@@ -339,7 +357,7 @@ def solve_factored(work, rhs, x):
 
 
 @nb.njit(cache=True)
-def newton(prob, work, u, tol, max_iter):
+def newton(prob, work, u, tol, max_iter, min_iter=0):
     """Solve the film equations for ``u`` in place (semismooth Newton, line search).
 
     The residual is continuous and piecewise linear in ``u`` (linear for ``NONE``
@@ -363,7 +381,7 @@ def newton(prob, work, u, tol, max_iter):
                 u[j, k] = prob.u_fixed[j, k]
     norm, merit = evaluate(prob, work, u)
     it = 0
-    while norm > tol and it < max_iter:
+    while (norm > tol or it < min_iter) and it < max_iter:
         if not factor_is_current(work):
             factor_jacobian(prob, work, u)
         for j in range(n):
@@ -377,7 +395,7 @@ def newton(prob, work, u, tol, max_iter):
                 for k in range(m):
                     work.u_trial[j, k] = u[j, k] + alpha * work.du[j, k]
             norm_t, merit_t = evaluate(prob, work, work.u_trial)
-            if merit_t <= (1.0 - 1e-4 * alpha) * merit or norm_t <= tol:
+            if merit_t <= (1.0 - 1e-4 * alpha) * merit or norm_t <= min(tol, norm):
                 accepted = True
                 break
             alpha *= 0.5
@@ -385,7 +403,9 @@ def newton(prob, work, u, tol, max_iter):
         if not accepted:
             norm, merit = evaluate(prob, work, u)
             break
-        u[:, :] = work.u_trial
+        for j in range(n):
+            for k in range(m):
+                u[j, k] = work.u_trial[j, k]
         norm, merit = norm_t, merit_t
     return norm <= tol, it, norm
 

@@ -29,19 +29,13 @@ from turborotor.bearing.film.closed_form import (
     short_bearing_attitude,
     short_bearing_load,
 )
-from turborotor.bearing.film.coefficients import linearise
+from turborotor.bearing.film.force import OUTSIDE_CLEARANCE, film_force
 from turborotor.bearing.film.geometry import FilmGeometry
 from turborotor.bearing.film.grid import FilmGrid
 from turborotor.bearing.film.problem import build_problem, check_viscosity
-from turborotor.bearing.film.reynolds import (
-    content_guess,
-    evaluate,
-    make_work,
-    newton,
-    set_kinematics,
-)
+from turborotor.bearing.film.reynolds import content_guess, make_work
 from turborotor.bearing.film.solution import FilmSolution
-from turborotor.bearing.film.surface import film_loads, surface_fields
+from turborotor.bearing.film.surface import surface_fields
 
 __all__ = ["FilmConvergenceError", "solve_film"]
 
@@ -125,19 +119,42 @@ class _Film:
             self, geometry=geometry, grid=grid, viscosity=_regrid(self.viscosity, grid)
         )
 
-    def set_state(self, e: np.ndarray, v: np.ndarray) -> None:
-        hmin = set_kinematics(self.problem, self.work, e[0], e[1], v[0], v[1])
-        if not hmin > 0:
+    def run(
+        self,
+        e: np.ndarray,
+        v: np.ndarray,
+        u: np.ndarray,
+        *,
+        model: Cavitation | None = None,
+        min_iter: int = 0,
+        jacobian: bool = False,
+    ) -> _Run:
+        """One :func:`~.force.film_force` call; ``u`` is updated in place."""
+        problem = self.problem if model is None else self.problem._replace(model=model.value)
+        run = _Run()
+        status, run.iterations, run.residual = film_force(
+            problem,
+            self.work,
+            u,
+            float(e[0]),
+            float(e[1]),
+            float(v[0]),
+            float(v[1]),
+            self.tol,
+            self.max_iter,
+            min_iter,
+            run.loads,
+            run.K,
+            run.C,
+            jacobian,
+        )
+        if status == OUTSIDE_CLEARANCE:
             raise ValueError(
                 f"eccentricity ({e[0]:.4g}, {e[1]:.4g}) m lies at or outside the clearance: "
-                f"the film thickness reaches {hmin:.3g} m"
+                f"the film thickness reaches {self.work.kin[4]:.3g} m"
             )
-
-    def newton(self, u: np.ndarray, model: Cavitation | None = None) -> tuple[bool, int, float]:
-        problem = self.problem
-        if model is not None:
-            problem = problem._replace(model=model.value)
-        return newton(problem, self.work, u, self.tol, self.max_iter)
+        run.converged = status == 0
+        return run
 
     def cold_solve(self, e: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, int]:
         """Solve from no previous state (nested grids); returns ``(u, fine-grid steps)``."""
@@ -145,16 +162,29 @@ class _Film:
         if coarse is not None:
             u_coarse, _ = coarse.cold_solve(e, v)
             u = _regrid(u_coarse, self.grid)
-            self.set_state(e, v)
         else:
             u = np.zeros(self.grid.shape)
-            self.set_state(e, v)
-            self.newton(u, Cavitation.NONE)
+            self.run(e, v, u, model=Cavitation.NONE)
             if self.cavitation is Cavitation.JFO:
-                self.newton(u, Cavitation.SWIFT_STIEBER)
+                self.run(e, v, u, model=Cavitation.SWIFT_STIEBER)
                 content_guess(self.problem, self.work, u)
-        _, steps, _ = self.newton(u)
-        return u, steps
+        return u, self.run(e, v, u).iterations
+
+
+@dataclasses.dataclass(slots=True)
+class _Run:
+    """Outputs of one film evaluation."""
+
+    converged: bool = False
+    iterations: int = 0
+    residual: float = math.inf
+    loads: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(4))
+    K: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros((2, 2)))
+    C: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros((2, 2)))
+
+    @property
+    def force(self) -> np.ndarray:
+        return self.loads[:2].copy()
 
 
 def _attitude(e: np.ndarray, load: np.ndarray, rotation: float) -> float:
@@ -179,26 +209,18 @@ def _flows(film: _Film) -> tuple[np.ndarray, np.ndarray, float]:
     return side, grooves, storage
 
 
-def _assemble(film: _Film, e, v, u, status, want_coefficients: bool) -> FilmSolution:
-    """Evaluate every output of the solved state ``u`` (status: converged, steps, residual)."""
+def _assemble(film: _Film, e, v, u, run: _Run, steps: int, coefficients: bool) -> FilmSolution:
+    """Every output of the solved state ``u``; the work arrays hold its output state."""
     prob, work = film.problem, film.work
-    evaluate(prob, work, u)
-    K = C = None
-    if want_coefficients:
-        K, C = np.empty((2, 2)), np.empty((2, 2))
-        linearise(prob, work, u, K, C)
     film_cells = film.owner < 0
-    if film.cavitation is Cavitation.HALF_SOMMERFELD:
-        # outputs of the clipped (Gumbel) field: evaluate it as a state with no content
-        evaluate(prob._replace(model=Cavitation.SWIFT_STIEBER.value), work, np.maximum(u, 0.0))
     cavitated = (u < 0) & film_cells
     if film.cavitation is Cavitation.NONE:
         cavitated[:] = False
     fields = [np.empty(film.grid.shape) for _ in range(4)]
     surface_fields(prob, work, *fields)
-    fx, fy, t_j, t_b = film_loads(prob, work)
     side, grooves, storage = _flows(film)
-    force = np.array([fx, fy])
+    force = run.force
+    t_j, t_b = float(run.loads[2]), float(run.loads[3])
     area = prob.radius * prob.d_theta * prob.d_z
     return FilmSolution(
         grid=film.grid,
@@ -226,11 +248,11 @@ def _assemble(film: _Film, e, v, u, status, want_coefficients: bool) -> FilmSolu
         power_loss=float(fields[2].sum() * area),
         dissipation=fields[2],
         shear_rate=fields[3],
-        converged=bool(status[0]),
-        iterations=int(status[1]),
-        residual=float(status[2]),
-        K=K,
-        C=C,
+        converged=run.converged,
+        iterations=steps,
+        residual=run.residual,
+        K=run.K.copy() if coefficients else None,
+        C=run.C.copy() if coefficients else None,
         state=u.copy(),
     )
 
@@ -286,51 +308,54 @@ def _limited(e: np.ndarray, step: np.ndarray, c_min: float) -> np.ndarray:
     return alpha * step
 
 
-def _solve_at(film: _Film, e, v, u: np.ndarray | None) -> tuple[np.ndarray, tuple]:
-    """Solve the film at one state, warm (from ``u``) or cold; returns ``(u, status)``."""
-    film.set_state(e, v)
+def _solve_at(
+    film: _Film, e, v, u: np.ndarray | None, *, min_iter: int = 0, jacobian: bool = False
+) -> tuple[np.ndarray, _Run, int]:
+    """Solve the film at one state, warm (from a copy of ``u``) or cold.
+
+    Returns ``(u, run, Newton steps on the fine grid)``.
+    """
     if u is None:
         u, steps = film.cold_solve(e, v)
-        status = film.newton(u)
-        return u, (status[0], steps + status[1], status[2])
+        run = film.run(e, v, u, jacobian=jacobian)
+        return u, run, steps + run.iterations
     u = u.copy()
-    return u, film.newton(u)
+    run = film.run(e, v, u, min_iter=min_iter, jacobian=jacobian)
+    return u, run, run.iterations
 
 
 def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
     """Newton search for the eccentricity where the film force balances ``load``.
 
-    Returns ``(e, u, status, message)``; ``message`` is empty on success.
+    ``F(e + d) ~ F(e) - K d = -W`` gives the step ``d = K^{-1} (F + W)``, limited to
+    half the remaining clearance and halved until the imbalance falls. Returns
+    ``(e, u, run, steps, message)``; ``message`` is empty on success.
     """
     c_min = film.geometry.min_clearance(film.grid)
-    scale = max(float(np.hypot(*load)), 1e-3 * film.problem.p_scale * film.geometry.radius**2)
+    # a zero load is met to a millionth of the film's force scale P_s R L
+    geo = film.geometry
+    scale = max(float(np.hypot(*load)), 1e-6 * film.problem.p_scale * geo.radius * geo.length)
     e = e0.copy()
-    u, status = _solve_at(film, e, v, u)
-    steps = status[1]
-    K, C = np.empty((2, 2)), np.empty((2, 2))
+    u, run, steps = _solve_at(film, e, v, u, jacobian=True)
     for _ in range(max_steps):
-        force = np.array(film_loads(film.problem, film.work)[:2])
-        miss = float(np.hypot(*(force + load)))
-        if miss <= load_tol * scale and status[0]:
-            return e, u, (True, steps, status[2]), ""
-        linearise(film.problem, film.work, u, K, C)
+        miss = float(np.hypot(*(run.force + load)))
+        if miss <= load_tol * scale and run.converged:
+            return e, u, run, steps, ""
         try:
-            step = _limited(e, np.linalg.solve(K, force + load), c_min)
+            step = _limited(e, np.linalg.solve(run.K, run.force + load), c_min)
         except np.linalg.LinAlgError:
-            return e, u, (False, steps, status[2]), "the film stiffness is singular"
+            return e, u, run, steps, "the film stiffness is singular"
         for _ in range(30):
-            u_new, status_new = _solve_at(film, e + step, v, u)
-            steps += status_new[1]
-            force_new = np.array(film_loads(film.problem, film.work)[:2])
-            if status_new[0] and np.hypot(*(force_new + load)) < miss:
+            u_new, run_new, n = _solve_at(film, e + step, v, u, min_iter=1, jacobian=True)
+            steps += n
+            if run_new.converged and np.hypot(*(run_new.force + load)) < miss:
                 break
             step *= 0.5
         else:
-            film.set_state(e, v)
-            evaluate(film.problem, film.work, u)
-            return e, u, (False, steps, status[2]), "no step reduced the force imbalance"
-        e, u, status = e + step, u_new, status_new
-    return e, u, (False, steps, status[2]), f"no equilibrium within {max_steps} steps"
+            run = film.run(e, v, u.copy())  # back to the last accepted state
+            return e, u, run, steps, "no step reduced the force imbalance"
+        e, u, run = e + step, u_new, run_new
+    return e, u, run, steps, f"no equilibrium within {max_steps} steps"
 
 
 def solve_film(
@@ -439,14 +464,17 @@ def solve_film(
                 f"eccentricity |e| = {np.hypot(*e):.4g} m must be less than the clearance "
                 f"{geometry.clearance:.4g} m"
             )
-        u, status = _solve_at(film, e, v, u0)
-        return _assemble(film, e, v, u, status, coefficients)
+        u, run, steps = _solve_at(film, e, v, u0, jacobian=coefficients)
+        return _assemble(film, e, v, u, run, steps, coefficients)
     w = _pair("load", load)
     e0 = _initial_eccentricity(film, w)
     if u0 is not None and initial is not None:
         e0 = np.array(initial.eccentricity, dtype=float)
-    e, u, status, message = _equilibrium(film, w, v, e0, u0, load_tol, max_load_steps)
-    solution = _assemble(film, e, v, u, status, coefficients)
+    e, u, run, steps, message = _equilibrium(film, w, v, e0, u0, load_tol, max_load_steps)
+    solution = _assemble(film, e, v, u, run, steps, True)
+    if not coefficients:
+        solution = dataclasses.replace(solution, K=None, C=None)
     if message:
+        solution = dataclasses.replace(solution, converged=False)
         raise FilmConvergenceError(f"solve_film: {message} (load {w} N)", solution)
     return solution
