@@ -302,8 +302,6 @@ def calibrate(
         ``converged`` is False (and ``message`` says why) when the fit cannot reach
         the targets within the bounds; the best fit found is returned all the same.
     """
-    from scipy.optimize import least_squares
-
     targets = _checked_targets(targets_hz)
     parameters = tuple(parameters)
     _check_parameters(body, parameters)
@@ -316,21 +314,27 @@ def calibrate(
     freq = _default_frequencies if frequencies is None else frequencies
     lower = np.log([p.lower for p in parameters])
     upper = np.log([p.upper for p in parameters])
-    initial = _initial_values(body, parameters)
-    x0 = np.clip(np.log(initial), lower, upper)
+    x0 = np.clip(np.log(_initial_values(body, parameters)), lower, upper)
+    fit = _fit(body, parameters, targets, freq, x0, (lower, upper), max_evaluations)
+    return _finish(body, parameters, targets, freq, x0, fit, n_modes, tolerance)
+
+
+def _fit(body, parameters, targets, freq, x0, bounds, max_evaluations):
+    """Bounded least squares of the relative frequency errors in log-factor space."""
+    from scipy.optimize import least_squares
 
     def residual(x: np.ndarray) -> np.ndarray:
         trial = apply_parameters(body, parameters, np.exp(x))
-        return _evaluate(freq, trial, n_fit) / targets - 1.0
+        return _evaluate(freq, trial, targets.size) / targets - 1.0
 
     # diff_step: the eigen-solves of meshes with a large stiffness contrast (short,
     # thick hub elements beside a slender shaft) carry ~1e-8 relative noise; a weak
     # sensitivity (1e-2 per unit log p) needs a step of 1e-4 to rise above it. The
     # step only affects the Jacobian, not the solution the residual converges to.
-    fit = least_squares(
+    return least_squares(
         residual,
         x0,
-        bounds=(lower, upper),
+        bounds=bounds,
         method="trf",
         diff_step=1e-4,
         xtol=1e-12,
@@ -338,6 +342,11 @@ def calibrate(
         gtol=1e-14,
         max_nfev=max_evaluations,
     )
+
+
+def _finish(body, parameters, targets, freq, x0, fit, n_modes, tolerance) -> CalibrationResult:
+    """Evaluate the fitted body, judge convergence, and label the results."""
+    n_fit = targets.size
     values = np.exp(fit.x)
     tuned = apply_parameters(body, parameters, values)
     computed = _evaluate(freq, tuned, n_modes)
