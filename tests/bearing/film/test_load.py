@@ -107,3 +107,29 @@ def test_a_hydrostatic_film_carries_load_without_rotation():
     # the displaced journal narrows the gap below and restricts the supply there
     assert solution.converged
     assert solution.eccentricity[1] < 0
+
+
+@pytest.mark.parametrize("load", [0.5, 2.0, 5.0])
+def test_equilibrium_when_the_supply_groove_outweighs_the_load(load):
+    # Case A outer film (D = 10.92 mm, L = 7 mm, c = 40 um) with the 140 deg
+    # half-moon casing groove at 3 bar under the ring and the equivalent ring spin
+    # 0.01 x 240 krpm of spec page 02: the groove alone lifts the ring with ~15 N,
+    # several times the load, so the ring settles high on the other side. The
+    # search must start from the load the wedge carries, W + F(0), not from W.
+    length, clearance = 7e-3, 40e-6
+    groove = Groove(
+        theta_start=math.radians(200),
+        theta_end=math.radians(340),
+        z_start=0.25 * length,
+        z_end=0.75 * length,
+        pressure=3e5,
+    )
+    geometry = FilmGeometry(radius=5.46e-3, length=length, clearance=clearance, grooves=(groove,))
+    solution = solve_film(
+        geometry, viscosity=4.3e-3, omega_journal=251.3, load=(0.0, -load), grid=FilmGrid(72, 8)
+    )
+    assert solution.converged
+    assert np.allclose(solution.force, [0.0, load], rtol=0, atol=1e-8 * load)
+    # above the centre, against the groove (a force-map scan puts it at eps 0.9-0.95)
+    assert solution.eccentricity[1] > 0
+    assert 0.85 < solution.eccentricity_ratio < 0.97

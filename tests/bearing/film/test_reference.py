@@ -141,3 +141,17 @@ def test_block_cyclic_solver_matches_dense(n, m):
     # a well-conditioned (diagonally dominant) system: round-off level agreement
     assert np.allclose(x.ravel(), np.linalg.solve(dense, d.ravel()), rtol=1e-12, atol=1e-14)
     assert math.isfinite(float(x.sum()))
+
+
+def test_block_inverse_pivots():
+    # a matrix whose leading entries vanish needs row exchanges
+    from turborotor.bearing.film.blocksolve import _invert
+
+    rng = np.random.default_rng(7)
+    for m in (2, 5, 9):
+        M = rng.standard_normal((m, m))
+        M[0, 0] = 0.0
+        out, lu, piv = np.empty((m, m)), np.empty((m, m)), np.empty(m, dtype=np.int64)
+        _invert(M, out, piv, lu)
+        # these random matrices have condition numbers below 1e3: 1e-10 is round-off
+        assert np.allclose(out @ M, np.eye(m), rtol=0, atol=1e-10)

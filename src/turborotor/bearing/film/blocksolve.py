@@ -176,7 +176,7 @@ def _invert(M, out, piv, lu):
             lu[r, c] = f
             for s in range(c + 1, m):
                 lu[r, s] -= f * lu[c, s]
-    # solve L U X = P I column by column
+    # solve L U X = P I, all columns at once with row operations (contiguous rows)
     for r in range(m):
         for s in range(m):
             out[r, s] = 1.0 if r == s else 0.0
@@ -187,17 +187,21 @@ def _invert(M, out, piv, lu):
                 t = out[c, s]
                 out[c, s] = out[p, s]
                 out[p, s] = t
-    for s in range(m):
-        for r in range(m):
-            acc = out[r, s]
-            for q in range(r):
-                acc -= lu[r, q] * out[q, s]
-            out[r, s] = acc
-        for r in range(m - 1, -1, -1):
-            acc = out[r, s]
-            for q in range(r + 1, m):
-                acc -= lu[r, q] * out[q, s]
-            out[r, s] = acc / lu[r, r]
+    for r in range(m):
+        for q in range(r):
+            f = lu[r, q]
+            if f != 0.0:
+                for s in range(m):
+                    out[r, s] -= f * out[q, s]
+    for r in range(m - 1, -1, -1):
+        for q in range(r + 1, m):
+            f = lu[r, q]
+            if f != 0.0:
+                for s in range(m):
+                    out[r, s] -= f * out[q, s]
+        inv_diag = 1.0 / lu[r, r]
+        for s in range(m):
+            out[r, s] *= inv_diag
 
 
 @nb.njit(cache=True)

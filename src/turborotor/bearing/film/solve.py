@@ -17,6 +17,7 @@ start (``initial=`` a previous solution) skips it.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 from functools import lru_cache
@@ -328,7 +329,9 @@ def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
     """Newton search for the eccentricity where the film force balances ``load``.
 
     ``F(e + d) ~ F(e) - K d = -W`` gives the step ``d = K^{-1} (F + W)``, limited to
-    half the remaining clearance and halved until the imbalance falls. Returns
+    half the remaining clearance and halved until the imbalance falls; where the
+    Newton direction does not reduce it (K nearly singular, over a groove) the
+    steepest-descent direction of ``|F + W|^2``, ``K^T (F + W)``, is tried. Returns
     ``(e, u, run, steps, message)``; ``message`` is empty on success.
     """
     c_min = film.geometry.min_clearance(film.grid)
@@ -341,21 +344,50 @@ def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
         miss = float(np.hypot(*(run.force + load)))
         if miss <= load_tol * scale and run.converged:
             return e, u, run, steps, ""
-        try:
-            step = _limited(e, np.linalg.solve(run.K, run.force + load), c_min)
-        except np.linalg.LinAlgError:
-            return e, u, run, steps, "the film stiffness is singular"
-        for _ in range(30):
-            u_new, run_new, n = _solve_at(film, e + step, v, u, min_iter=1, jacobian=True)
-            steps += n
-            if run_new.converged and np.hypot(*(run_new.force + load)) < miss:
+        directions = _directions(run, load, c_min)
+        if not directions:
+            return e, u, run, steps, "the film stiffness is singular (no load capacity here)"
+        accepted = None
+        for direction in directions:
+            step = _limited(e, direction, c_min)
+            for _ in range(20):
+                u_new, run_new, n = _solve_at(film, e + step, v, u, min_iter=1, jacobian=True)
+                steps += n
+                if run_new.converged and np.hypot(*(run_new.force + load)) < miss:
+                    accepted = step
+                    break
+                step *= 0.5
+            if accepted is not None:
                 break
-            step *= 0.5
-        else:
+        if accepted is None:
             run = film.run(e, v, u.copy())  # back to the last accepted state
             return e, u, run, steps, "no step reduced the force imbalance"
-        e, u, run = e + step, u_new, run_new
+        e, u, run = e + accepted, u_new, run_new
     return e, u, run, steps, f"no equilibrium within {max_steps} steps"
+
+
+def _directions(run: _Run, load: np.ndarray, c_min: float) -> list[np.ndarray]:
+    """Newton step (if K is regular), then steepest descent scaled to 0.1 c."""
+    residual = run.force + load
+    out = []
+    with contextlib.suppress(np.linalg.LinAlgError):
+        out.append(np.linalg.solve(run.K, residual))
+    descent = run.K.T @ residual
+    size = float(np.hypot(*descent))
+    if size > 0:
+        out.append(0.1 * c_min * descent / size)
+    return out
+
+
+def _start(film: _Film, load: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
+    """Starting eccentricity and state of the equilibrium search.
+
+    Grooves at supply pressure push on the journal even when it is centred (the
+    hydrostatic part ``F(0)``); the wedge has to carry ``W + F(0)``, and the closed
+    forms estimate where it does. Returns ``(e0, u at e = 0, steps)``.
+    """
+    u, run, steps = _solve_at(film, np.zeros(2), v, None)
+    return _initial_eccentricity(film, load + run.force), u, steps
 
 
 def solve_film(
@@ -467,10 +499,12 @@ def solve_film(
         u, run, steps = _solve_at(film, e, v, u0, jacobian=coefficients)
         return _assemble(film, e, v, u, run, steps, coefficients)
     w = _pair("load", load)
-    e0 = _initial_eccentricity(film, w)
     if u0 is not None and initial is not None:
-        e0 = np.array(initial.eccentricity, dtype=float)
+        e0, start_steps = np.array(initial.eccentricity, dtype=float), 0
+    else:
+        e0, u0, start_steps = _start(film, w, v)
     e, u, run, steps, message = _equilibrium(film, w, v, e0, u0, load_tol, max_load_steps)
+    steps += start_steps
     solution = _assemble(film, e, v, u, run, steps, True)
     if not coefficients:
         solution = dataclasses.replace(solution, K=None, C=None)
