@@ -59,6 +59,7 @@ import numpy as np
 import scipy.linalg as sla
 import scipy.sparse.linalg as spla
 import xarray as xr
+from threadpoolctl import threadpool_limits
 
 from turborotor.linear._operators import SpeedOperators, first_peak, node_coords, speed_coords
 from turborotor.linear.classify import ModeClassifier, whirl_direction
@@ -272,18 +273,21 @@ def damped_modes(
     radii = np.zeros(n_s)
     # a fixed first start vector makes the sweep reproducible run to run
     v0 = np.random.default_rng(0).standard_normal(2 * ops.n)
-    for s, omega in enumerate(speeds):
-        Kt = ops.K + ops.aligned(Kcoef[s])
-        Ct = ops.aligned(Ccoef[s]) + omega * ops.G
-        lam, V, shifts[s], radii[s], v0 = _modes_at(ops, Kt, Ct, n_modes, method, v0)
-        m = lam.size
-        n_found[s] = m
-        if m == 0:
-            continue
-        Q = _normalise(V)
-        lam_all[s, :m], shapes[s, :m] = lam, Q
-        whirl[s, :m] = whirl_direction(Q)
-        labels[s, :m] = classifier.shapes(Q.reshape(m, -1), whirl[s, :m])
+    # The per-speed kernels are small: threaded BLAS only adds synchronisation, and on
+    # a loaded machine its threads wait for busy cores (ARPACK's dneupd 40x slower).
+    with threadpool_limits(limits=1, user_api="blas"):
+        for s, omega in enumerate(speeds):
+            Kt = ops.K + ops.aligned(Kcoef[s])
+            Ct = ops.aligned(Ccoef[s]) + omega * ops.G
+            lam, V, shifts[s], radii[s], v0 = _modes_at(ops, Kt, Ct, n_modes, method, v0)
+            m = lam.size
+            n_found[s] = m
+            if m == 0:
+                continue
+            Q = _normalise(V)
+            lam_all[s, :m], shapes[s, :m] = lam, Q
+            whirl[s, :m] = whirl_direction(Q)
+            labels[s, :m] = classifier.shapes(Q.reshape(m, -1), whirl[s, :m])
     result = (lam_all, shapes, whirl, labels, n_found, radii)
     return _dataset(model, speeds, result, method, shifts)
 
