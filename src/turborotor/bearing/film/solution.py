@@ -91,7 +91,8 @@ class FilmSolution:
     converged : bool
         Whether the film equations (and, for a load, the equilibrium) converged.
     iterations : int
-        Newton steps of the film equations (summed over equilibrium iterations).
+        Newton steps of the film equations on the solve's grid, summed over the
+        equilibrium search (the coarse levels of a cold start are not counted).
     residual : float
         Largest scaled mass-balance residual of the last solve (dimensionless,
         relative to the pressure scale).
