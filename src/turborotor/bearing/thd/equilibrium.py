@@ -1,0 +1,193 @@
+r"""Load equilibrium of a film where the clearance varies and the journal sits near the wall.
+
+:func:`~turborotor.bearing.film.solve_film` finds the position at which a film
+carries a load by Newton steps kept inside the circle of the smallest clearance.
+A ring pressed by its supply groove towards the casing, with a clearance that
+varies around it (thermal growth), may sit beyond that circle, where the force
+also varies steeply. This module searches such equilibria in a map of the whole
+region where the film is positive:
+
+.. math::
+
+    e(q) = (1 - 10^{-6})\,\rho(\varphi)\,\frac{q}{\sqrt{1 + |q|^2}},
+
+:math:`\varphi` the direction of q and :math:`\rho(\varphi)` the distance from the
+centre to the wall in that direction (:class:`DiskMap`). Every q is a position
+with a positive film, so no trial step reaches the wall. The residual is the
+force imbalance :math:`(F(e) + W) / |W|` and its Jacobian the film stiffness times
+:math:`de/dq`. A warm start (the previous iterate's position) is refined by Newton
+steps with backtracking; a cold one, or a Newton search that stalls, by Powell's
+dogleg method (MINPACK ``hybr``).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+
+import numpy as np
+import scipy.optimize as so
+
+from turborotor.bearing.film import FilmConvergenceError, FilmSolution, solve_film
+
+__all__ = ["DiskMap", "find_equilibrium"]
+
+_MARGIN = 1.0 - 1e-6
+_NEWTON_STEPS = 8
+
+
+class _DoneError(Exception):
+    """The search has met its tolerance (MINPACK has no residual tolerance of its own)."""
+
+
+class DiskMap:
+    r"""The map q -> e onto the positions with a positive film (module docstring).
+
+    The journal centre may move to ``e`` while :math:`c(\theta, z) - e \cdot
+    n(\theta) > 0` at every cell centre and theta-face of the grid; in the direction
+    :math:`\varphi` that allows :math:`|e| < \rho(\varphi) = \min c / \cos(\theta -
+    \varphi)` over the points with :math:`\cos(\theta - \varphi) > 0`.
+    """
+
+    def __init__(self, geometry, grid) -> None:
+        c = geometry.clearance_cells(grid)
+        c_faces = 0.5 * (c + np.roll(c, 1, axis=0))
+        self.theta = np.concatenate([grid.theta(), grid.theta_faces()])
+        self.c = np.concatenate([c.min(axis=1), c_faces.min(axis=1)])
+
+    def reach(self, phi: float) -> float:
+        """Distance to the wall in direction ``phi``, m."""
+        cos = np.cos(self.theta - phi)
+        ahead = cos > 1e-12
+        return float(np.min(self.c[ahead] / cos[ahead]))
+
+    def position(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """e(q) (m) and de/dq (2 x 2)."""
+        n = math.sqrt(1.0 + float(q @ q))
+        g, dg = q / n, np.eye(2) / n - np.outer(q, q) / n**3
+        size = float(np.hypot(*q))
+        phi = math.atan2(q[1], q[0]) if size > 0 else 0.0
+        rho = _MARGIN * self.reach(phi)
+        de = rho * dg
+        if size > 1e-12:
+            d_rho = _MARGIN * (self.reach(phi + 1e-7) - self.reach(phi - 1e-7)) / 2e-7
+            de += np.outer(g, d_rho * np.array([-q[1], q[0]]) / size**2)
+        return rho * g, de
+
+    def parameter(self, e: np.ndarray, pull: float = 0.9) -> np.ndarray:
+        """q of the position ``e``, pulled to at most ``pull`` of the reach."""
+        size = float(np.hypot(*e))
+        if size == 0:
+            return np.zeros(2)
+        ratio = min(size / (_MARGIN * self.reach(math.atan2(e[1], e[0]))), pull)
+        return np.asarray(e, dtype=float) / size * ratio / math.sqrt(1.0 - ratio * ratio)
+
+
+class _Search:
+    """Film solves along the search, warm-started from the last one."""
+
+    def __init__(self, geometry, mu, settings, load, grid, speeds, start) -> None:
+        self.map = DiskMap(geometry, grid)
+        self.w = np.asarray(load, dtype=float)
+        self.scale = max(float(np.hypot(*self.w)), 1e-12)
+        self.tol = settings.load_tol
+        self.solution = start
+        self.kwargs = dict(
+            viscosity=mu,
+            cavitation=settings.cavitation,
+            grid=grid,
+            coefficients=True,
+            tol=settings.film_tol,
+            **speeds,
+        )
+        self.geometry = geometry
+
+    def evaluate(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, FilmSolution]:
+        e, de_dq = self.map.position(q)
+        sol = solve_film(self.geometry, eccentricity=e, initial=self.solution, **self.kwargs)
+        self.solution = sol
+        return (sol.force + self.w) / self.scale, -sol.K @ de_dq / self.scale, sol
+
+    def met(self, miss: np.ndarray, sol: FilmSolution) -> bool:
+        return sol.converged and float(np.hypot(*miss)) <= self.tol
+
+    def newton(self, q: np.ndarray) -> FilmSolution | None:
+        """Newton steps with backtracking from q; None if they stall."""
+        miss, jac, sol = self.evaluate(q)
+        for _ in range(_NEWTON_STEPS):
+            if self.met(miss, sol):
+                return sol
+            try:
+                dq = -np.linalg.solve(jac, miss)
+            except np.linalg.LinAlgError:
+                return None
+            size = float(np.hypot(*miss))
+            for _ in range(8):
+                miss_t, jac_t, sol_t = self.evaluate(q + dq)
+                if sol_t.converged and float(np.hypot(*miss_t)) < size:
+                    break
+                dq *= 0.5
+            else:
+                return None
+            q, miss, jac, sol = q + dq, miss_t, jac_t, sol_t
+        return sol if self.met(miss, sol) else None
+
+    def dogleg(self, q: np.ndarray, factor: float) -> FilmSolution:
+        def residual(x):
+            miss, jac, sol = self.evaluate(x)
+            if self.met(0.5 * miss, sol):
+                raise _DoneError
+            return miss, jac
+
+        with contextlib.suppress(_DoneError):
+            so.root(
+                residual,
+                q,
+                jac=True,
+                method="hybr",
+                options={"xtol": 1e-14, "maxfev": 200, "factor": factor},
+            )
+        return self.solution
+
+
+def find_equilibrium(
+    geometry,
+    *,
+    viscosity,
+    settings,
+    load,
+    grid,
+    start: FilmSolution,
+    failure: FilmConvergenceError | None = None,
+    **speeds,
+) -> FilmSolution:
+    """The film solution carrying ``load`` (N), searched from ``start`` (module docstring).
+
+    ``start`` is a solution on the same grid (its state warm-starts the solves, its
+    position the search); ``failure`` the error of an earlier search, if any (then
+    the dogleg method is used at once). The solution carries K and C whatever
+    ``coefficients`` says (every step of the search computes them).
+
+    Raises
+    ------
+    FilmConvergenceError
+        If neither search meets ``settings.load_tol``.
+    """
+    search = _Search(geometry, viscosity, settings, load, grid, speeds, start)
+    q0 = search.map.parameter(np.asarray(start.eccentricity, dtype=float))
+    sol = None
+    if failure is None:
+        sol = search.newton(q0)
+    if sol is None:
+        search.solution = start
+        sol = search.dogleg(q0, 100.0)
+    miss = (sol.force + search.w) / search.scale
+    if not search.met(miss, sol):
+        first = "" if failure is None else f"{failure}; "
+        raise FilmConvergenceError(
+            f"{first}the equilibrium search in the film region stopped at |e| = "
+            f"{np.hypot(*sol.eccentricity):.4g} m with a relative force imbalance of "
+            f"{float(np.hypot(*miss)):.2g} (load {search.w} N)",
+            sol,
+        ) from failure
+    return sol

@@ -1,0 +1,443 @@
+r"""Where every film, thrust face and bath surface lies on the ring, and the maps between grids.
+
+Axial frame (that of :mod:`turborotor.model.bearing`): z runs from the CB end face
+of the ring (z = 0) to the TB end face (z = L_ring). Both films of a bearing start
+at the ring's end face and extend inwards by their lengths; the CB thrust pads sit
+on the face z = 0, the TB pads on z = L_ring.
+
+Sections. The CB section is the ring between z = 0 and the plane
+:math:`z_{CB} = \max(L_{i,CB}, L_{o,CB})`, the TB section lies between
+:math:`z_{TB} = L_{ring} - \max(L_{i,TB}, L_{o,TB})` and z = L_ring, and the main
+body (MB) between the two planes. Each section therefore holds its two films, its
+thrust face and, where its films differ in length, a strip of bore or outside
+surface bathed in supply oil.
+
+Grids. Every film has its own uniform finite-volume grid (:class:`FilmGrid`); the
+ring grid has the films' theta cells and axial cell edges at every film cell edge
+(the union of the four films' edges) plus ``ring_main_body_cells`` uniform cells
+in the main body. A ring surface cell therefore lies in exactly one cell of the
+film above it: film fields are copied onto the ring cells they cover, ring fields
+are averaged (weighted by axial length) into film cells, and heat flows are
+distributed in proportion to the axial length and summed back, so no heat is lost
+between the grids.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from turborotor.bearing.film import FilmGeometry, FilmGrid, Groove
+from turborotor.bearing.ring_conduction import RingGrid
+from turborotor.bearing.thd.settings import THDSettings
+from turborotor.bearing.thrust import ThrustPadGeometry
+from turborotor.model.bearing import BearingGeometry, BearingSystem, OperatingConditions
+
+__all__ = ["GRAVITY", "BearingLayout", "FilmLayout", "THDLayout", "build_layout"]
+
+#: Standard gravity, m/s^2 (the static load acts along -y).
+GRAVITY = 9.80665
+#: The bearing whose films start at the z = 0 face of the ring, and the other one.
+_AT_ZERO, _AT_END = "CB", "TB"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class FilmLayout:
+    """One film: its geometry template, grid and place on the ring.
+
+    Attributes
+    ----------
+    label : str
+        ``"TB inner"``, ...
+    surface : str
+        Ring surface under the film, ``"bore"`` or ``"outer"``.
+    template : FilmGeometry
+        Radius (the journal's: shaft or ring outside), length, cold clearance,
+        grooves and end pressures; the operating clearance field replaces the
+        clearance at each iteration (:meth:`geometry`).
+    grid : FilmGrid
+    z_start : float
+        Ring-frame z of the film's local z = 0, m.
+    cells : slice
+        Ring z cells under the film.
+    weights : ndarray, shape (n_cells, n_z)
+        ``weights[m, k]`` is the share of film cell k's axial length that ring cell m
+        covers (each column sums to 1).
+    outboard_end : str
+        ``"start"`` or ``"end"``: the film end at the ring's end face (the thrust side).
+    """
+
+    label: str
+    surface: str
+    template: FilmGeometry
+    grid: FilmGrid
+    z_start: float
+    cells: slice
+    weights: np.ndarray
+    outboard_end: str
+
+    @property
+    def length(self) -> float:
+        """Axial film length, m."""
+        return self.template.length
+
+    def z_ring(self) -> np.ndarray:
+        """Film cell centres in the ring frame, m, shape (n_z,)."""
+        return self.z_start + self.grid.z(self.length)
+
+    def geometry(self, clearance: np.ndarray) -> FilmGeometry:
+        """The film geometry with an operating clearance field (n_theta, n_z), m.
+
+        The nominal clearance is the field's largest value: the film solver accepts
+        a journal position only within it, and with a clearance that varies around
+        the film the journal may lie beyond the mean in the direction of the largest
+        clearance (the film thickness is checked cell by cell). Eccentricity ratios
+        are reported relative to the mean clearance (see :mod:`.results`).
+        """
+        return dataclasses.replace(
+            self.template, clearance=float(np.max(clearance)), clearance_field=clearance
+        )
+
+    def to_film(self, surface: np.ndarray) -> np.ndarray:
+        """Length-weighted mean of a ring surface field (n_theta, n_z_ring) per film cell."""
+        return surface[:, self.cells] @ self.weights
+
+    def to_ring(self, field: np.ndarray) -> np.ndarray:
+        """A film cell field (n_theta, n_z) on the ring cells it covers (n_theta, n_cells)."""
+        return field @ (self.weights > 0).T
+
+    def spread(self, totals: np.ndarray) -> np.ndarray:
+        """Film cell totals (e.g. W) shared out to the ring cells in proportion to length."""
+        return totals @ self.weights.T
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class BearingLayout:
+    """One bearing section: films, thrust face, loads and its part of the ring.
+
+    Attributes
+    ----------
+    name : str
+    inner, outer : FilmLayout
+    thrust : ThrustPadGeometry
+        Pads spanning the ring's end face from bore to outside.
+    face : str
+        ``"face_min"`` (z = 0) or ``"face_max"`` (z = L_ring): the ring face of its pads.
+    journal_load : float
+        Static load the inner film carries, specific load x L_i x D_S, N (along -y).
+    ring_load : float
+        Static load the outer film carries: the journal load plus the ring's weight
+        share (lever rule between the outer films' centres), N (along -y).
+    shaft_temperature : float
+        degC.
+    section : slice
+        Ring z cells of the section.
+    plane : float
+        z of the plane between the section and the main body, m.
+    towards_main_body : float
+        +1 if the main body lies at larger z than the plane (the CB), else -1.
+    """
+
+    name: str
+    inner: FilmLayout
+    outer: FilmLayout
+    thrust: ThrustPadGeometry
+    face: str
+    journal_load: float
+    ring_load: float
+    shaft_temperature: float
+    section: slice
+    plane: float
+    towards_main_body: float
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class THDLayout:
+    """Ring grid, bearings and the bath surfaces of one bearing system.
+
+    Attributes
+    ----------
+    bearings : tuple of BearingLayout
+        In the order of ``system.bearings``.
+    ring_grid : RingGrid
+    bore_bathed, outer_bathed : ndarray of bool, shape (n_z_ring,)
+        Ring z cells whose bore / outside is not under a film (bathed in supply oil).
+    pads : ndarray of bool, shape (n_theta,)
+        Theta cells of the end faces under a thrust pad (pad k starts at
+        theta = k 2 pi / n_pads, the pads of both faces alike).
+    main_body : slice
+        Ring z cells of the main body.
+    ring_weight : float
+        Weight of the ring (annulus R_i..R_o over its length), N.
+    """
+
+    bearings: tuple[BearingLayout, ...]
+    ring_grid: RingGrid
+    bore_bathed: np.ndarray
+    outer_bathed: np.ndarray
+    pads: np.ndarray
+    main_body: slice
+    ring_weight: float
+
+    def bearing(self, name: str) -> BearingLayout:
+        """The bearing called ``name``."""
+        for b in self.bearings:
+            if b.name == name:
+                return b
+        raise KeyError(name)
+
+
+def _film_weights(grid: RingGrid, z_start: float, length: float, n_z: int) -> tuple:
+    """Ring cells under a film and their share of each film cell's length."""
+    cells = grid.axial_cells(z_start, z_start + length)
+    centres = grid.z[cells]
+    dz_film = length / n_z
+    index = np.clip(np.floor((centres - z_start) / dz_film).astype(int), 0, n_z - 1)
+    weights = np.zeros((centres.size, n_z))
+    weights[np.arange(centres.size), index] = grid.dz[cells] / dz_film
+    weights.setflags(write=False)
+    return cells, weights
+
+
+def _inner_template(
+    system: BearingSystem, b: BearingGeometry, conditions: OperatingConditions, p_cav: float
+) -> FilmGeometry:
+    length = b.inner_length
+    centres = [
+        b.inner_groove_offset + k * 2 * math.pi / b.inner_grooves for k in range(b.inner_grooves)
+    ]
+    grooves = tuple(
+        Groove(
+            theta_start=centre - 0.5 * b.inner_groove_width,
+            theta_end=centre + 0.5 * b.inner_groove_width,
+            z_start=0.5 * (1.0 - b.inner_groove_length) * length,
+            z_end=0.5 * (1.0 + b.inner_groove_length) * length,
+            pressure=conditions.ambient_pressure + conditions.supply_pressure,
+        )
+        for centre in centres
+    )
+    return FilmGeometry(
+        radius=0.5 * system.shaft_diameter,
+        length=length,
+        clearance=system.inner_clearance,
+        grooves=grooves,
+        ambient_pressure=conditions.ambient_pressure,
+        cavitation_pressure=p_cav,
+    )
+
+
+def _outer_template(
+    system: BearingSystem, b: BearingGeometry, conditions: OperatingConditions, p_cav: float
+) -> FilmGeometry:
+    length = b.outer_length
+    grooves = ()
+    if b.outer_groove_extent > 0:
+        half = 0.5 * b.outer_groove_extent
+        grooves = (
+            Groove(
+                theta_start=b.outer_groove_center - half,
+                theta_end=b.outer_groove_center + half,
+                z_start=0.5 * (1.0 - b.outer_groove_length) * length,
+                z_end=0.5 * (1.0 + b.outer_groove_length) * length,
+                pressure=conditions.ambient_pressure + conditions.supply_pressure,
+            ),
+        )
+    return FilmGeometry(
+        radius=0.5 * system.ring_outer_diameter,
+        length=length,
+        clearance=system.outer_clearance,
+        grooves=grooves,
+        ambient_pressure=conditions.ambient_pressure,
+        cavitation_pressure=p_cav,
+    )
+
+
+def _film_starts(system: BearingSystem, b: BearingGeometry) -> tuple[float, float, str]:
+    """Ring-frame z of the inner and outer films' local z = 0, and their outboard end."""
+    if b.name == _AT_ZERO:
+        return 0.0, 0.0, "start"
+    return system.ring_length - b.inner_length, system.ring_length - b.outer_length, "end"
+
+
+def _section_planes(system: BearingSystem) -> tuple[float, float]:
+    """z of the CB and TB section planes (see the module docstring), m."""
+    cb, tb = system.bearing(_AT_ZERO), system.bearing(_AT_END)
+    z_cb = max(cb.inner_length, cb.outer_length)
+    z_tb = system.ring_length - max(tb.inner_length, tb.outer_length)
+    if z_tb < z_cb:
+        raise ValueError(
+            f"the CB section (to z = {z_cb * 1e3:g} mm) and the TB section (from z = "
+            f"{z_tb * 1e3:g} mm) overlap: ring_length ({system.ring_length * 1e3:g} mm) is "
+            f"shorter than the longer films of both bearings together"
+        )
+    return z_cb, z_tb
+
+
+def _z_edges(system: BearingSystem, settings: THDSettings) -> np.ndarray:
+    """Union of every film's cell edges, the section planes and the main body cells."""
+    length = system.ring_length
+    z_cb, z_tb = _section_planes(system)
+    edges = [np.array([0.0, z_cb, z_tb, length])]
+    for b in system.bearings:
+        zi, zo, _ = _film_starts(system, b)
+        edges.append(zi + np.linspace(0.0, b.inner_length, settings.inner_grid.n_z + 1))
+        edges.append(zo + np.linspace(0.0, b.outer_length, settings.outer_grid.n_z + 1))
+    if z_tb > z_cb:
+        edges.append(np.linspace(z_cb, z_tb, settings.ring_main_body_cells + 1))
+    z = np.sort(np.concatenate(edges))
+    # edges that coincide up to round-off (film ends on a section plane) are one edge
+    keep = np.concatenate([[True], np.diff(z) > 1e-9 * length])
+    z = z[keep]
+    z[0], z[-1] = 0.0, length
+    return z
+
+
+def _film_layout(
+    label: str,
+    surface: str,
+    template: FilmGeometry,
+    grid: FilmGrid,
+    ring: RingGrid,
+    z_start: float,
+    outboard: str,
+) -> FilmLayout:
+    cells, weights = _film_weights(ring, z_start, template.length, grid.n_z)
+    return FilmLayout(
+        label=label,
+        surface=surface,
+        template=template,
+        grid=grid,
+        z_start=z_start,
+        cells=cells,
+        weights=weights,
+        outboard_end=outboard,
+    )
+
+
+def _ring_weight_shares(system: BearingSystem) -> tuple[float, dict[str, float]]:
+    """Ring weight (N) and the share each outer film carries (lever rule).
+
+    The ring is taken as a uniform annulus (centre of mass at mid-length) resting
+    on its two outer films, whose load centres are the films' mid-lengths.
+    """
+    r_i, r_o = 0.5 * system.ring_bore, 0.5 * system.ring_outer_diameter
+    volume = math.pi * (r_o**2 - r_i**2) * system.ring_length
+    weight = system.ring.density * GRAVITY * volume
+    z_cb = 0.5 * system.bearing(_AT_ZERO).outer_length
+    z_tb = system.ring_length - 0.5 * system.bearing(_AT_END).outer_length
+    share_tb = min(max((0.5 * system.ring_length - z_cb) / (z_tb - z_cb), 0.0), 1.0)
+    return weight, {_AT_END: share_tb, _AT_ZERO: 1.0 - share_tb}
+
+
+def _check_inputs(system: BearingSystem, conditions: OperatingConditions, settings) -> None:
+    names = sorted(b.name for b in system.bearings)
+    if names != sorted([_AT_ZERO, _AT_END]):
+        raise ValueError(
+            f"the THD model needs exactly the bearings 'TB' (films at the ring's z = L end) "
+            f"and 'CB' (films at z = 0), got {names}"
+        )
+    if not isinstance(settings, THDSettings):
+        raise ValueError(f"settings must be a THDSettings, got {settings!r}")
+    if settings.cavitation_pressure > conditions.ambient_pressure:
+        raise ValueError(
+            f"THDSettings.cavitation_pressure ({settings.cavitation_pressure:g} Pa) lies above "
+            f"the ambient pressure ({conditions.ambient_pressure:g} Pa) of the film ends"
+        )
+
+
+def build_layout(
+    system: BearingSystem, conditions: OperatingConditions, settings: THDSettings
+) -> THDLayout:
+    """Films, thrust faces, ring grid and the maps between them (module docstring).
+
+    Raises
+    ------
+    ValueError
+        If the bearings are not ``TB`` and ``CB``, the sections overlap, or the
+        cavitation pressure lies above the ambient pressure.
+    """
+    _check_inputs(system, conditions, settings)
+    r_i, r_o = 0.5 * system.ring_bore, 0.5 * system.ring_outer_diameter
+    ring = RingGrid(
+        inner_radius=r_i,
+        outer_radius=r_o,
+        n_r=settings.ring_radial_cells,
+        n_theta=settings.n_theta,
+        z_edges=_z_edges(system, settings),
+        wall_clustering=settings.ring_wall_clustering,
+    )
+    weight, shares = _ring_weight_shares(system)
+    z_cb, z_tb = _section_planes(system)
+    p_cav = settings.cavitation_pressure
+    thrust = system.thrust
+    pads_geometry = ThrustPadGeometry(
+        n_pads=thrust.n_pads,
+        inner_radius=r_i,
+        outer_radius=r_o,
+        pad_arc=thrust.pad_arc,
+        taper_fraction=thrust.taper_fraction,
+        taper_height=thrust.taper_height,
+        ambient_pressure=conditions.ambient_pressure,
+        supply_pressure=conditions.ambient_pressure + conditions.supply_pressure,
+    )
+    bearings = []
+    bore_bathed = np.ones(ring.n_z, dtype=bool)
+    outer_bathed = np.ones(ring.n_z, dtype=bool)
+    for b in system.bearings:
+        zi, zo, outboard = _film_starts(system, b)
+        inner = _film_layout(
+            f"{b.name} inner",
+            "bore",
+            _inner_template(system, b, conditions, p_cav),
+            settings.inner_grid,
+            ring,
+            zi,
+            outboard,
+        )
+        outer = _film_layout(
+            f"{b.name} outer",
+            "outer",
+            _outer_template(system, b, conditions, p_cav),
+            settings.outer_grid,
+            ring,
+            zo,
+            outboard,
+        )
+        bore_bathed[inner.cells] = False
+        outer_bathed[outer.cells] = False
+        at_zero = b.name == _AT_ZERO
+        journal_load = b.specific_load * b.inner_length * system.shaft_diameter
+        bearings.append(
+            BearingLayout(
+                name=b.name,
+                inner=inner,
+                outer=outer,
+                thrust=pads_geometry,
+                face="face_min" if at_zero else "face_max",
+                journal_load=journal_load,
+                ring_load=journal_load + shares[b.name] * weight,
+                shaft_temperature=conditions.shaft_temperature(b),
+                section=ring.axial_cells(0.0, z_cb)
+                if at_zero
+                else ring.axial_cells(z_tb, system.ring_length),
+                plane=z_cb if at_zero else z_tb,
+                towards_main_body=1.0 if at_zero else -1.0,
+            )
+        )
+    pitch = 2.0 * math.pi / thrust.n_pads
+    pads = np.mod(ring.theta, pitch) < thrust.pad_arc
+    k_cb, k_tb = ring.edge_index(z_cb), ring.edge_index(z_tb)
+    for arr in (bore_bathed, outer_bathed, pads):
+        arr.setflags(write=False)
+    return THDLayout(
+        bearings=tuple(bearings),
+        ring_grid=ring,
+        bore_bathed=bore_bathed,
+        outer_bathed=outer_bathed,
+        pads=pads,
+        main_body=slice(k_cb, k_tb),
+        ring_weight=weight,
+    )

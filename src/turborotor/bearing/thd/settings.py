@@ -1,0 +1,175 @@
+"""Numerical settings of the coupled THD solution: grids, models, tolerances, relaxation."""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass, field
+
+from turborotor.bearing.convection import ConvectionModel
+from turborotor.bearing.film import Cavitation, FilmGrid
+from turborotor.bearing.film_energy import CavitationExchange
+from turborotor.bearing.thrust import ThrustGrid
+
+__all__ = ["RingGrowth", "THDSettings", "ThermalModel"]
+
+
+class ThermalModel(enum.Enum):
+    """Which physics the operating point couples.
+
+    ``THD`` (default): film energy transport, ring conduction, thrust film energy and
+    thermal growth, iterated with the viscosity (spec page 02).
+    ``ISOTHERMAL``: every film at the supply temperature and the cold clearances;
+    no energy is solved, so temperatures equal the supply temperature and the heat
+    flows are reported as NaN. For checks against isothermal closed forms.
+    """
+
+    THD = "thd"
+    ISOTHERMAL = "isothermal"
+
+
+class RingGrowth(enum.Enum):
+    """Which ring temperature grows the ring's radii (see :mod:`..thermal_growth`).
+
+    ``SURFACE`` (default, the source's model): the bore and the outside grow each
+    with the local temperature of its own surface. ``MEAN``: both radii of a bearing
+    section grow with the section's area-mean ring temperature, the plane-stress
+    estimate for a free annulus.
+    """
+
+    SURFACE = "surface"
+    MEAN = "mean"
+
+
+def _positive_int(name: str, value: object, low: int) -> None:
+    if isinstance(value, bool) or not isinstance(value, int) or value < low:
+        raise ValueError(f"THDSettings.{name} must be an integer >= {low}, got {value!r}")
+
+
+def _positive(name: str, value: object) -> None:
+    if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
+        raise ValueError(f"THDSettings.{name} must be a positive number, got {value!r}")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class THDSettings:
+    """How :func:`~turborotor.bearing.thd.solve_thd` discretises and iterates.
+
+    Parameters
+    ----------
+    inner_grid, outer_grid : FilmGrid
+        Finite-volume grids of every inner and outer film. Both must have the ring
+        grid's ``n_theta`` (the film and ring fields share the theta cells). The
+        defaults put the edges of the Case A grooves (20 deg bore grooves at
+        45 deg + k 90 deg, the 140 deg casing groove about 270 deg) and of the
+        thrust pads on cell faces; the grid study is in ``docs/design/thd.md``.
+    ring_radial_cells : int
+        Radial cells of the ring conduction grid.
+    ring_main_body_cells : int
+        Axial cells of the main body between the two bearing sections (the sections
+        take the union of their films' cell edges).
+    ring_wall_clustering : float
+        Radial grading of the ring grid (see :class:`~..ring_conduction.RingGrid`).
+    thrust_grid : ThrustGrid
+        Grid of one thrust pad.
+    cavitation : Cavitation
+        Cavitation model of the inner and outer films.
+    cavitation_pressure : float
+        Gauge pressure of the cavitated film, Pa; not above the ambient pressure.
+    cavitation_exchange : CavitationExchange
+        Wall exchange of cavitated film cells (insulated by default, spec page 02).
+    convection : ConvectionModel
+        Film-wall convection coefficients of every film and thrust film.
+    thermal_model : ThermalModel
+    ring_growth : RingGrowth
+    temperature_tol : float
+        Largest change of any film, thrust or ring temperature between two
+        iterations at convergence, K.
+    position_tol : float
+        Largest change of an eccentricity, a clearance or the ring speed ratio
+        between two iterations, relative to the clearance (or to 1), at convergence.
+    heat_tol : float
+        Largest mismatch between the heat the films give the ring and the heat the
+        ring conducts, relative to the total energy flow, at convergence.
+    max_iterations : int
+        Coupled iterations before giving up (reported as not converged).
+    relaxation : float
+        Under-relaxation of the film temperatures that set the viscosity, in (0, 1].
+    anderson_memory : int
+        Iterates that Anderson acceleration combines (0: plain fixed-point iteration),
+        see :mod:`.acceleration`.
+    transmission_factor : float
+        Scale of the ring-side conductance of the film-ring coupling; changes the
+        speed of convergence only (see ``docs/design/thd.md``).
+    film_tol, load_tol : float
+        Tolerances of :func:`~turborotor.bearing.film.solve_film` (residual and
+        relative force imbalance).
+    """
+
+    inner_grid: FilmGrid = field(default_factory=lambda: FilmGrid(72, 8))
+    outer_grid: FilmGrid = field(default_factory=lambda: FilmGrid(72, 8))
+    ring_radial_cells: int = 4
+    ring_main_body_cells: int = 6
+    ring_wall_clustering: float = 0.0
+    thrust_grid: ThrustGrid = field(default_factory=lambda: ThrustGrid(n_r=21, n_theta=101))
+    cavitation: Cavitation = Cavitation.JFO
+    cavitation_pressure: float = 0.0
+    cavitation_exchange: CavitationExchange = CavitationExchange.INSULATED
+    convection: ConvectionModel = field(default_factory=ConvectionModel)
+    thermal_model: ThermalModel = ThermalModel.THD
+    ring_growth: RingGrowth = RingGrowth.SURFACE
+    temperature_tol: float = 5e-3
+    position_tol: float = 1e-4
+    heat_tol: float = 1e-4
+    max_iterations: int = 60
+    relaxation: float = 1.0
+    anderson_memory: int = 5
+    transmission_factor: float = 1.0
+    film_tol: float = 1e-10
+    load_tol: float = 1e-8
+
+    def __post_init__(self) -> None:
+        for name in ("inner_grid", "outer_grid"):
+            if not isinstance(getattr(self, name), FilmGrid):
+                raise ValueError(f"THDSettings.{name} must be a FilmGrid")
+        if self.inner_grid.n_theta != self.outer_grid.n_theta:
+            raise ValueError(
+                f"THDSettings: inner_grid.n_theta ({self.inner_grid.n_theta}) and "
+                f"outer_grid.n_theta ({self.outer_grid.n_theta}) must be equal: films and "
+                f"ring share the theta cells"
+            )
+        if not isinstance(self.thrust_grid, ThrustGrid):
+            raise ValueError("THDSettings.thrust_grid must be a ThrustGrid")
+        _positive_int("ring_radial_cells", self.ring_radial_cells, 1)
+        _positive_int("ring_main_body_cells", self.ring_main_body_cells, 1)
+        _positive_int("max_iterations", self.max_iterations, 1)
+        _positive_int("anderson_memory", self.anderson_memory, 0)
+        if not 0.0 <= self.ring_wall_clustering < 1.0:
+            raise ValueError("THDSettings.ring_wall_clustering must lie in [0, 1)")
+        for name, kind in (
+            ("cavitation", Cavitation),
+            ("cavitation_exchange", CavitationExchange),
+            ("convection", ConvectionModel),
+            ("thermal_model", ThermalModel),
+            ("ring_growth", RingGrowth),
+        ):
+            if not isinstance(getattr(self, name), kind):
+                raise ValueError(f"THDSettings.{name} must be a {kind.__name__}")
+        if not math.isfinite(self.cavitation_pressure):
+            raise ValueError("THDSettings.cavitation_pressure must be a finite number (Pa)")
+        for name in (
+            "temperature_tol",
+            "position_tol",
+            "heat_tol",
+            "transmission_factor",
+            "film_tol",
+            "load_tol",
+        ):
+            _positive(name, getattr(self, name))
+        if not 0.0 < self.relaxation <= 1.0:
+            raise ValueError(f"THDSettings.relaxation must lie in (0, 1], got {self.relaxation!r}")
+
+    @property
+    def n_theta(self) -> int:
+        """Cells around the circumference of every film and of the ring."""
+        return self.inner_grid.n_theta
