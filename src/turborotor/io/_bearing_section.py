@@ -111,6 +111,8 @@ def _read_radial(tab: Table) -> BearingGeometry:
         "inner_groove_offset": tab.quantity("inner_groove_offset", "angle", math.radians(45.0)),
         "outer_groove_extent": tab.quantity("outer_groove_extent", "angle", math.radians(140.0)),
         "outer_groove_center": tab.quantity("outer_groove_center", "angle", math.radians(270.0)),
+        "inner_groove_length": tab.number("inner_groove_length", 0.75),
+        "outer_groove_length": tab.number("outer_groove_length", 0.5),
         "shaft_temperature": tab.quantity("shaft_temperature", "temperature", None),
         "shaft_theta": tab.number("shaft_theta", 0.0),
     }
