@@ -9,7 +9,9 @@ from turborotor.io import ModelFileError, parse_model
 from turborotor.model.bearing import RingKind, RingSupport
 
 ROOT = Path(__file__).resolve().parents[2]
-STRUCTURE = (ROOT / "examples" / "tc_sfrb.toml").read_text()
+EXAMPLE = (ROOT / "examples" / "tc_sfrb.toml").read_text()
+# the rotor part of the example; its own [bearing] section is replaced by the fixture's
+STRUCTURE = EXAMPLE.split("# The bearing system of spec page 05")[0]
 SECTION = (Path(__file__).parent / "bearing_section.toml").read_text()
 
 
@@ -111,3 +113,24 @@ def test_material_without_thermal_data_is_refused():
     )
     with pytest.raises(ModelFileError, match="needs a conductivity"):
         _parse(section)
+
+
+def test_example_bearing_section_is_case_a():
+    """The shipped example's [bearing] section describes the Case A system of the tests."""
+    from turborotor.bearing.thd import case_a
+
+    bearing = parse_model(EXAMPLE, path="tc_sfrb.toml").bearing
+    system, oil, conditions = case_a()
+    assert bearing.conditions == conditions
+    assert bearing.lubricant == oil
+    for name in (
+        "shaft_diameter",
+        "ring_bore",
+        "ring_outer_diameter",
+        "casing_bore",
+        "ring_length",
+    ):
+        assert getattr(bearing.system, name) == pytest.approx(getattr(system, name), rel=1e-12)
+    for mine, theirs in zip(bearing.system.bearings, system.bearings, strict=True):
+        assert mine == theirs
+    assert bearing.system.thrust.taper_height == pytest.approx(system.thrust.taper_height, rel=1e-3)
