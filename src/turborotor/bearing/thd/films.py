@@ -29,20 +29,22 @@ part that dominates it); solved by Brent's method for s in (0, 1).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.optimize as so
 
-from turborotor.bearing.film import FilmConvergenceError, FilmSolution, solve_film
+from turborotor.bearing.film import Cavitation, FilmConvergenceError, FilmSolution, solve_film
 from turborotor.bearing.film_energy import (
+    CavitationExchange,
     FilmEnergySolution,
     FilmFlow,
     FilmThermalConditions,
     solve_film_energy,
 )
 from turborotor.bearing.lubricant import Lubricant
-from turborotor.bearing.thd.equilibrium import find_equilibrium
+from turborotor.bearing.thd.equilibrium import DiskMap, find_equilibrium
+from turborotor.bearing.thd.grooves import land_dissipation, land_torques
 from turborotor.bearing.thd.layout import BearingLayout, FilmLayout
 from turborotor.bearing.thd.settings import THDSettings
 from turborotor.model.bearing import BearingSystem, RingKind, RingSupport
@@ -56,6 +58,7 @@ __all__ = [
     "floating_ring_speed",
     "petroff_ratio",
     "solve_films",
+    "with_coefficients",
 ]
 
 
@@ -70,11 +73,15 @@ class FilmPair:
     ``inner`` and ``outer`` are the films' solutions as used for flows, energy and
     coefficients (for a pinned ring, ``outer`` is at rest); ``outer_position`` is the
     solve that located the ring (the equivalent-spin device), or ``outer`` itself.
+    ``ring_torque`` is the torque of both films on the ring about its axis, positive
+    with rotation, N m (the inner film's drives, the outer film's brakes), with the
+    land of the groove edge cells (:func:`~.grooves.land_torques`).
     """
 
     inner: FilmSolution
     outer: FilmSolution
     outer_position: FilmSolution
+    ring_torque: float = 0.0
 
 
 def film_viscosity(
@@ -101,6 +108,8 @@ def _solve(geometry, mu, settings: THDSettings, initial, **kwargs) -> FilmSoluti
     smallest clearance (where solve_film's steps cannot reach), or that solve_film
     does not find, is searched by :func:`~.equilibrium.find_equilibrium` instead.
     """
+    if kwargs.get("load") is not None and initial is None:
+        initial = _pushed_start(geometry, mu, settings, **kwargs)
     if kwargs.get("load") is not None and initial is not None:
         c_min = geometry.min_clearance(kwargs["grid"])
         if float(np.hypot(*initial.eccentricity)) >= 0.98 * c_min:
@@ -128,6 +137,35 @@ def _solve(geometry, mu, settings: THDSettings, initial, **kwargs) -> FilmSoluti
             failure=exc,
             **kwargs,
         )
+
+
+def _pushed_start(
+    geometry, mu, settings: THDSettings, *, load, grid, coefficients=False, **speeds
+) -> FilmSolution | None:
+    """A cold start for a journal pushed hard by its supply groove, or None.
+
+    Grooves at supply pressure push on the centred journal (the hydrostatic force
+    F(0)); when the net force F(0) + W on it exceeds twice the load, the journal
+    ends near the wall in that direction (a ring under its half-moon groove), far
+    from the closed-form estimate solve_film starts from: the search starts at 0.8
+    of the way to the wall in the direction of the net force instead.
+    """
+    w = np.asarray(load, dtype=float)
+    common = {
+        "viscosity": mu,
+        "cavitation": settings.cavitation,
+        "grid": grid,
+        "tol": settings.film_tol,
+        **speeds,
+    }
+    centred = solve_film(geometry, eccentricity=(0.0, 0.0), **common)
+    push = np.asarray(centred.force) + w
+    if float(np.hypot(*push)) <= 2.0 * float(np.hypot(*w)):
+        return None
+    phi = math.atan2(push[1], push[0])
+    reach = DiskMap(geometry, grid).reach(phi)
+    e = 0.8 * reach * np.array([math.cos(phi), math.sin(phi)])
+    return solve_film(geometry, eccentricity=e, initial=centred, coefficients=True, **common)
 
 
 def _inner(b: BearingLayout, geometry, mu, omega_s, omega_r, settings, initial, coefficients):
@@ -170,7 +208,9 @@ def _outer(
         )
         return sol, sol
     if system.ring_support is RingSupport.ECCENTRICITY:
-        e = system.ring_eccentricity_ratio * geometry.clearance
+        # the imposed ratio is relative to the mean operating clearance, as reported
+        c_mean = float(np.mean(geometry.clearance_cells(grid)))
+        e = system.ring_eccentricity_ratio * c_mean
         position = e * np.array([math.cos(system.ring_attitude), math.sin(system.ring_attitude)])
         located = None
     else:
@@ -240,7 +280,17 @@ def solve_films(
         initial,
         coefficients,
     )
-    return FilmPair(inner=inner, outer=outer, outer_position=located)
+    drive = land_torques(
+        inner,
+        inner_geometry,
+        b.inner.land,
+        inner_viscosity,
+        b.inner.template.radius * (omega_s - omega_r),
+    )[1]
+    brake = land_torques(
+        outer, outer_geometry, b.outer.land, outer_viscosity, b.outer.template.radius * omega_r
+    )[0]
+    return FilmPair(inner=inner, outer=outer, outer_position=located, ring_torque=drive + brake)
 
 
 def petroff_ratio(layouts, inner_mu, outer_mu, inner_c, outer_c) -> float:
@@ -270,9 +320,7 @@ def floating_ring_speed(
     def imbalance(s: float) -> float:
         pairs = solve_at(s)
         cache[s] = pairs
-        films = sum(
-            p.inner.friction_torque_bearing + p.outer.friction_torque_journal for p in pairs
-        )
+        films = sum(p.ring_torque for p in pairs)
         scale = max(1.0 - ratio_thrust, 1e-12)
         return films + thrust_torque * (1.0 - s) / scale
 
@@ -310,11 +358,26 @@ def film_energy(
     oil: Lubricant,
     settings: THDSettings,
 ) -> FilmEnergySolution:
-    """Temperature field and heat flows of a solved film (dissipation from the film solver)."""
+    """Temperature field and heat flows of a solved film.
+
+    The dissipation is the film solver's with the land of the groove edge cells
+    added (:func:`~.grooves.land_dissipation`). With ``CavitationExchange.INSULATED``
+    and a film content (JFO), a cavitated cell is insulated once its content falls
+    below ``1 - settings.insulation_ramp`` and exchanges in proportion in between:
+    the insulation switches on continuously at the rupture boundary, where cells
+    with a content within a few 1e-4 of 1 otherwise flip between insulated and
+    exchanging from one iterate to the next and keep the iteration from settling.
+    """
     # radius, length and grooves are those of the template; h comes from the solution
     flow = FilmFlow.from_solution(
         solution, layout.template, viscosity=viscosity, speed_1=speed_1, speed_2=speed_2
     )
+    exchange = settings.cavitation_exchange
+    if exchange is CavitationExchange.INSULATED and settings.cavitation is Cavitation.JFO:
+        width = settings.insulation_ramp
+        share = np.clip((np.asarray(solution.fraction) - (1.0 - width)) / width, 0.0, 1.0)
+        flow = replace(flow, fraction=np.where(flow.cavitated_cells, share, 1.0))
+        exchange = CavitationExchange.SCALED
     conditions = FilmThermalConditions(
         wall_temperature_1=wall_1,
         wall_temperature_2=wall_2,
@@ -325,6 +388,52 @@ def film_energy(
         conditions,
         oil,
         convection=settings.convection,
-        cavitation=settings.cavitation_exchange,
-        dissipation=solution.dissipation,
+        cavitation=exchange,
+        dissipation=land_dissipation(
+            solution, layout.template, layout.land, viscosity, speed_1 - speed_2
+        ),
+    )
+
+
+def with_coefficients(
+    pair: FilmPair,
+    *,
+    inner_geometry,
+    outer_geometry,
+    inner_viscosity: np.ndarray,
+    outer_viscosity: np.ndarray,
+    omega_s: float,
+    omega_r: float,
+    settings: THDSettings,
+) -> FilmPair:
+    """The films of ``pair`` solved again at their positions, with K and C.
+
+    The inner film turns at ``omega_s`` inside a ring at ``omega_r``; the outer film
+    has the ring at ``omega_r`` (0 for a pinned ring, whatever located it).
+    """
+    common = {"cavitation": settings.cavitation, "tol": settings.film_tol, "coefficients": True}
+    inner = solve_film(
+        inner_geometry,
+        viscosity=inner_viscosity,
+        omega_journal=omega_s,
+        omega_bearing=omega_r,
+        eccentricity=pair.inner.eccentricity,
+        initial=pair.inner,
+        grid=pair.inner.grid,
+        **common,
+    )
+    outer = solve_film(
+        outer_geometry,
+        viscosity=outer_viscosity,
+        omega_journal=omega_r,
+        eccentricity=pair.outer.eccentricity,
+        initial=pair.outer,
+        grid=pair.outer.grid,
+        **common,
+    )
+    return FilmPair(
+        inner=inner,
+        outer=outer,
+        outer_position=pair.outer_position,
+        ring_torque=pair.ring_torque,
     )

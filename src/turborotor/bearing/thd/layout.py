@@ -32,6 +32,7 @@ import numpy as np
 
 from turborotor.bearing.film import FilmGeometry, FilmGrid, Groove
 from turborotor.bearing.ring_conduction import RingGrid
+from turborotor.bearing.thd.grooves import land_fraction, snap
 from turborotor.bearing.thd.settings import THDSettings
 from turborotor.bearing.thrust import ThrustPadGeometry
 from turborotor.model.bearing import BearingGeometry, BearingSystem, OperatingConditions
@@ -68,6 +69,9 @@ class FilmLayout:
         covers (each column sums to 1).
     outboard_end : str
         ``"start"`` or ``"end"``: the film end at the ring's end face (the thrust side).
+    land : ndarray, shape (n_theta, n_z)
+        Land share of each cell (1 outside grooves; 1/2 in groove edge cells), see
+        :mod:`.grooves`.
     """
 
     label: str
@@ -78,6 +82,7 @@ class FilmLayout:
     cells: slice
     weights: np.ndarray
     outboard_end: str
+    land: np.ndarray
 
     @property
     def length(self) -> float:
@@ -202,22 +207,36 @@ def _film_weights(grid: RingGrid, z_start: float, length: float, n_z: int) -> tu
     return cells, weights
 
 
+def _groove(
+    theta: tuple[float, float],
+    z: tuple[float, float],
+    grid: FilmGrid,
+    length: float,
+    pressure: float,
+) -> Groove:
+    """A groove with its edges moved onto the grid's cell centres (:func:`.grooves.snap`)."""
+    t0, t1 = snap(*theta, grid.d_theta)
+    z0, z1 = snap(*z, grid.d_z(length), low=0.0, high=length)
+    return Groove(theta_start=t0, theta_end=t1, z_start=z0, z_end=z1, pressure=pressure)
+
+
 def _inner_template(
-    system: BearingSystem, b: BearingGeometry, conditions: OperatingConditions, p_cav: float
+    system: BearingSystem,
+    b: BearingGeometry,
+    conditions: OperatingConditions,
+    p_cav: float,
+    grid: FilmGrid,
 ) -> FilmGeometry:
     length = b.inner_length
-    centres = [
-        b.inner_groove_offset + k * 2 * math.pi / b.inner_grooves for k in range(b.inner_grooves)
-    ]
+    supply = conditions.ambient_pressure + conditions.supply_pressure
+    z = (0.5 * (1.0 - b.inner_groove_length) * length, 0.5 * (1.0 + b.inner_groove_length) * length)
+    half = 0.5 * b.inner_groove_width
     grooves = tuple(
-        Groove(
-            theta_start=centre - 0.5 * b.inner_groove_width,
-            theta_end=centre + 0.5 * b.inner_groove_width,
-            z_start=0.5 * (1.0 - b.inner_groove_length) * length,
-            z_end=0.5 * (1.0 + b.inner_groove_length) * length,
-            pressure=conditions.ambient_pressure + conditions.supply_pressure,
+        _groove((centre - half, centre + half), z, grid, length, supply)
+        for centre in (
+            b.inner_groove_offset + k * 2 * math.pi / b.inner_grooves
+            for k in range(b.inner_grooves)
         )
-        for centre in centres
     )
     return FilmGeometry(
         radius=0.5 * system.shaft_diameter,
@@ -230,21 +249,23 @@ def _inner_template(
 
 
 def _outer_template(
-    system: BearingSystem, b: BearingGeometry, conditions: OperatingConditions, p_cav: float
+    system: BearingSystem,
+    b: BearingGeometry,
+    conditions: OperatingConditions,
+    p_cav: float,
+    grid: FilmGrid,
 ) -> FilmGeometry:
     length = b.outer_length
     grooves = ()
     if b.outer_groove_extent > 0:
         half = 0.5 * b.outer_groove_extent
-        grooves = (
-            Groove(
-                theta_start=b.outer_groove_center - half,
-                theta_end=b.outer_groove_center + half,
-                z_start=0.5 * (1.0 - b.outer_groove_length) * length,
-                z_end=0.5 * (1.0 + b.outer_groove_length) * length,
-                pressure=conditions.ambient_pressure + conditions.supply_pressure,
-            ),
+        z = (
+            0.5 * (1.0 - b.outer_groove_length) * length,
+            0.5 * (1.0 + b.outer_groove_length) * length,
         )
+        supply = conditions.ambient_pressure + conditions.supply_pressure
+        theta = (b.outer_groove_center - half, b.outer_groove_center + half)
+        grooves = (_groove(theta, z, grid, length, supply),)
     return FilmGeometry(
         radius=0.5 * system.ring_outer_diameter,
         length=length,
@@ -305,8 +326,11 @@ def _film_layout(
     outboard: str,
 ) -> FilmLayout:
     cells, weights = _film_weights(ring, z_start, template.length, grid.n_z)
+    land = land_fraction(template, grid)
+    land.setflags(write=False)
     return FilmLayout(
         label=label,
+        land=land,
         surface=surface,
         template=template,
         grid=grid,
@@ -391,7 +415,7 @@ def build_layout(
         inner = _film_layout(
             f"{b.name} inner",
             "bore",
-            _inner_template(system, b, conditions, p_cav),
+            _inner_template(system, b, conditions, p_cav, settings.inner_grid),
             settings.inner_grid,
             ring,
             zi,
@@ -400,7 +424,7 @@ def build_layout(
         outer = _film_layout(
             f"{b.name} outer",
             "outer",
-            _outer_template(system, b, conditions, p_cav),
+            _outer_template(system, b, conditions, p_cav, settings.outer_grid),
             settings.outer_grid,
             ring,
             zo,

@@ -41,6 +41,7 @@ from turborotor.bearing.thd.films import (
     floating_ring_speed,
     petroff_ratio,
     solve_films,
+    with_coefficients,
 )
 from turborotor.bearing.thd.heat_flows import account, undefined_account
 from turborotor.bearing.thd.layout import THDLayout, build_layout
@@ -449,7 +450,12 @@ def _coupling(p: _Problem, state: THDState, pairs, thrusts):
 
 def _start(p: _Problem, initial) -> THDState:
     if initial is None:
-        return THDState.initial(p.layout, p.conditions)
+        state = THDState.initial(p.layout, p.conditions)
+        if not p.thermal:
+            # isothermal: every film, thrust film and the ring at the supply temperature
+            x = pack_temperatures(state)
+            state = unpack_temperatures(state, np.full(x.shape, p.conditions.supply_temperature))
+        return state
     if isinstance(initial, xr.Dataset):
         return THDState.from_dataset(initial, p.layout)
     if not isinstance(initial, THDState):
@@ -511,9 +517,20 @@ def solve_operating_point(
             f"{ch.position:.3g} (tol {settings.position_tol:g}), heat mismatch {ch.heat:.3g} "
             f"(tol {settings.heat_tol:g})"
         )
-    coefficients = _films(
-        p, state, list(last.inputs), list(last.pairs), find_ratio=False, coefficients=True
-    )[1]
+    omega_r = last.ratio * p.speed if p.floating else 0.0
+    coefficients = [
+        with_coefficients(
+            pair,
+            inner_geometry=x[0],
+            outer_geometry=x[1],
+            inner_viscosity=x[2],
+            outer_viscosity=x[3],
+            omega_s=p.speed,
+            omega_r=omega_r,
+            settings=settings,
+        )
+        for pair, x in zip(last.pairs, last.inputs, strict=True)
+    ]
     heat_flows = undefined_account(len(p.layout.bearings))
     if p.thermal:
         heat_flows = account(

@@ -11,6 +11,7 @@ position per bearing), ``r`` and ``z_ring`` (ring cells), ``r_pad`` and
 
 from __future__ import annotations
 
+import hashlib
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -19,9 +20,10 @@ import numpy as np
 import xarray as xr
 
 from turborotor.bearing.film.geometry import groove_map
+from turborotor.bearing.thd.grooves import land_dissipation
 from turborotor.bearing.thd.heat_flows import PATHS, HeatAccount
 
-__all__ = ["Iterate", "build_dataset"]
+__all__ = ["Iterate", "build_dataset", "inputs_fingerprint"]
 
 _XY = ["x", "y"]
 _HEAT = {
@@ -51,6 +53,12 @@ class Iterate:
     ring: Any
     inputs: tuple
     ratio: float
+
+
+def inputs_fingerprint(system, oil, conditions, settings) -> str:
+    """A short hash of the inputs of a THD solution (their frozen ``repr``)."""
+    text = repr((system, oil, conditions, settings))
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
 def _v(dims, values, units: str, description: str) -> xr.Variable:
@@ -90,8 +98,14 @@ def _per_bearing(p, it: Iterate, coeffs, supply: float) -> dict[str, list]:
         put("outer_clearance", float(np.mean(x[5])))
         put("inner_viscosity", _effective(x[2], pair.inner, b.inner.template))
         put("outer_viscosity", _effective(x[3], pair.outer, b.outer.template))
-        put("drag_power_inner", pair.inner.power_loss)
-        put("drag_power_outer", pair.outer.power_loss)
+        omega_r = it.ratio * p.speed if p.floating else 0.0
+        for film, fl, sol, mu, sliding in (
+            ("inner", b.inner, pair.inner, x[2], b.inner.template.radius * (p.speed - omega_r)),
+            ("outer", b.outer, pair.outer, x[3], b.outer.template.radius * omega_r),
+        ):
+            phi = land_dissipation(sol, fl.template, fl.land, mu, sliding)
+            area = fl.template.radius * sol.grid.d_theta * sol.grid.d_z(fl.length)
+            put(f"drag_power_{film}", float(np.sum(phi) * area))
         put("flow_inner", float(np.sum(pair.inner.side_flow)))
         put("flow_outer", float(np.sum(pair.outer.side_flow)))
         outboard = 0 if b.inner.outboard_end == "start" else 1
@@ -442,6 +456,7 @@ def build_dataset(
         thermal_model=p.settings.thermal_model.value,
         cavitation=p.settings.cavitation.name,
         lubricant=p.oil.name,
+        inputs_hash=inputs_fingerprint(p.system, p.oil, p.conditions, p.settings),
         conventions=(
             "SI units, temperatures in degC; angles from +x in the direction of rotation; "
             "gravity along -y; ring z from the CB end face; heat flows positive in the "

@@ -78,6 +78,10 @@ class THDSettings:
         Gauge pressure of the cavitated film, Pa; not above the ambient pressure.
     cavitation_exchange : CavitationExchange
         Wall exchange of cavitated film cells (insulated by default, spec page 02).
+    insulation_ramp : float
+        With insulated cavitated cells and the JFO model: content below which a
+        cavitated cell is fully insulated; above it the exchange grows linearly to
+        the full film's at content 1 (see :func:`.films.film_energy`).
     convection : ConvectionModel
         Film-wall convection coefficients of every film and thrust film.
     thermal_model : ThermalModel
@@ -106,15 +110,16 @@ class THDSettings:
         relative force imbalance).
     """
 
-    inner_grid: FilmGrid = field(default_factory=lambda: FilmGrid(72, 8))
-    outer_grid: FilmGrid = field(default_factory=lambda: FilmGrid(72, 8))
-    ring_radial_cells: int = 4
+    inner_grid: FilmGrid = field(default_factory=lambda: FilmGrid(108, 12))
+    outer_grid: FilmGrid = field(default_factory=lambda: FilmGrid(108, 10))
+    ring_radial_cells: int = 3
     ring_main_body_cells: int = 6
     ring_wall_clustering: float = 0.0
-    thrust_grid: ThrustGrid = field(default_factory=lambda: ThrustGrid(n_r=21, n_theta=101))
+    thrust_grid: ThrustGrid = field(default_factory=lambda: ThrustGrid(n_r=11, n_theta=51))
     cavitation: Cavitation = Cavitation.JFO
     cavitation_pressure: float = 0.0
     cavitation_exchange: CavitationExchange = CavitationExchange.INSULATED
+    insulation_ramp: float = 0.02
     convection: ConvectionModel = field(default_factory=ConvectionModel)
     thermal_model: ThermalModel = ThermalModel.THD
     ring_growth: RingGrowth = RingGrowth.SURFACE
@@ -126,7 +131,7 @@ class THDSettings:
     anderson_memory: int = 5
     transmission_factor: float = 1.0
     film_tol: float = 1e-10
-    load_tol: float = 1e-8
+    load_tol: float = 1e-6
 
     def __post_init__(self) -> None:
         for name in ("inner_grid", "outer_grid"):
@@ -155,6 +160,8 @@ class THDSettings:
         ):
             if not isinstance(getattr(self, name), kind):
                 raise ValueError(f"THDSettings.{name} must be a {kind.__name__}")
+        if not 0.0 < self.insulation_ramp < 1.0:
+            raise ValueError("THDSettings.insulation_ramp must lie in (0, 1)")
         if not math.isfinite(self.cavitation_pressure):
             raise ValueError("THDSettings.cavitation_pressure must be a finite number (Pa)")
         for name in (

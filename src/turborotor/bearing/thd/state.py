@@ -143,39 +143,44 @@ class THDState:
     def initial(
         cls, layout: THDLayout, conditions: OperatingConditions, ring_speed_ratio: float = 0.0
     ) -> THDState:
-        """A cold guess: ring halfway between supply and the hottest shaft, films in between.
+        r"""A cold guess: each temperature a fixed share of its section's shaft excess.
 
-        The inner film starts at the mean of its shaft and the ring, the outer film
-        and the thrust films at the supply temperature plus a quarter of the shaft
-        excess; only the number of iterations depends on this guess.
+        With :math:`\Delta T = T_S - T_{SUP}` of the section, the guess is
+        T_SUP + f ΔT with f = 0.72 (inner film), 0.57 (ring bore), 0.32 (ring
+        outside), 0.52 (ring face), 0.12 (outer film) and 0.7 (thrust film), the
+        shares Case A converges to within about 0.1 over its speeds; the main
+        body takes the mean of the two sections. Only the number of iterations
+        depends on this guess.
         """
         t_sup = conditions.supply_temperature
-        t_shaft = max(b.shaft_temperature for b in layout.bearings)
-        t_ring = t_sup + 0.5 * (t_shaft - t_sup)
         grid = layout.ring_grid
-        surfaces = RingSurfaces(
-            bore=np.full((grid.n_theta, grid.n_z), t_ring),
-            outer=np.full((grid.n_theta, grid.n_z), t_ring),
-            face_min=np.full((grid.n_r, grid.n_theta), t_ring),
-            face_max=np.full((grid.n_r, grid.n_theta), t_ring),
-        )
+        excess = {b.name: b.shaft_temperature - t_sup for b in layout.bearings}
+        mean = float(np.mean(list(excess.values())))
+        bore = np.full((grid.n_theta, grid.n_z), t_sup + 0.57 * mean)
+        outer = np.full((grid.n_theta, grid.n_z), t_sup + 0.32 * mean)
+        faces = {}
         bearings = []
         for b in layout.bearings:
-            t_inner = 0.5 * (b.shaft_temperature + t_ring)
-            t_other = t_sup + 0.25 * (b.shaft_temperature - t_sup)
+            d = excess[b.name]
+            bore[:, b.section] = t_sup + 0.57 * d
+            outer[:, b.section] = t_sup + 0.32 * d
+            faces[b.face] = np.full((grid.n_r, grid.n_theta), t_sup + 0.52 * d)
             bearings.append(
                 BearingState(
                     inner=FilmState(
-                        temperature=np.full(b.inner.grid.shape, t_inner),
+                        temperature=np.full(b.inner.grid.shape, t_sup + 0.72 * d),
                         shear_rate=np.zeros(b.inner.grid.shape),
                     ),
                     outer=FilmState(
-                        temperature=np.full(b.outer.grid.shape, t_other),
+                        temperature=np.full(b.outer.grid.shape, t_sup + 0.12 * d),
                         shear_rate=np.zeros(b.outer.grid.shape),
                     ),
-                    thrust=ThrustState(mean_temperature=t_other),
+                    thrust=ThrustState(mean_temperature=t_sup + 0.7 * d),
                 )
             )
+        surfaces = RingSurfaces(
+            bore=bore, outer=outer, face_min=faces["face_min"], face_max=faces["face_max"]
+        )
         return cls(bearings=tuple(bearings), surfaces=surfaces, ring_speed_ratio=ring_speed_ratio)
 
     @classmethod
