@@ -177,6 +177,8 @@ def _thrust(put, p, b, th) -> None:
     put("thrust_c_min", nan if sol is None else sol.c_min)
     put("thrust_load", 0.0 if sol is None else sol.load)
     put("thrust_peak_pressure", nan if sol is None else sol.peak_pressure)
+    put("thrust_peak_radius", nan if sol is None else sol.peak_radius)
+    put("thrust_peak_angle", nan if sol is None else sol.peak_angle)
     put("drag_power_thrust", 0.0 if sol is None else sol.drag_power)
     put(
         "thrust_pressure_map", np.full((n_r, n_t), nan) if sol is None else np.asarray(sol.pressure)
@@ -263,6 +265,8 @@ _BEARING_VARIABLES: dict[str, tuple[tuple[str, ...], str, str]] = {
     "thrust_c_min": ((), "m", "thrust land (minimum) film C_MIN"),
     "thrust_load": ((), "N", "thrust load carried by the pads of the face"),
     "thrust_peak_pressure": ((), "Pa", "peak thrust pad pressure"),
+    "thrust_peak_radius": ((), "m", "radius of the peak thrust pad pressure"),
+    "thrust_peak_angle": ((), "rad", "angle of the peak pad pressure from the leading edge"),
     "thrust_temperature_mean": ((), "degC", "mean thrust film temperature (lumped)"),
     "thrust_exit_temperature": ((), "degC", "thrust film exit temperature"),
     "thrust_starved": ((), "1", "1 if the inner film offers less fresh oil than the pads draw"),
