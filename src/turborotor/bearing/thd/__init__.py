@@ -29,7 +29,7 @@ from turborotor.bearing.thd.coefficients import coefficient_tables
 from turborotor.bearing.thd.heat_flows import PATHS, HeatAccount, SectionHeat
 from turborotor.bearing.thd.operating_point import THDError, solve_operating_point, solve_thd
 from turborotor.bearing.thd.reference import CASE_A_SPEEDS_RPM, case_a, rpm_to_rad_s
-from turborotor.bearing.thd.settings import RingGrowth, THDSettings, ThermalModel
+from turborotor.bearing.thd.settings import RingGrowth, THDSettings, ThermalModel, ThrustInlet
 from turborotor.bearing.thd.state import THDState
 from turborotor.bearing.thd.sweep import thd_sweep
 
@@ -43,6 +43,7 @@ __all__ = [
     "THDSettings",
     "THDState",
     "ThermalModel",
+    "ThrustInlet",
     "case_a",
     "coefficient_tables",
     "rpm_to_rad_s",

@@ -25,7 +25,7 @@ from turborotor.bearing.thd.heat_flows import account
 from turborotor.bearing.thd.layout import THDLayout, build_layout
 from turborotor.bearing.thd.results import Iterate
 from turborotor.bearing.thd.ring import FilmGaps, RingHeat, build_coupling, solve_ring, suits
-from turborotor.bearing.thd.settings import RingGrowth, THDSettings, ThermalModel
+from turborotor.bearing.thd.settings import RingGrowth, THDSettings, ThermalModel, ThrustInlet
 from turborotor.bearing.thd.state import BearingState, FilmState, RingSurfaces, THDState
 from turborotor.bearing.thd.thrust_faces import face_mean, thrust_face
 from turborotor.bearing.thermal_growth import ClearanceClosedError, operating_clearances
@@ -250,6 +250,9 @@ def _thrusts(p: Problem, state: THDState, inner, ratio: float):
     if p.thrust_load <= 0:
         return tuple(bs.thrust for bs in state.bearings)
     omega = p.speed * (1.0 - ratio) if p.floating else p.speed
+    make_up = None
+    if p.settings.thrust_inlet is ThrustInlet.MAKE_UP:
+        make_up = p.conditions.supply_temperature
     out = []
     for k, (b, bs) in enumerate(zip(p.layout.bearings, state.bearings, strict=True)):
         t_inlet, q_inlet = p.conditions.supply_temperature, 0.0
@@ -275,6 +278,7 @@ def _thrusts(p: Problem, state: THDState, inner, ratio: float):
                 oil=p.oil,
                 settings=p.settings,
                 energy=p.thermal,
+                make_up_temperature=make_up,
             )
         )
     return tuple(out)

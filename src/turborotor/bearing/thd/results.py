@@ -192,6 +192,7 @@ def _thrust(put, p, b, th) -> None:
     put("flow_thrust", fresh)
     put("thrust_temperature_mean", th.mean_temperature if sol is not None else nan)
     put("thrust_exit_temperature", nan if energy is None else energy.exit_temperature)
+    put("thrust_inlet_temperature", nan if energy is None else energy.inlet_temperature)
     put("thrust_starved", 0 if energy is None else int(energy.starved))
 
 
@@ -269,6 +270,7 @@ _BEARING_VARIABLES: dict[str, tuple[tuple[str, ...], str, str]] = {
     "thrust_peak_angle": ((), "rad", "angle of the peak pad pressure from the leading edge"),
     "thrust_temperature_mean": ((), "degC", "mean thrust film temperature (lumped)"),
     "thrust_exit_temperature": ((), "degC", "thrust film exit temperature"),
+    "thrust_inlet_temperature": ((), "degC", "temperature of the fresh oil the pads draw"),
     "thrust_starved": ((), "1", "1 if the inner film offers less fresh oil than the pads draw"),
     "inner_pressure_map": (_INNER, "Pa", "inner film pressure (gauge)"),
     "inner_temperature_map": (_INNER, "degC", "inner film temperature"),

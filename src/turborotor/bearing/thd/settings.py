@@ -11,7 +11,7 @@ from turborotor.bearing.film import Cavitation, FilmGrid
 from turborotor.bearing.film_energy import CavitationExchange
 from turborotor.bearing.thrust import ThrustGrid
 
-__all__ = ["RingGrowth", "THDSettings", "ThermalModel"]
+__all__ = ["RingGrowth", "THDSettings", "ThermalModel", "ThrustInlet"]
 
 
 class ThermalModel(enum.Enum):
@@ -39,6 +39,21 @@ class RingGrowth(enum.Enum):
 
     SURFACE = "surface"
     MEAN = "mean"
+
+
+class ThrustInlet(enum.Enum):
+    """Where the fresh oil of the thrust pads comes from (spec page 02: the inner film exit).
+
+    ``MAKE_UP`` (default): the inner film's outflow at the ring face, at its exit
+    temperature, made up with oil at the supply temperature (the bath around the
+    ring) to what the flooded pads draw when the film offers less (``thrust_starved``
+    in the results). ``INNER_EXIT``: all fresh oil at the inner film's exit
+    temperature, however much the pads draw (the spec's statement read literally;
+    oil beyond the film's outflow then enters at the exit temperature).
+    """
+
+    MAKE_UP = "make_up"
+    INNER_EXIT = "inner_exit"
 
 
 def _positive_int(name: str, value: object, low: int) -> None:
@@ -86,6 +101,7 @@ class THDSettings:
         Film-wall convection coefficients of every film and thrust film.
     thermal_model : ThermalModel
     ring_growth : RingGrowth
+    thrust_inlet : ThrustInlet
     temperature_tol : float
         Largest change of any film, thrust or ring temperature between two
         iterations at convergence, K.
@@ -123,6 +139,7 @@ class THDSettings:
     convection: ConvectionModel = field(default_factory=ConvectionModel)
     thermal_model: ThermalModel = ThermalModel.THD
     ring_growth: RingGrowth = RingGrowth.SURFACE
+    thrust_inlet: ThrustInlet = ThrustInlet.MAKE_UP
     temperature_tol: float = 5e-3
     position_tol: float = 1e-4
     heat_tol: float = 1e-4
@@ -157,6 +174,7 @@ class THDSettings:
             ("convection", ConvectionModel),
             ("thermal_model", ThermalModel),
             ("ring_growth", RingGrowth),
+            ("thrust_inlet", ThrustInlet),
         ):
             if not isinstance(getattr(self, name), kind):
                 raise ValueError(f"THDSettings.{name} must be a {kind.__name__}")

@@ -128,8 +128,13 @@ def thrust_face(
     oil: Lubricant,
     settings: THDSettings,
     energy: bool = True,
+    make_up_temperature: float | None = None,
 ) -> ThrustState:
     """Solve the pads of one face for ``load`` (N) and, if ``energy``, their film energy.
+
+    The fresh oil is ``inlet_flow`` at ``inlet_temperature``; with a
+    ``make_up_temperature`` the shortfall to what the pads draw is made up with oil
+    at that temperature (mixed, :class:`~.settings.ThrustInlet`).
 
     Raises
     ------
@@ -158,9 +163,15 @@ def thrust_face(
             log_slope=slope,
         )
     h = pad_coefficient(oil, mu, omega, geometry, solution.mean_film, settings)
+    t_fresh = inlet_temperature
+    flows = solution.pad_flows
+    drawn = geometry.n_pads * (flows.inflow_leading - carry_over * flows.outflow_trailing)
+    if make_up_temperature is not None and 0.0 <= inlet_flow < drawn:
+        t_fresh = inlet_flow * inlet_temperature + (drawn - inlet_flow) * make_up_temperature
+        t_fresh /= drawn
     balance = thrust_energy(
         solution,
-        inlet_temperature=inlet_temperature,
+        inlet_temperature=t_fresh,
         carry_over=carry_over,
         collar_temperature=collar_temperature,
         ring_temperature=ring_temperature,

@@ -1,0 +1,401 @@
+"""Figures of the bearing THD results (:func:`turborotor.bearing.thd.thd_sweep`).
+
+Each function takes the results Dataset and returns a Figure; maps are drawn at
+one speed (the nearest to ``speed``, rpm; the highest by default).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from turborotor.plots._common import new_figure, speed_krpm
+
+if TYPE_CHECKING:
+    import xarray as xr
+    from matplotlib.figure import Figure
+
+__all__ = [
+    "plot_drag_powers",
+    "plot_energy_flow_diagram",
+    "plot_exit_temperatures",
+    "plot_film_maps",
+    "plot_flows",
+    "plot_heat_flows",
+    "plot_ring_temperature_maps",
+    "plot_temperatures_vs_speed",
+    "plot_thrust_c_min",
+    "plot_thrust_pressure",
+]
+
+_BEARING_STYLE = {"TB": {"color": "tab:red"}, "CB": {"color": "tab:blue"}}
+
+
+def _at(ds: xr.Dataset, speed: float | None) -> tuple[xr.Dataset, str]:
+    """The results at the speed nearest ``speed`` (rpm; the highest if None), and a label."""
+    rpm = np.asarray(ds["speed"].values, dtype=float)
+    k = int(np.argmax(rpm)) if speed is None else int(np.argmin(np.abs(rpm - speed)))
+    return ds.isel(speed=k), f"{rpm[k] / 1e3:.0f} krpm"
+
+
+def _bearings(ds: xr.Dataset) -> list[str]:
+    return [str(b) for b in np.asarray(ds["bearing"].values)]
+
+
+def _colour(name: str) -> str:
+    return _BEARING_STYLE.get(name, {"color": "0.3"})["color"]
+
+
+def _map(fig, ax, x_edges, y_edges, values, label: str, cmap: str = "inferno"):
+    mesh = ax.pcolormesh(x_edges, y_edges, values, cmap=cmap, shading="flat")
+    fig.colorbar(mesh, ax=ax, label=label)
+    return mesh
+
+
+def _theta_edges_deg(ds: xr.Dataset) -> np.ndarray:
+    theta = np.asarray(ds["theta"].values)
+    step = theta[1] - theta[0]
+    return np.degrees(np.concatenate([theta - 0.5 * step, [theta[-1] + 0.5 * step]]))
+
+
+def plot_ring_temperature_maps(ds: xr.Dataset, speed: float | None = None) -> Figure:
+    """Ring bore and outside surface temperatures over theta and z (CB face at z = 0)."""
+    one, label = _at(ds, speed)
+    fig = new_figure(8.0, 6.0)
+    axes = fig.subplots(2, 1, sharex=True)
+    z_edges = np.asarray(one["z_ring_edge"].values) * 1e3
+    for ax, name, title in (
+        (axes[0], "ring_bore_temperature_map", "ring bore"),
+        (axes[1], "ring_outer_temperature_map", "ring outside"),
+    ):
+        _map(fig, ax, z_edges, _theta_edges_deg(one), one[name].values, "temperature, °C")
+        ax.set_ylabel("θ, deg")
+        ax.set_title(f"{title} temperature, {label}")
+        for b in _bearings(one):
+            z = (
+                np.asarray(
+                    one["z_inner_ring" if "bore" in name else "z_outer_ring"].sel(bearing=b).values
+                )
+                * 1e3
+            )
+            ax.axvspan(z[0], z[-1], ymin=0.0, ymax=0.03, color=_colour(b), label=f"{b} film")
+    axes[-1].set_xlabel("z from the CB end face, mm")
+    axes[0].legend(loc="upper center", fontsize=8, ncol=2)
+    return fig
+
+
+def _film_edges(one: xr.Dataset, film: str, bearing: str) -> np.ndarray:
+    z = np.asarray(one[f"z_{film}_ring"].sel(bearing=bearing).values) * 1e3
+    dz = z[1] - z[0] if z.size > 1 else 1.0
+    return np.concatenate([z - 0.5 * dz, [z[-1] + 0.5 * dz]])
+
+
+def plot_film_maps(ds: xr.Dataset, speed: float | None = None, film: str = "inner") -> Figure:
+    """Pressure and temperature maps of the inner (or outer) film of each bearing."""
+    if film not in ("inner", "outer"):
+        raise ValueError(f"film must be 'inner' or 'outer', got {film!r}")
+    one, label = _at(ds, speed)
+    names = _bearings(one)
+    fig = new_figure(9.0, 3.2 * len(names))
+    axes = np.atleast_2d(fig.subplots(len(names), 2, squeeze=False))
+    theta = _theta_edges_deg(one)
+    for row, b in zip(axes, names, strict=True):
+        sel = one.sel(bearing=b)
+        z = _film_edges(one, film, b)
+        _map(
+            fig,
+            row[0],
+            theta,
+            z,
+            sel[f"{film}_pressure_map"].values.T / 1e5,
+            "pressure, bar",
+            cmap="viridis",
+        )
+        _map(fig, row[1], theta, z, sel[f"{film}_temperature_map"].values.T, "temperature, °C")
+        for ax, what in zip(row, ("pressure", "temperature"), strict=True):
+            ax.set_title(f"{b} {film} film {what}, {label}", fontsize=10)
+            ax.set_xlabel("θ, deg")
+            ax.set_ylabel("z, mm")
+    return fig
+
+
+def plot_thrust_pressure(ds: xr.Dataset, speed: float | None = None) -> Figure:
+    """Pressure over one thrust pad of each face (polar, leading edge at theta = 0)."""
+    one, label = _at(ds, speed)
+    names = _bearings(one)
+    fig = new_figure(4.2 * len(names), 4.2)
+    r = np.asarray(one["r_pad"].values) * 1e3
+    theta = np.asarray(one["theta_pad"].values)
+    for k, b in enumerate(names):
+        ax = fig.add_subplot(1, len(names), k + 1, projection="polar")
+        p = one["thrust_pressure_map"].sel(bearing=b).values / 1e6
+        mesh = ax.pcolormesh(theta, r, p, cmap="viridis", shading="gouraud")
+        fig.colorbar(mesh, ax=ax, label="pressure, MPa", shrink=0.7)
+        ax.set_thetalim(0.0, float(theta[-1]))
+        ax.set_rorigin(0.0)
+        ax.set_rlim(0.0, float(r[-1]))
+        c_min = float(one["thrust_c_min"].sel(bearing=b)) * 1e6
+        ax.set_title(f"{b} thrust pad, {label}\nC_MIN = {c_min:.2f} µm", fontsize=10)
+    return fig
+
+
+def _draw_series(ax, ds: xr.Dataset, series, scale: float = 1.0) -> None:
+    x = speed_krpm(ds)
+    for name, style, text in series:
+        if name not in ds:
+            continue
+        for b in _bearings(ds):
+            y = np.asarray(ds[name].sel(bearing=b).values) * scale
+            ax.plot(x, y, style, color=_colour(b), label=f"{b} {text}", markersize=4)
+    ax.set_xlabel("shaft speed, krpm")
+    ax.grid(alpha=0.3)
+
+
+def _versus_speed(ds: xr.Dataset, series, ylabel: str, title: str, scale: float = 1.0):
+    fig = new_figure(7.5, 4.5)
+    ax = fig.subplots()
+    _draw_series(ax, ds, series, scale)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize=8, ncol=2)
+    return fig
+
+
+def plot_temperatures_vs_speed(ds: xr.Dataset) -> Figure:
+    """Average (solid) and maximum (dashed) temperatures versus speed: films, then ring."""
+    fig = new_figure(11.0, 5.0)
+    axes = fig.subplots(1, 2)
+    films = [
+        ("inner_temperature_mean", "-o", "inner film mean"),
+        ("inner_temperature_max", "--o", "inner film max"),
+        ("outer_temperature_mean", "-v", "outer film mean"),
+        ("outer_temperature_max", "--v", "outer film max"),
+        ("thrust_temperature_mean", "-x", "thrust film"),
+    ]
+    ring = [
+        ("ring_bore_temperature_mean", "-s", "bore mean"),
+        ("ring_bore_temperature_max", "--s", "bore max"),
+        ("ring_outer_temperature_mean", "-^", "outside mean"),
+        ("ring_outer_temperature_max", "--^", "outside max"),
+    ]
+    for ax, series, title in (
+        (axes[0], films, "films"),
+        (axes[1], ring, "ring surfaces under the films"),
+    ):
+        _draw_series(ax, ds, series)
+        ax.set_ylabel("temperature, °C")
+        ax.set_title(f"Temperatures of the {title}", fontsize=10)
+        ax.legend(fontsize=7, ncol=2)
+    return fig
+
+
+def plot_exit_temperatures(ds: xr.Dataset) -> Figure:
+    """Mixing temperatures of the oil leaving the inner, outer and thrust films."""
+    series = [
+        ("inner_exit_temperature", "-o", "inner film exit"),
+        ("inner_exit_temperature_thrust_side", ":o", "inner film exit, thrust side"),
+        ("outer_exit_temperature", "-v", "outer film exit"),
+        ("thrust_exit_temperature", "-x", "thrust film exit"),
+    ]
+    return _versus_speed(ds, series, "temperature, °C", "Exit temperatures")
+
+
+def plot_flows(ds: xr.Dataset) -> Figure:
+    """Oil flows through the inner, outer and thrust films (L/min)."""
+    series = [
+        ("flow_inner", "-o", "inner film"),
+        ("flow_outer", "-v", "outer film"),
+        ("flow_thrust", "-x", "thrust pads (fresh oil)"),
+    ]
+    fig = _versus_speed(ds, series, "flow, L/min", "Oil flows", scale=6e4)
+    fig.axes[0].set_yscale("log")
+    return fig
+
+
+def plot_drag_powers(ds: xr.Dataset) -> Figure:
+    """Drag power of the inner, outer and thrust films versus speed."""
+    series = [
+        ("drag_power_inner", "-o", "inner film"),
+        ("drag_power_outer", "-v", "outer film"),
+        ("drag_power_thrust", "-x", "thrust pads"),
+    ]
+    return _versus_speed(ds, series, "drag power, W", "Drag power losses")
+
+
+def plot_heat_flows(ds: xr.Dataset) -> Figure:
+    """Every heat path of each bearing section versus speed (one panel per bearing)."""
+    names = _bearings(ds)
+    fig = new_figure(7.5, 3.6 * len(names))
+    axes = np.atleast_1d(fig.subplots(len(names), 1, sharex=True))
+    x = speed_krpm(ds)
+    paths = [str(p) for p in np.asarray(ds["path"].values)]
+    from matplotlib import colormaps
+
+    cmap = colormaps["tab20"]
+    for ax, b in zip(axes, names, strict=True):
+        share = ds["heat_share"].sel(bearing=b)
+        total = ds["total_energy_flow"].sel(bearing=b)
+        for k, path in enumerate(paths):
+            ax.plot(
+                x,
+                share.sel(path=path).values * total.values,
+                "-o",
+                markersize=3,
+                color=cmap(k),
+                label=path.replace("_", " "),
+            )
+        ax.set_ylabel("heat flow, W")
+        ax.set_title(f"{b} section heat flows", fontsize=10)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7, ncol=3)
+    axes[-1].set_xlabel("shaft speed, krpm")
+    return fig
+
+
+def plot_thrust_c_min(ds: xr.Dataset) -> Figure:
+    """Thrust land film C_MIN (left axis) and thrust load (right axis) versus speed."""
+    fig = new_figure(7.5, 4.5)
+    ax = fig.subplots()
+    twin = ax.twinx()
+    x = speed_krpm(ds)
+    for b in _bearings(ds):
+        ax.plot(
+            x,
+            ds["thrust_c_min"].sel(bearing=b).values * 1e6,
+            "-o",
+            color=_colour(b),
+            label=f"{b} C_MIN",
+            markersize=4,
+        )
+        twin.plot(
+            x,
+            ds["thrust_load"].sel(bearing=b).values,
+            "--s",
+            color=_colour(b),
+            label=f"{b} load",
+            markersize=3,
+            alpha=0.6,
+        )
+    ax.set_xlabel("shaft speed, krpm")
+    ax.set_ylabel("C_MIN, µm")
+    twin.set_ylabel("thrust load, N")
+    ax.set_title("Thrust minimum film and load")
+    ax.grid(alpha=0.3)
+    lines = ax.get_legend_handles_labels()
+    more = twin.get_legend_handles_labels()
+    ax.legend(lines[0] + more[0], lines[1] + more[1], fontsize=8, loc="upper center")
+    return fig
+
+
+# node positions of the energy-flow diagram, axes coordinates
+_NODES = {
+    "shaft": (0.12, 0.88),
+    "inner film": (0.36, 0.66),
+    "thrust film": (0.76, 0.88),
+    "ring": (0.56, 0.44),
+    "outer film": (0.36, 0.22),
+    "casing": (0.12, 0.05),
+    "main body": (0.90, 0.44),
+    "bath": (0.90, 0.26),
+    "oil": (0.86, 0.06),
+}
+# heat paths between nodes; the drag power enters each film from outside the diagram
+_EDGES = (
+    ("shaft_to_inner", "shaft", "inner film"),
+    ("shaft_to_thrust", "shaft", "thrust film"),
+    ("inner_to_ring", "inner film", "ring"),
+    ("thrust_to_ring", "thrust film", "ring"),
+    ("ring_to_outer", "ring", "outer film"),
+    ("outer_to_casing", "outer film", "casing"),
+    ("ring_to_main_body", "ring", "main body"),
+    ("ring_to_bath", "ring", "bath"),
+)
+_DRAG = {"drag_inner": "inner film", "drag_outer": "outer film", "drag_thrust": "thrust film"}
+_DRAG_FROM = {"inner film": (-0.22, 0.0), "outer film": (-0.22, 0.0), "thrust film": (0.0, -0.2)}
+
+
+def _arrow(ax, start, end, share: float, text: str, colour: str) -> None:
+    from matplotlib.patches import FancyArrowPatch
+
+    ax.add_patch(
+        FancyArrowPatch(
+            start,
+            end,
+            arrowstyle="-|>",
+            mutation_scale=10,
+            lw=0.5 + 12.0 * abs(share),
+            color=colour,
+            alpha=0.7,
+            shrinkA=12,
+            shrinkB=14,
+            zorder=2,
+        )
+    )
+    mid = (0.5 * (start[0] + end[0]), 0.5 * (start[1] + end[1]))
+    ax.text(
+        *mid,
+        text,
+        fontsize=7,
+        ha="center",
+        va="center",
+        color="0.1",
+        zorder=4,
+        bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.7},
+    )
+
+
+def _diagram(ax, shares: dict[str, float], title: str) -> None:
+    ax.set_axis_off()
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1)
+    ax.set_title(title, fontsize=10)
+    for name, (x, y) in _NODES.items():
+        ax.text(
+            x,
+            y,
+            name,
+            ha="center",
+            va="center",
+            fontsize=8,
+            bbox={"boxstyle": "round", "fc": "0.93", "ec": "0.5"},
+            zorder=3,
+        )
+    for path, a, b in _EDGES:
+        share = shares[path]
+        if np.isfinite(share) and abs(share) >= 5e-4:
+            start, end = (_NODES[a], _NODES[b]) if share > 0 else (_NODES[b], _NODES[a])
+            _arrow(ax, start, end, share, f"{100 * abs(share):.0f}%", "tab:orange")
+    for path, film in _DRAG.items():
+        share = shares[path]
+        if np.isfinite(share) and share >= 5e-4:
+            x, y = _NODES[film]
+            dx, dy = _DRAG_FROM[film]
+            _arrow(ax, (x + dx, y + dy), (x, y), share, f"drag {100 * share:.0f}%", "tab:red")
+    share = shares["carried_by_oil"]
+    if np.isfinite(share):
+        # the oil leaves all three films of the section
+        _arrow(ax, (0.56, 0.13), _NODES["oil"], share, f"oil {100 * share:.0f}%", "tab:blue")
+
+
+def plot_energy_flow_diagram(ds: xr.Dataset, speeds: tuple[float, float] | None = None) -> Figure:
+    """The share of each heat path in the total energy flow, at a low and a high speed.
+
+    Arrow widths are proportional to the share (drag power plus heat from the
+    shaft is 100 %), per bearing section; ``speeds`` in rpm (default: the lowest
+    and the highest of the sweep).
+    """
+    rpm = np.asarray(ds["speed"].values, dtype=float)
+    chosen = (rpm.min(), rpm.max()) if speeds is None else speeds
+    names = _bearings(ds)
+    fig = new_figure(10.0, 4.6 * len(names))
+    axes = np.atleast_2d(fig.subplots(len(names), 2, squeeze=False))
+    paths = [str(p) for p in np.asarray(ds["path"].values)]
+    for col, target in enumerate(chosen):
+        one, label = _at(ds, target)
+        for row, b in enumerate(names):
+            values = np.asarray(one["heat_share"].sel(bearing=b).values)
+            total = float(one["total_energy_flow"].sel(bearing=b))
+            shares = dict(zip(paths, values, strict=True))
+            _diagram(axes[row, col], shares, f"{b}, {label}: total {total:.1f} W")
+    return fig
