@@ -53,6 +53,7 @@ __all__ = [
     "FilmConvergenceError",
     "FilmPair",
     "RingSpeedError",
+    "exchange_share",
     "film_energy",
     "film_viscosity",
     "floating_ring_speed",
@@ -345,6 +346,25 @@ def floating_ring_speed(
     return ratio, cache[ratio]
 
 
+def exchange_share(solution: FilmSolution, settings: THDSettings) -> np.ndarray:
+    """Share of each cell that exchanges heat with the walls, (n_theta, n_z).
+
+    1 in the full film. A cavitated cell: its content (``SCALED``); 0
+    (``INSULATED`` without a film content); with the JFO content, 0 below
+    ``1 - insulation_ramp`` and linear to 1 at content 1 (see :func:`film_energy`).
+    """
+    cavitated = np.asarray(solution.cavitated)
+    content = np.asarray(solution.fraction)
+    if settings.cavitation_exchange is CavitationExchange.SCALED:
+        share = content
+    elif settings.cavitation is Cavitation.JFO:
+        width = settings.insulation_ramp
+        share = np.clip((content - (1.0 - width)) / width, 0.0, 1.0)
+    else:
+        share = np.zeros(content.shape)
+    return np.where(cavitated, share, 1.0)
+
+
 def film_energy(
     layout: FilmLayout,
     solution: FilmSolution,
@@ -374,9 +394,8 @@ def film_energy(
     )
     exchange = settings.cavitation_exchange
     if exchange is CavitationExchange.INSULATED and settings.cavitation is Cavitation.JFO:
-        width = settings.insulation_ramp
-        share = np.clip((np.asarray(solution.fraction) - (1.0 - width)) / width, 0.0, 1.0)
-        flow = replace(flow, fraction=np.where(flow.cavitated_cells, share, 1.0))
+        # the ramped share passed as the content, with the exchange scaled by it
+        flow = replace(flow, fraction=exchange_share(solution, settings))
         exchange = CavitationExchange.SCALED
     conditions = FilmThermalConditions(
         wall_temperature_1=wall_1,

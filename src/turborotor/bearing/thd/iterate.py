@@ -15,6 +15,7 @@ import numpy as np
 from turborotor.bearing.lubricant import Lubricant
 from turborotor.bearing.thd.films import (
     FilmPair,
+    exchange_share,
     film_energy,
     film_viscosity,
     floating_ring_speed,
@@ -416,6 +417,8 @@ def _coupling(p: Problem, state: THDState, pairs, thrusts):
         inner=tuple(np.asarray(x.inner.h) for x in pairs),
         outer=tuple(np.asarray(x.outer.h) for x in pairs),
         thrust=tuple(pad if t.solution is None else t.solution.mean_film for t in thrusts),
+        inner_share=tuple(exchange_share(x.inner, p.settings) for x in pairs),
+        outer_share=tuple(exchange_share(x.outer, p.settings) for x in pairs),
     )
     thrust = p.thrust_load > 0
     if state.coupling is not None and suits(

@@ -296,7 +296,8 @@ def _coords(p) -> dict[str, Any]:
     b0 = layout.bearings[0]
     r_pad, theta_pad = p.settings.thrust_grid.nodes(b0.thrust)
     n_i, n_o = b0.inner.grid.n_z, b0.outer.grid.n_z
-    rpm = p.speed * 60.0 / (2.0 * math.pi)
+    # rounded to a micro-rpm, so that the speeds of a sweep select as they are written
+    rpm = round(p.speed * 60.0 / (2.0 * math.pi), 6)
     return {
         "speed": ("speed", [rpm], {"units": "rpm", "description": "shaft speed"}),
         "speed_rad_s": ("speed", [p.speed], {"units": "rad/s", "description": "shaft speed"}),

@@ -1,4 +1,4 @@
-r"""The ring conduction step of the THD iteration: a fixed operator and transmission conditions.
+r"""The ring conduction step of the THD iteration: a factorised operator and transmission conditions.
 
 Each film (and thrust film) hands the ring the heat it delivers at the ring's last
 wall temperatures, :math:`\dot q^{old}`. The ring solves with, on every face under
@@ -9,23 +9,29 @@ a film, the transmission condition
     \dot q = \dot q^{old} + G\,(T_w^{old} - T_w)
            = G\,(T^* - T_w), \qquad T^* = T_w^{old} + \dot q^{old} / G,
 
-a Robin condition with a fixed conductance G and a fluid temperature T* that
-changes each iterate. At the fixed point :math:`T_w = T_w^{old}` and the ring
-takes exactly the heat the film gives: the converged result does not depend on G,
-which only sets how fast the iteration converges. With the film's true response
-:math:`G_t = -d\dot q/dT_w` and the ring's resistance R, one iterate multiplies
-the interface error by :math:`R (G - G_t) / (1 + R G)`; it converges for any
-:math:`G \ge G_t / 2`. A film between two walls of coefficient H responds with
-:math:`H/2 \le G_t \le H` (H/2 when the film is wall-dominated, H when its flow
-carries the heat away), so G = H at the nominal (cold) clearance converges at a
-rate of about 1/2 or better; ``THDSettings.transmission_factor`` scales it.
+a Robin condition with a conductance G that the operator keeps and a fluid
+temperature T* that changes each iterate. At the fixed point
+:math:`T_w = T_w^{old}` and the ring takes exactly the heat the film gives: the
+converged result does not depend on G, which only sets how fast the iteration
+converges. With the film's true response :math:`G_t = -d\dot q/dT_w` and the
+ring's resistance R, one iterate multiplies the interface error by
+:math:`R (G - G_t) / (1 + R G)`, so it converges for any :math:`G \ge G_t / 2`.
+A film cell between two walls of coefficient H responds with
+:math:`H/2 \le G_t \le H` (H/2 when the walls dominate, H when the flow carries
+the heat away), and 0 where it is insulated (cavitated): G is taken as the
+laminar H of each film cell's thickness times its exchange share
+(:func:`~.films.exchange_share`), scaled by ``THDSettings.transmission_factor``.
 
-Because G does not change, the ring matrix is factorised once per bearing system,
-oil and settings and reused for every iterate and every speed (the H of the
-films, which do change, never enter it). Faces without a film are bathed in
-supply oil (H_MB to T_SUP); the end faces carry the thrust transmission over the
-whole face, with zero heat delivered between the pads, so that the gaps between
-pads are insulated at convergence; an end face without a thrust film is bathed.
+The H of a film changes with its thickness, which varies strongly around an
+eccentric ring (the Case A ring is pressed towards the casing by its supply
+groove). The operator is therefore built for the films of the first iterate and
+kept, for the whole operating point and the next speeds of a sweep, while every
+film cell's G stays within :data:`SUITABLE` of the one its current film would
+give (:func:`suits`); only then is it factorised again. Faces without a film are
+bathed in supply oil (H_MB to T_SUP); the end faces carry the thrust transmission
+over the whole face, with zero heat delivered between the pads, so that the gaps
+between pads are insulated at convergence; an end face without a thrust film is
+bathed.
 """
 
 from __future__ import annotations
@@ -110,15 +116,20 @@ def _laminar_coefficient(settings: THDSettings, conductivity: float, gap) -> np.
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class FilmGaps:
-    """Film thicknesses that set the transmission conductances, m.
+    """The films' thicknesses and wall-exchange shares that set the transmission conductances.
 
     ``inner`` and ``outer`` hold per bearing the film thickness fields (n_theta, n_z)
-    of the film grids; ``thrust`` the mean film of each face's pads.
+    of the film grids, m; ``inner_share`` and ``outer_share`` the share of each
+    cell's area that exchanges heat with the walls (1 in the full film, less where
+    a cavitated cell is insulated; None for 1 everywhere); ``thrust`` the mean film
+    of each face's pads, m.
     """
 
     inner: tuple[np.ndarray, ...]
     outer: tuple[np.ndarray, ...]
     thrust: tuple[float, ...]
+    inner_share: tuple[np.ndarray, ...] | None = None
+    outer_share: tuple[np.ndarray, ...] | None = None
 
     @classmethod
     def nominal(cls, system: BearingSystem, layout: THDLayout) -> FilmGaps:
@@ -134,17 +145,32 @@ class FilmGaps:
             thrust=tuple(pad_film for _ in layout.bearings),
         )
 
+    def shares(self, which: str) -> tuple[np.ndarray | float, ...]:
+        given = self.inner_share if which == "inner" else self.outer_share
+        films = self.inner if which == "inner" else self.outer
+        return tuple(1.0 for _ in films) if given is None else given
 
-def _surface_g(layout, settings, oil, gaps: FilmGaps, h_mb: float):
-    """Conductances of the bore and outside faces, (n_theta, n_z) each."""
+
+def _surface_g(layout, settings, oil, gaps: FilmGaps, h_mb: float, *, exchange: bool = True):
+    """Conductances of the bore and outside faces, (n_theta, n_z) each.
+
+    ``exchange=False`` leaves out the exchange shares (the laminar H of the gap).
+    """
     grid = layout.ring_grid
     factor = settings.transmission_factor
     g_bore = np.where(layout.bore_bathed, h_mb, 0.0)[None, :] * np.ones((grid.n_theta, 1))
     g_outer = np.where(layout.outer_bathed, h_mb, 0.0)[None, :] * np.ones((grid.n_theta, 1))
-    for b, h_i, h_o in zip(layout.bearings, gaps.inner, gaps.outer, strict=True):
-        h = _laminar_coefficient(settings, oil.conductivity, h_i)
+    for b, h_i, h_o, s_i, s_o in zip(
+        layout.bearings,
+        gaps.inner,
+        gaps.outer,
+        gaps.shares("inner"),
+        gaps.shares("outer"),
+        strict=True,
+    ):
+        h = _laminar_coefficient(settings, oil.conductivity, h_i) * (s_i if exchange else 1.0)
         g_bore[:, b.inner.cells] = factor * b.inner.to_ring(h)
-        h = _laminar_coefficient(settings, oil.conductivity, h_o)
+        h = _laminar_coefficient(settings, oil.conductivity, h_o) * (s_o if exchange else 1.0)
         g_outer[:, b.outer.cells] = factor * b.outer.to_ring(h)
     return g_bore, g_outer
 
@@ -161,8 +187,10 @@ def build_coupling(
     """Factorise the ring operator with transmission conductances for the films ``gaps``.
 
     G of a face under a film is ``transmission_factor`` times the laminar H of the
-    film cell above it (``Nu kappa / (2 h)``, or the fixed coefficient); bathed
-    faces take H_MB; end faces the pads' H (uniform over the face) or H_MB.
+    film cell above it (``Nu kappa / (2 h)``, or the fixed coefficient) times the
+    cell's exchange share (an insulated cavitated cell takes no heat, so a small G
+    converges it fastest); bathed faces take H_MB; end faces the pads' H (uniform
+    over the face) or H_MB.
     """
     grid = layout.ring_grid
     h_mb = system.main_body_htc
@@ -215,12 +243,19 @@ def suits(
         layout.ring_grid.n_z,
     ):
         return False
-    # bathed faces keep H_MB: mark them NaN so that only the films' faces are compared
+    # bathed faces keep H_MB: mark them NaN so that only the films' faces are compared;
+    # conductances below a twentieth of the gap's laminar H (insulated, cavitated
+    # cells) are compared as that floor, where their size hardly matters
     g_bore, g_outer = _surface_g(layout, settings, oil, gaps, math.nan)
+    floors = _surface_g(layout, settings, oil, gaps, math.nan, exchange=False)
     lo, hi = SUITABLE
-    for g_new, g_old in ((g_bore, coupling.g_bore), (g_outer, coupling.g_outer)):
+    for g_new, g_old, g_gap in (
+        (g_bore, coupling.g_bore, floors[0]),
+        (g_outer, coupling.g_outer, floors[1]),
+    ):
         film = np.isfinite(g_new)
-        ratio = g_old[film] / g_new[film]
+        floor = 0.05 * g_gap[film]
+        ratio = np.maximum(g_old[film], floor) / np.maximum(g_new[film], floor)
         if np.any(ratio < lo) or np.any(ratio > hi):
             return False
     for b, film in zip(layout.bearings, gaps.thrust, strict=True):
@@ -231,6 +266,11 @@ def suits(
         if thrust and not lo <= g_old / g_new <= hi:
             return False
     return True
+
+
+def _over(flux: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """flux / G, 0 where G is 0 (an insulated face: its fluid temperature is unused)."""
+    return np.divide(flux, g, out=np.zeros(np.shape(flux)), where=g > 0)
 
 
 def solve_ring(
@@ -255,15 +295,15 @@ def solve_ring(
     ):
         cells = b.inner.cells
         flux = b.inner.spread(q_in) / coupling.area_bore[:, cells]
-        bore[:, cells] = surfaces.bore[:, cells] + flux / coupling.g_bore[:, cells]
+        bore[:, cells] = surfaces.bore[:, cells] + _over(flux, coupling.g_bore[:, cells])
         cells = b.outer.cells
         flux = b.outer.spread(q_out) / coupling.area_outer[:, cells]
-        outer[:, cells] = surfaces.outer[:, cells] + flux / coupling.g_outer[:, cells]
+        outer[:, cells] = surfaces.outer[:, cells] + _over(flux, coupling.g_outer[:, cells])
         if coupling.thrust:
             g = coupling.g_face_min if b.face == "face_min" else coupling.g_face_max
             pad_area = float(np.sum(coupling.area_face[:, layout.pads]))
             flux = np.where(layout.pads[None, :], q_th / pad_area, 0.0)
-            faces[b.face] = surfaces.face(b.face) + flux / g
+            faces[b.face] = surfaces.face(b.face) + _over(flux, g)
     return coupling.operator.solve(
         bore=bore, outer=outer, face_min=faces["face_min"], face_max=faces["face_max"]
     )

@@ -135,7 +135,7 @@ class THDSettings:
     cavitation: Cavitation = Cavitation.JFO
     cavitation_pressure: float = 0.0
     cavitation_exchange: CavitationExchange = CavitationExchange.INSULATED
-    insulation_ramp: float = 0.02
+    insulation_ramp: float = 0.3
     convection: ConvectionModel = field(default_factory=ConvectionModel)
     thermal_model: ThermalModel = ThermalModel.THD
     ring_growth: RingGrowth = RingGrowth.SURFACE
