@@ -1,4 +1,4 @@
-r"""The ring conduction step of the THD iteration: a factorised operator and transmission conditions.
+r"""The ring conduction step of the THD iteration: a kept factorisation, transmission conditions.
 
 Each film (and thrust film) hands the ring the heat it delivers at the ring's last
 wall temperatures, :math:`\dot q^{old}`. The ring solves with, on every face under
