@@ -22,6 +22,9 @@ module                 contents
 ``ring_conduction``    3-D conduction in the ring: :func:`solve_ring_conduction`
 ``thermal_growth``     operating clearances from part temperatures:
                        :func:`operating_clearances`
+``thd``                the coupled THD solution of the bearing system:
+                       :func:`solve_thd`, :func:`thd_sweep`,
+                       :func:`coefficient_tables`, :class:`THDSettings`
 =====================  ==========================================================
 
 The modules of the film solver, thrust pads, ring conduction and thermal growth
@@ -195,4 +198,25 @@ else:
         "operating_clearances",
         "outer_clearance",
         "radial_clearance",
+    ]
+
+try:
+    from turborotor.bearing.thd import (
+        THDError,
+        THDSettings,
+        THDState,
+        coefficient_tables,
+        solve_thd,
+        thd_sweep,
+    )
+except ImportError:  # the THD solution is not in this tree
+    pass
+else:
+    __all__ += [
+        "THDError",
+        "THDSettings",
+        "THDState",
+        "coefficient_tables",
+        "solve_thd",
+        "thd_sweep",
     ]

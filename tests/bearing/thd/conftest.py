@@ -21,4 +21,3 @@ def case_a_sweep(case_a_inputs) -> xr.Dataset:
     """Case A at the source's 15 speeds, 30 to 240 krpm, default settings (about 5 s)."""
     system, oil, conditions = case_a_inputs
     return thd_sweep(system, oil, conditions, rpm_to_rad_s(CASE_A_SPEEDS_RPM))
-

@@ -71,8 +71,10 @@ def test_oil_enthalpy_matches_the_film_solver_flows(case_a_sweep, case_a_inputs,
         one["flow_inner"] * (one["inner_exit_temperature"] - t_sup)
         + one["flow_outer"] * (one["outer_exit_temperature"] - t_sup)
     )
-    thrust = rho_cp * one["flow_thrust"] * (
-        one["thrust_exit_temperature"] - one["thrust_inlet_temperature"]
+    thrust = (
+        rho_cp
+        * one["flow_thrust"]
+        * (one["thrust_exit_temperature"] - one["thrust_inlet_temperature"])
     )
     np.testing.assert_allclose(films + thrust, one["heat_carried_by_oil"], rtol=1e-6)
 

@@ -58,8 +58,13 @@ def _floating(ring_od: float, c_i: float, c_o: float, l_i: float, l_o: float) ->
     system, _, _ = case_a()
     bearings = tuple(
         BearingGeometry(
-            name=name, inner_length=l_i, outer_length=l_o, specific_load=2e3, shaft_theta=0.1,
-            inner_grooves=0, outer_groove_extent=0.0,
+            name=name,
+            inner_length=l_i,
+            outer_length=l_o,
+            specific_load=2e3,
+            shaft_theta=0.1,
+            inner_grooves=0,
+            outer_groove_extent=0.0,
         )
         for name in ("TB", "CB")
     )
@@ -94,17 +99,26 @@ def test_ring_speed_ratio_matches_the_torque_balance(ring_od, c_i, c_o, l_i, l_o
     conditions = OperatingConditions(
         supply_pressure=0.0, supply_temperature=120.0, casing_temperature=120.0
     )
-    ds = solve_thd(system, lubricant("10W30 THD"), conditions, rpm_to_rad_s(100e3),
-                   settings=ISOTHERMAL)
+    ds = solve_thd(
+        system, lubricant("10W30 THD"), conditions, rpm_to_rad_s(100e3), settings=ISOTHERMAL
+    )
     assert ds.attrs["converged"], ds.attrs["status"]
     one = ds.isel(speed=0).sel(bearing="TB")
     assert int(one["inner_cavitated_map"].sum() + one["outer_cavitated_map"].sum()) == 0
     eps_i, eps_o = float(one["journal_eccentricity_ratio"]), float(one["ring_eccentricity_ratio"])
     k = (
-        float(one["outer_viscosity"]) * (ring_od / 2) ** 3 * l_o * float(one["inner_clearance"])
+        float(one["outer_viscosity"])
+        * (ring_od / 2) ** 3
+        * l_o
+        * float(one["inner_clearance"])
         * math.sqrt(1 - eps_i**2)
-        / (float(one["inner_viscosity"]) * (3e-3) ** 3 * l_i * float(one["outer_clearance"])
-           * math.sqrt(1 - eps_o**2))
+        / (
+            float(one["inner_viscosity"])
+            * (3e-3) ** 3
+            * l_i
+            * float(one["outer_clearance"])
+            * math.sqrt(1 - eps_o**2)
+        )
     )
     ratio = float(ds["ring_speed_ratio"].values[0])
     assert ratio == pytest.approx(1.0 / (1.0 + k), rel=1e-4)

@@ -46,7 +46,8 @@ class DiskMap:
     The journal centre may move to ``e`` while :math:`c(\theta, z) - e \cdot
     n(\theta) > 0` at every cell centre and theta-face of the grid; in the direction
     :math:`\varphi` that allows :math:`|e| < \rho(\varphi) = \min c / \cos(\theta -
-    \varphi)` over the points with :math:`\cos(\theta - \varphi) > 0`.
+    \varphi)` over the points with :math:`\cos(\theta - \varphi) > 0`, and no more
+    than the geometry's nominal clearance (the film solver's bound).
     """
 
     def __init__(self, geometry, grid) -> None:
@@ -54,12 +55,14 @@ class DiskMap:
         c_faces = 0.5 * (c + np.roll(c, 1, axis=0))
         self.theta = np.concatenate([grid.theta(), grid.theta_faces()])
         self.c = np.concatenate([c.min(axis=1), c_faces.min(axis=1)])
+        # solve_film accepts positions within the nominal clearance only
+        self.nominal = (1.0 - 1e-9) * geometry.clearance
 
     def reach(self, phi: float) -> float:
-        """Distance to the wall in direction ``phi``, m."""
+        """Distance to the wall in direction ``phi`` (at most the nominal clearance), m."""
         cos = np.cos(self.theta - phi)
         ahead = cos > 1e-12
-        return float(np.min(self.c[ahead] / cos[ahead]))
+        return min(float(np.min(self.c[ahead] / cos[ahead])), self.nominal)
 
     def position(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """e(q) (m) and de/dq (2 x 2)."""

@@ -270,7 +270,8 @@ def suits(
 
 def _over(flux: np.ndarray, g: np.ndarray) -> np.ndarray:
     """flux / G, 0 where G is 0 (an insulated face: its fluid temperature is unused)."""
-    return np.divide(flux, g, out=np.zeros(np.shape(flux)), where=g > 0)
+    flux, g = np.broadcast_arrays(np.asarray(flux, dtype=float), np.asarray(g, dtype=float))
+    return np.divide(flux, g, out=np.zeros(flux.shape), where=g > 0)
 
 
 def solve_ring(

@@ -1,0 +1,110 @@
+"""Bad input to the THD solution stops it with a message that names the problem."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import pytest
+
+from turborotor.bearing.film import FilmGrid
+from turborotor.bearing.lubricant import lubricant
+from turborotor.bearing.thd import THDSettings, rpm_to_rad_s, solve_thd
+from turborotor.bearing.thermal_growth import ClearanceClosedError
+from turborotor.model.bearing import BearingGeometry
+
+SPEED = rpm_to_rad_s(100e3)
+
+
+def test_clearance_closed_by_thermal_growth(case_a_inputs):
+    """A 3 um cold outer clearance: the brass ring outgrows the cast-iron casing bore.
+
+    At the supply temperature (120 degC) the casing bore grows 5.5 mm x 1.25e-5 x
+    100 = 6.9 um and the ring outside, at about 145 degC, 5.46 mm x 1.8e-5 x 125 =
+    12.3 um: the clearance closes by 5.4 um, more than it has.
+    """
+    system, oil, conditions = case_a_inputs
+    tight = dataclasses.replace(system, casing_bore=system.ring_outer_diameter + 6e-6)
+    with pytest.raises(ClearanceClosedError, match=r"bearing (TB|CB) .*outer clearance closes"):
+        solve_thd(tight, oil, conditions, SPEED)
+
+
+def test_unknown_oil(case_a_inputs):
+    system, _, conditions = case_a_inputs
+    with pytest.raises(ValueError, match="unknown lubricant 'SAE 99W99'"):
+        solve_thd(system, lubricant("SAE 99W99"), conditions, SPEED)
+    with pytest.raises(ValueError, match="oil must be a Lubricant"):
+        solve_thd(system, "10W30", conditions, SPEED)
+
+
+@pytest.mark.parametrize("speed", [0.0, -10.0, math.nan, math.inf])
+def test_speed_must_be_positive(case_a_inputs, speed):
+    system, oil, conditions = case_a_inputs
+    with pytest.raises(ValueError, match="speed must be a positive shaft speed in rad/s"):
+        solve_thd(system, oil, conditions, speed)
+
+
+def test_bearings_must_be_tb_and_cb(case_a_inputs):
+    system, oil, conditions = case_a_inputs
+    renamed = dataclasses.replace(
+        system,
+        bearings=tuple(
+            dataclasses.replace(b, name=n) for b, n in zip(system.bearings, "AB", strict=True)
+        ),
+    )
+    with pytest.raises(ValueError, match="exactly the bearings 'TB'"):
+        solve_thd(renamed, oil, conditions, SPEED)
+
+
+def test_overlapping_sections(case_a_inputs):
+    """Inner and outer films each fit on the ring, but the longer film of each bearing
+    together exceed it: the sections would overlap."""
+    system, oil, conditions = case_a_inputs
+    cb = BearingGeometry(
+        name="CB", inner_length=6e-3, outer_length=2e-3, specific_load=2e3, shaft_theta=0.13
+    )
+    tb = BearingGeometry(
+        name="TB", inner_length=2e-3, outer_length=6e-3, specific_load=36e3, shaft_theta=0.16
+    )
+    short = dataclasses.replace(system, bearings=(tb, cb), ring_length=10e-3)
+    with pytest.raises(ValueError, match=r"sections? .*overlap"):
+        solve_thd(short, oil, conditions, SPEED)
+
+
+def test_settings_are_checked():
+    with pytest.raises(ValueError, match=r"inner_grid\.n_theta .* must be equal"):
+        THDSettings(inner_grid=FilmGrid(108, 12), outer_grid=FilmGrid(72, 10))
+    with pytest.raises(ValueError, match="relaxation must lie in"):
+        THDSettings(relaxation=0.0)
+    with pytest.raises(ValueError, match="temperature_tol must be a positive number"):
+        THDSettings(temperature_tol=-1.0)
+    with pytest.raises(ValueError, match="insulation_ramp"):
+        THDSettings(insulation_ramp=1.5)
+
+
+def test_cavitation_above_ambient(case_a_inputs):
+    system, oil, conditions = case_a_inputs
+    with pytest.raises(ValueError, match=r"cavitation_pressure .* lies above the ambient"):
+        solve_thd(system, oil, conditions, SPEED, settings=THDSettings(cavitation_pressure=1e3))
+
+
+def test_groove_lengths_are_fractions():
+    with pytest.raises(ValueError, match="inner_groove_length is a fraction"):
+        BearingGeometry(
+            name="TB",
+            inner_length=4e-3,
+            outer_length=6e-3,
+            specific_load=1e3,
+            shaft_theta=0.1,
+            inner_groove_length=1.2,
+        )
+
+
+def test_initial_state_of_other_grids(case_a_inputs):
+    from turborotor.bearing.thd import solve_operating_point
+
+    system, oil, conditions = case_a_inputs
+    coarse = THDSettings(inner_grid=FilmGrid(72, 8), outer_grid=FilmGrid(72, 8))
+    _, state = solve_operating_point(system, oil, conditions, SPEED, settings=coarse)
+    with pytest.raises(ValueError, match="other grids"):
+        solve_thd(system, oil, conditions, SPEED, initial=state)

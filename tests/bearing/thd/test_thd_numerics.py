@@ -1,0 +1,117 @@
+"""The numerical pieces of the THD iteration: Anderson mixing, the equilibrium search near
+the wall, the ring transmission coupling."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from turborotor.bearing.film import FilmConvergenceError, FilmGrid, solve_film
+from turborotor.bearing.thd import THDSettings, rpm_to_rad_s
+from turborotor.bearing.thd.acceleration import Anderson
+from turborotor.bearing.thd.equilibrium import DiskMap, find_equilibrium
+from turborotor.bearing.thd.layout import build_layout
+
+
+def test_anderson_solves_a_linear_fixed_point_like_gmres():
+    """x = A x + b with a contraction of 0.95: plain iteration needs ~ 300 steps for 1e-8;
+    Anderson mixing with memory n solves an n-dimensional linear map in n + 1 steps
+    (it is GMRES on the residual), here 1e-8 within 12 steps for n = 6 (round-off of
+    the least-squares solve allows a few more)."""
+    rng = np.random.default_rng(3)
+    q, _ = np.linalg.qr(rng.normal(size=(6, 6)))
+    a = q @ np.diag([0.95, -0.9, 0.8, 0.5, -0.3, 0.1]) @ q.T
+    b = rng.normal(size=6)
+    exact = np.linalg.solve(np.eye(6) - a, b)
+    mixer, x = Anderson(memory=6, guard=1e6), np.zeros(6)
+    steps = 0
+    while np.max(np.abs(x - exact)) >= 1e-8 and steps < 12:
+        x = mixer.step(x, a @ x + b)
+        steps += 1
+    assert np.max(np.abs(x - exact)) < 1e-8, steps
+    plain = np.zeros(6)
+    for _ in range(12):
+        plain = a @ plain + b
+    assert np.max(np.abs(plain - exact)) > 1e-2
+
+
+def test_anderson_guard_falls_back_to_the_plain_step():
+    mixer = Anderson(memory=3, guard=1.0)
+    mixer.step(np.zeros(2), np.array([1.0, 0.0]))
+    # a history that asks for a far extrapolation is dropped: the plain step comes back
+    out = mixer.step(np.array([1.0, 0.0]), np.array([1.0 + 1e-9, 0.0]))
+    np.testing.assert_array_equal(out, [1.0 + 1e-9, 0.0])
+
+
+def test_disk_map_reaches_the_wall_in_every_direction():
+    """Uniform clearance c: the reach is c in every direction, and every q maps inside."""
+    from turborotor.bearing.film import FilmGeometry
+
+    grid = FilmGrid(72, 4)
+    geometry = FilmGeometry(radius=5e-3, length=5e-3, clearance=30e-6)
+    disk = DiskMap(geometry, grid)
+    for phi in np.linspace(0, 2 * math.pi, 13):
+        assert disk.reach(phi) == pytest.approx(30e-6, rel=1e-8)
+    for q in ([1e3, -2e3], [0.3, 0.1], [0.0, 0.0]):
+        e, _ = disk.position(np.array(q, dtype=float))
+        assert np.hypot(*e) < disk.reach(math.atan2(e[1], e[0]))
+
+
+def test_equilibrium_of_a_ring_pressed_by_its_groove(case_a_inputs):
+    """Case A's TB outer film with the equivalent spin: the supply groove pushes the ring
+    with about 15 N against a 1 N load, the equilibrium lies at an eccentricity ratio of
+    about 0.9, and the search meets the load to its tolerance (1e-6 relative)."""
+    system, _, conditions = case_a_inputs
+    settings = THDSettings()
+    b = build_layout(system, conditions, settings).bearing("TB")
+    geometry = b.outer.template
+    speeds = {"omega_journal": 0.01 * rpm_to_rad_s(240e3)}
+    load = np.array([0.0, -b.ring_load])
+    start = solve_film(
+        geometry,
+        viscosity=3e-3,
+        eccentricity=(0.0, 0.0),
+        grid=b.outer.grid,
+        coefficients=True,
+        **speeds,
+    )
+    assert start.force[1] > 10.0  # the groove's push on the centred ring, N
+    sol = find_equilibrium(
+        geometry,
+        viscosity=3e-3,
+        settings=settings,
+        load=load,
+        grid=b.outer.grid,
+        start=start,
+        **speeds,
+    )
+    assert np.hypot(*(sol.force + load)) <= 1e-6 * b.ring_load
+    assert 0.8 < np.hypot(*sol.eccentricity) / geometry.clearance < 1.0
+    assert sol.K is not None
+
+
+def test_equilibrium_failure_is_loud(case_a_inputs):
+    """A load the film cannot carry (10 kN on the outer film) ends in FilmConvergenceError."""
+    system, _, conditions = case_a_inputs
+    settings = THDSettings()
+    b = build_layout(system, conditions, settings).bearing("TB")
+    start = solve_film(
+        b.outer.template,
+        viscosity=3e-3,
+        omega_journal=10.0,
+        eccentricity=(0.0, 0.0),
+        grid=b.outer.grid,
+        coefficients=True,
+    )
+    with pytest.raises(FilmConvergenceError, match="equilibrium search"):
+        find_equilibrium(
+            b.outer.template,
+            viscosity=3e-3,
+            settings=settings,
+            load=(0.0, -1e4),
+            grid=b.outer.grid,
+            start=start,
+            omega_journal=10.0,
+        )
