@@ -30,11 +30,15 @@ def test_every_balance_closes(case_a_sweep, rpm):
     """Each film (inner, outer, thrust), each section, the ring and the whole system."""
     one = case_a_sweep.sel(speed=rpm)
     total = _total(one)
-    residuals = one["energy_balance_residual"]
+    residuals = one["balance_residual"]
     labels = [str(x) for x in residuals["balance"].values]
     assert {"TB inner", "CB outer", "TB thrust", "ring", "total"} <= set(labels)
     for label, value in zip(labels, residuals.values, strict=True):
         assert abs(value) < SHARE * total, f"{label}: residual {value:.3g} W of {total:.1f} W"
+    # the per-section variable of the results contract is the section balance
+    for bearing in ("TB", "CB"):
+        section = float(one["energy_balance_residual"].sel(bearing=bearing))
+        assert section == float(residuals.sel(balance=f"{bearing} section"))
 
 
 @pytest.mark.parametrize("rpm", [45e3, 240e3])

@@ -138,6 +138,6 @@ def test_floating_ring_case_a_converges_with_closed_balances(case_a_inputs):
     assert 0.0 < ratio < 0.5
     total = float(one["total_energy_flow"].sum())
     # the 0.5 % of the total energy flow (see test_thd_energy)
-    assert abs(float(one["energy_balance_residual"].sel(balance="total"))) < 5e-3 * total
+    assert abs(float(one["balance_residual"].sel(balance="total"))) < 5e-3 * total
     # the spinning ring shears its outer film: drag beyond the pumping of a pinned ring
     assert float(one["drag_power_outer"].sum()) > 0.0

@@ -62,7 +62,8 @@ def test_variables_dims_and_units(case_a_sweep):
     assert ds["ring_temperature"].dims == ("speed", "r", "theta", "z_ring")
     assert ds["ring_bore_temperature_map"].dims == ("speed", "theta", "z_ring")
     assert ds["thrust_pressure_map"].dims == ("speed", "bearing", "r_pad", "theta_pad")
-    assert ds["energy_balance_residual"].dims == ("speed", "balance")
+    assert ds["energy_balance_residual"].dims == ("speed", "bearing")
+    assert ds["balance_residual"].dims == ("speed", "balance")
     assert ds["ring_speed_ratio"].dims == ("speed",)
     for name in ds.data_vars:
         assert "units" in ds[name].attrs, name

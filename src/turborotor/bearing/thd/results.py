@@ -368,10 +368,17 @@ def _heat_variables(p, heat: HeatAccount) -> dict[str, xr.Variable]:
         ("speed",), [heat.main_body_to_bath], "W", "main body surfaces into the supply oil"
     )
     labels, values = _balance(p.layout, heat)
-    data["energy_balance_residual"] = xr.Variable(
+    data["energy_balance_residual"] = _v(
+        sb,
+        [[s.residual_section for s in heat.sections]],
+        "W",
+        "residual of the section's energy balance: the heat its films give the ring less "
+        "what the section conducts to its outer film, the main body and the bath",
+    )
+    data["balance_residual"] = xr.Variable(
         ("speed", "balance"),
         [values],
-        {"units": "W", "description": "energy balance residuals (docs/design/thd.md)"},
+        {"units": "W", "description": "residual of every energy balance (docs/design/thd.md)"},
     )
     return data, labels
 
