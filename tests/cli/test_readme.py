@@ -19,6 +19,10 @@ def test_readme_python_example_runs(tmp_path, monkeypatch, capsys):
     campbell = open_dataset(tmp_path / "out" / "campbell.nc")
     assert campbell["natural_frequency"].dims == ("speed", "mode")
     assert (tmp_path / "out" / "unbalance.png").exists()
-    printed = np.array(capsys.readouterr().out.strip(" []\n").split(), dtype=float)
+    first_line = capsys.readouterr().out.split("]")[0]
+    printed = np.array(first_line.strip(" [\n").split(), dtype=float)
     assert printed.size == 4
     assert np.all(np.diff(printed) > 0)  # ascending free-free frequencies, Hz
+    thd = open_dataset(tmp_path / "out" / "thd.nc")
+    assert thd["drag_power_inner"].dims == ("speed", "bearing")
+    assert thd.attrs["converged"]

@@ -8,6 +8,7 @@ traceback.
 
 from __future__ import annotations
 
+import math
 import sys
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -32,6 +33,26 @@ def _progress(label: str) -> Callable[[int], Iterator[int]]:
         return iter(tqdm(range(n), desc=label, unit="chunk", file=sys.stderr, disable=None))
 
     return bar
+
+
+class _SpeedBar:
+    """A tqdm bar on stderr advanced once per finished speed (``callable(i, n, speed)``)."""
+
+    def __init__(self, label: str) -> None:
+        self.label = label
+        self.bar = None
+
+    def __call__(self, index: int, total: int, speed: float) -> None:
+        from tqdm import tqdm
+
+        if self.bar is None:
+            self.bar = tqdm(
+                total=total, desc=self.label, unit="speed", file=sys.stderr, disable=None
+            )
+        self.bar.set_postfix_str(f"{speed * 30 / math.pi / 1e3:.0f} krpm")
+        self.bar.update(1)
+        if index + 1 >= total:
+            self.bar.close()
 
 
 def _load(path: str) -> Turbocharger:
@@ -59,6 +80,24 @@ def _guarded(run: Callable[[], object]) -> object:
 
 
 model_argument = click.argument("model", type=click.Path(dir_okay=False))
+thd_option = click.option(
+    "--thd",
+    "thd",
+    type=click.Path(dir_okay=False, exists=True, path_type=Path),
+    default=None,
+    help="A thd.nc from `turborotor thd`: use its computed film coefficients.",
+)
+
+
+def _with_thd(model: Turbocharger, thd: Path | None) -> Turbocharger:
+    if thd is None:
+        return model
+    from turborotor.cli.thd_jobs import with_thd_coefficients
+    from turborotor.io import open_dataset
+
+    return _guarded(lambda: with_thd_coefficients(model, open_dataset(thd)))
+
+
 out_option = click.option(
     "--out",
     "out",
@@ -92,21 +131,39 @@ def modes(model: str, out: Path) -> None:
 @main.command()
 @model_argument
 @out_option
-def campbell(model: str, out: Path) -> None:
+@thd_option
+def campbell(model: str, out: Path, thd: Path | None) -> None:
     """Damped natural frequencies versus speed: DIR/campbell.nc, campbell.png, mode_shapes.png."""
     from turborotor.cli.jobs import run_campbell
 
-    _report(_guarded(lambda: run_campbell(_load(model), out, _progress("campbell"))))
+    loaded = _with_thd(_load(model), thd)
+    _report(_guarded(lambda: run_campbell(loaded, out, _progress("campbell"))))
 
 
 @main.command()
 @model_argument
 @out_option
-def unbalance(model: str, out: Path) -> None:
+@thd_option
+def unbalance(model: str, out: Path, thd: Path | None) -> None:
     """Imbalance response versus speed: DIR/unbalance.nc, unbalance.png, deflected_shapes.png."""
     from turborotor.cli.jobs import run_unbalance
 
-    _report(_guarded(lambda: run_unbalance(_load(model), out, _progress("unbalance"))))
+    loaded = _with_thd(_load(model), thd)
+    _report(_guarded(lambda: run_unbalance(loaded, out, _progress("unbalance"))))
+
+
+@main.command()
+@model_argument
+@out_option
+def thd(model: str, out: Path) -> None:
+    """Bearing thermohydrodynamics over the [bearing] speeds: DIR/thd.nc and thd_*.png.
+
+    Each finished speed is written to DIR/thd_parts/ at once; run again, the sweep
+    resumes from what is there.
+    """
+    from turborotor.cli.thd_jobs import run_thd
+
+    _report(_guarded(lambda: run_thd(_load(model), out, _SpeedBar("thd"))))
 
 
 @main.command()
@@ -125,11 +182,14 @@ def calibrate(model: str, out: Path) -> None:
 def run(model: str, out: Path) -> None:
     """Every analysis the model file asks for, in order.
 
-    Free-free modes always; then, where the file has their [analysis] section,
+    Free-free modes always; the bearing THD analysis where the file has a
+    [bearing] section (its computed film coefficients replace the file's tables in
+    the rotor analyses); then, where the file has their [analysis] section,
     calibration (whose tuned rotor the later analyses use), Campbell diagram,
     imbalance response and balance quality.
     """
     from turborotor.cli import jobs
+    from turborotor.cli.thd_jobs import run_thd
 
     loaded = _load(model)
     steps = {
@@ -140,6 +200,11 @@ def run(model: str, out: Path) -> None:
     }
     click.echo(f"model {loaded.name!r} from {model}")
     _report(_guarded(lambda: jobs.run_free_free(loaded, out)))
+    if loaded.bearing is not None:
+        job = _guarded(lambda current=loaded: run_thd(current, out, _SpeedBar("thd")))
+        _report(job)
+        loaded = job.model
+        click.echo("  the analyses below use the computed film coefficients")
     for name in loaded.analysis.requested:
         if name not in steps:
             continue

@@ -1,0 +1,100 @@
+"""``turborotor thd`` and ``run`` on the reference turbocharger with its [bearing] section."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from turborotor.cli.main import main
+from turborotor.io import open_dataset
+
+ROOT = Path(__file__).parents[2]
+CONTRACT = [
+    "inner_clearance",
+    "outer_clearance",
+    "inner_viscosity",
+    "outer_viscosity",
+    "drag_power_inner",
+    "drag_power_thrust",
+    "flow_inner",
+    "flow_outer",
+    "heat_shaft_to_inner",
+    "heat_inner_to_ring",
+    "heat_ring_to_outer",
+    "heat_outer_to_casing",
+    "heat_thrust_to_ring",
+    "heat_ring_to_main_body",
+    "energy_balance_residual",
+]
+
+
+@pytest.fixture(scope="module")
+def two_speed_model(tmp_path_factory) -> Path:
+    """The shipped example with its THD and Campbell sweeps cut to a few speeds."""
+    text = (ROOT / "examples" / "tc_sfrb.toml").read_text()
+    text = text.replace(
+        'speeds = { start = "30 krpm", stop = "240 krpm", count = 15 }',
+        'speeds = { start = "60 krpm", stop = "240 krpm", count = 2 }',
+    )
+    text = text.replace(
+        'speeds = { start = "30 krpm", stop = "240 krpm", count = 43 }',
+        'speeds = { start = "60 krpm", stop = "240 krpm", count = 4 }',
+    )
+    path = tmp_path_factory.mktemp("model") / "tc.toml"
+    path.write_text(text)
+    return path
+
+
+def test_thd_command_writes_the_results_contract(two_speed_model, tmp_path):
+    result = CliRunner().invoke(main, ["thd", str(two_speed_model), "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    ds = open_dataset(tmp_path / "thd.nc")
+    for name in CONTRACT:
+        assert ds[name].dims == ("speed", "bearing"), name
+    assert list(ds["bearing"].values) == ["TB", "CB"]
+    for name in ("K_inner", "C_inner", "K_outer", "C_outer"):
+        assert ds[name].dims == ("speed", "bearing", "row", "col")
+    assert ds["ring_speed_ratio"].dims == ("speed",)
+    assert ds.attrs["model_file"] == two_speed_model.read_text()
+    assert len(list((tmp_path / "thd_parts").glob("*.nc"))) == 2  # one file per finished speed
+    assert (tmp_path / "thd_energy_flow.png").exists()
+    assert "bearing THD at 2 speeds" in result.output
+
+
+def test_run_uses_the_computed_film_coefficients(two_speed_model, tmp_path):
+    result = CliRunner().invoke(main, ["run", str(two_speed_model), "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    assert "use the computed film coefficients" in result.output
+    computed = open_dataset(tmp_path / "campbell.nc")
+    placeholder_out = tmp_path / "placeholder"
+    result = CliRunner().invoke(
+        main, ["campbell", str(two_speed_model), "--out", str(placeholder_out)]
+    )
+    assert result.exit_code == 0, result.output
+    placeholder = open_dataset(placeholder_out / "campbell.nc")
+    # the THD coefficients are not the placeholders: the damped modes must move
+    assert not np.allclose(
+        computed["natural_frequency"].values, placeholder["natural_frequency"].values, rtol=1e-3
+    )
+    # and `campbell --thd thd.nc` reproduces what `run` computed; `run` re-calibrates
+    # the rotor first (the file holds the calibrated values to 4 digits), which moves
+    # the frequencies by ~5e-5: hence 2e-4, far below the THD-vs-placeholder change.
+    again = tmp_path / "again"
+    result = CliRunner().invoke(
+        main,
+        ["campbell", str(two_speed_model), "--out", str(again), "--thd", str(tmp_path / "thd.nc")],
+    )
+    assert result.exit_code == 0, result.output
+    np.testing.assert_allclose(
+        open_dataset(again / "campbell.nc")["natural_frequency"].values,
+        computed["natural_frequency"].values,
+        rtol=2e-4,
+    )
+
+
+def test_thd_without_bearing_section_exits_2(tmp_path):
+    model = ROOT / "examples" / "simple_rotor.toml"
+    result = CliRunner().invoke(main, ["thd", str(model), "--out", str(tmp_path)])
+    assert result.exit_code == 2
+    assert "no [bearing] section" in result.output
