@@ -372,6 +372,71 @@ def _check_inputs(system: BearingSystem, conditions: OperatingConditions, settin
         )
 
 
+def _pads(system: BearingSystem, conditions: OperatingConditions) -> ThrustPadGeometry:
+    """The thrust pads of both faces, spanning the ring face from bore to outside."""
+    thrust = system.thrust
+    return ThrustPadGeometry(
+        n_pads=thrust.n_pads,
+        inner_radius=0.5 * system.ring_bore,
+        outer_radius=0.5 * system.ring_outer_diameter,
+        pad_arc=thrust.pad_arc,
+        taper_fraction=thrust.taper_fraction,
+        taper_height=thrust.taper_height,
+        ambient_pressure=conditions.ambient_pressure,
+        supply_pressure=conditions.ambient_pressure + conditions.supply_pressure,
+    )
+
+
+def _bearing(
+    system: BearingSystem,
+    b: BearingGeometry,
+    conditions: OperatingConditions,
+    settings: THDSettings,
+    ring: RingGrid,
+    ring_share: float,
+    pads: ThrustPadGeometry,
+) -> BearingLayout:
+    """One bearing section: its films on the ring, loads, section and plane."""
+    p_cav = settings.cavitation_pressure
+    zi, zo, outboard = _film_starts(system, b)
+    inner = _film_layout(
+        f"{b.name} inner",
+        "bore",
+        _inner_template(system, b, conditions, p_cav, settings.inner_grid),
+        settings.inner_grid,
+        ring,
+        zi,
+        outboard,
+    )
+    outer = _film_layout(
+        f"{b.name} outer",
+        "outer",
+        _outer_template(system, b, conditions, p_cav, settings.outer_grid),
+        settings.outer_grid,
+        ring,
+        zo,
+        outboard,
+    )
+    z_cb, z_tb = _section_planes(system)
+    at_zero = b.name == _AT_ZERO
+    journal_load = b.specific_load * b.inner_length * system.shaft_diameter
+    return BearingLayout(
+        name=b.name,
+        inner=inner,
+        outer=outer,
+        thrust=pads,
+        face="face_min" if at_zero else "face_max",
+        journal_load=journal_load,
+        ring_load=journal_load + ring_share,
+        shaft_temperature=conditions.shaft_temperature(b),
+        section=ring.axial_cells(0.0, z_cb)
+        if at_zero
+        else ring.axial_cells(z_tb, system.ring_length),
+        plane=z_cb if at_zero else z_tb,
+        towards_main_body=1.0 if at_zero else -1.0,
+    )
+
+
 def build_layout(
     system: BearingSystem, conditions: OperatingConditions, settings: THDSettings
 ) -> THDLayout:
@@ -384,84 +449,35 @@ def build_layout(
         cavitation pressure lies above the ambient pressure.
     """
     _check_inputs(system, conditions, settings)
-    r_i, r_o = 0.5 * system.ring_bore, 0.5 * system.ring_outer_diameter
     ring = RingGrid(
-        inner_radius=r_i,
-        outer_radius=r_o,
+        inner_radius=0.5 * system.ring_bore,
+        outer_radius=0.5 * system.ring_outer_diameter,
         n_r=settings.ring_radial_cells,
         n_theta=settings.n_theta,
         z_edges=_z_edges(system, settings),
         wall_clustering=settings.ring_wall_clustering,
     )
     weight, shares = _ring_weight_shares(system)
-    z_cb, z_tb = _section_planes(system)
-    p_cav = settings.cavitation_pressure
-    thrust = system.thrust
-    pads_geometry = ThrustPadGeometry(
-        n_pads=thrust.n_pads,
-        inner_radius=r_i,
-        outer_radius=r_o,
-        pad_arc=thrust.pad_arc,
-        taper_fraction=thrust.taper_fraction,
-        taper_height=thrust.taper_height,
-        ambient_pressure=conditions.ambient_pressure,
-        supply_pressure=conditions.ambient_pressure + conditions.supply_pressure,
+    pads = _pads(system, conditions)
+    bearings = tuple(
+        _bearing(system, b, conditions, settings, ring, shares[b.name] * weight, pads)
+        for b in system.bearings
     )
-    bearings = []
     bore_bathed = np.ones(ring.n_z, dtype=bool)
     outer_bathed = np.ones(ring.n_z, dtype=bool)
-    for b in system.bearings:
-        zi, zo, outboard = _film_starts(system, b)
-        inner = _film_layout(
-            f"{b.name} inner",
-            "bore",
-            _inner_template(system, b, conditions, p_cav, settings.inner_grid),
-            settings.inner_grid,
-            ring,
-            zi,
-            outboard,
-        )
-        outer = _film_layout(
-            f"{b.name} outer",
-            "outer",
-            _outer_template(system, b, conditions, p_cav, settings.outer_grid),
-            settings.outer_grid,
-            ring,
-            zo,
-            outboard,
-        )
-        bore_bathed[inner.cells] = False
-        outer_bathed[outer.cells] = False
-        at_zero = b.name == _AT_ZERO
-        journal_load = b.specific_load * b.inner_length * system.shaft_diameter
-        bearings.append(
-            BearingLayout(
-                name=b.name,
-                inner=inner,
-                outer=outer,
-                thrust=pads_geometry,
-                face="face_min" if at_zero else "face_max",
-                journal_load=journal_load,
-                ring_load=journal_load + shares[b.name] * weight,
-                shaft_temperature=conditions.shaft_temperature(b),
-                section=ring.axial_cells(0.0, z_cb)
-                if at_zero
-                else ring.axial_cells(z_tb, system.ring_length),
-                plane=z_cb if at_zero else z_tb,
-                towards_main_body=1.0 if at_zero else -1.0,
-            )
-        )
-    pitch = 2.0 * math.pi / thrust.n_pads
-    pads = np.mod(ring.theta, pitch) < thrust.pad_arc
-    k_cb, k_tb = ring.edge_index(z_cb), ring.edge_index(z_tb)
-    for arr in (bore_bathed, outer_bathed, pads):
+    for b in bearings:
+        bore_bathed[b.inner.cells] = False
+        outer_bathed[b.outer.cells] = False
+    on_pads = np.mod(ring.theta, 2.0 * math.pi / pads.n_pads) < pads.pad_arc
+    z_cb, z_tb = _section_planes(system)
+    for arr in (bore_bathed, outer_bathed, on_pads):
         arr.setflags(write=False)
     return THDLayout(
-        bearings=tuple(bearings),
+        bearings=bearings,
         ring_grid=ring,
         bore_bathed=bore_bathed,
         outer_bathed=outer_bathed,
-        pads=pads,
-        main_body=slice(k_cb, k_tb),
+        pads=on_pads,
+        main_body=slice(ring.edge_index(z_cb), ring.edge_index(z_tb)),
         ring_weight=weight,
     )

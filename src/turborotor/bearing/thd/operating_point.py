@@ -71,6 +71,46 @@ class THDError(RuntimeError):
     """The coupled solution could not complete a single iterate."""
 
 
+def _converge(p: Problem, state: THDState) -> tuple[THDState, object, list[Changes], bool, str]:
+    """Iterate to convergence: (state, last iterate, changes per iterate, converged, status)."""
+    settings = p.settings
+    history: list[Changes] = []
+    anderson = Anderson(settings.anderson_memory)
+    last = None
+    for k in range(1, settings.max_iterations + 1):
+        try:
+            state_new, step, changes = iterate(p, state)
+        except (FilmConvergenceError, RingSpeedError, ThrustSolveError, StepError) as exc:
+            if last is None:
+                raise THDError(f"the first THD iterate failed: {exc}") from exc
+            return (
+                state,
+                last,
+                history,
+                False,
+                (f"stopped at iteration {k}: {exc}; the last complete iterate is reported"),
+            )
+        history.append(changes)
+        last = step
+        if changes.within(settings, p.thermal):
+            return state_new, last, history, True, f"converged in {k} iterations"
+        x_next = anderson.step(pack_temperatures(state), pack_temperatures(state_new))
+        state = unpack_temperatures(state_new, x_next)
+    ch = history[-1]
+    return (
+        state,
+        last,
+        history,
+        False,
+        (
+            f"not converged within {settings.max_iterations} iterations: last changes "
+            f"{ch.temperature:.3g} K (tol {settings.temperature_tol:g}), position "
+            f"{ch.position:.3g} (tol {settings.position_tol:g}), heat mismatch {ch.heat:.3g} "
+            f"(tol {settings.heat_tol:g})"
+        ),
+    )
+
+
 def solve_operating_point(
     system: BearingSystem,
     oil: Lubricant,
@@ -84,34 +124,7 @@ def solve_operating_point(
     settings = THDSettings() if settings is None else settings
     start = time.perf_counter()
     p = problem(system, oil, conditions, speed, settings)
-    state = _start(p, initial)
-    history: list[Changes] = []
-    anderson = Anderson(settings.anderson_memory)
-    last, converged, message = None, False, ""
-    for k in range(1, settings.max_iterations + 1):
-        try:
-            state_new, step, changes = iterate(p, state)
-        except (FilmConvergenceError, RingSpeedError, ThrustSolveError, StepError) as exc:
-            if last is None:
-                raise THDError(f"the first THD iterate failed: {exc}") from exc
-            message = f"stopped at iteration {k}: {exc}; the last complete iterate is reported"
-            break
-        history.append(changes)
-        last = step
-        if changes.within(settings, p.thermal):
-            state, converged = state_new, True
-            message = f"converged in {k} iterations"
-            break
-        x_next = anderson.step(pack_temperatures(state), pack_temperatures(state_new))
-        state = unpack_temperatures(state_new, x_next)
-    else:
-        ch = history[-1]
-        message = (
-            f"not converged within {settings.max_iterations} iterations: last changes "
-            f"{ch.temperature:.3g} K (tol {settings.temperature_tol:g}), position "
-            f"{ch.position:.3g} (tol {settings.position_tol:g}), heat mismatch {ch.heat:.3g} "
-            f"(tol {settings.heat_tol:g})"
-        )
+    state, last, history, converged, message = _converge(p, _start(p, initial))
     omega_r = last.ratio * p.speed if p.floating else 0.0
     coefficients = [
         with_coefficients(

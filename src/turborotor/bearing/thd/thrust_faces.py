@@ -114,6 +114,24 @@ def pad_coefficient(
     return float(settings.convection.coefficient(re, pr, film, oil.conductivity))
 
 
+def _land_film(geometry, state: ThrustState, load, omega, oil, settings):
+    """The pad solution carrying ``load`` at the state's temperature: (solution, slope, mu)."""
+    film = (
+        state.solution.mean_film
+        if state.solution is not None
+        else ((state.c_min or 10e-6) + 0.5 * geometry.taper_height * geometry.taper_fraction)
+    )
+    mu = float(oil.viscosity(state.mean_temperature, abs(omega) * geometry.mean_radius / film))
+    # a cold start guesses a land film of a quarter of the taper depth
+    start = state if state.c_min is not None else replace(state, c_min=_cold_guess(geometry))
+    found = _secant_c_min(geometry, load, mu, omega, start, settings)
+    if found is None:
+        grid = settings.thrust_grid
+        cold = find_c_min(geometry, load=load, viscosity=mu, omega=omega, grid=grid)
+        found = (cold, state.log_slope)
+    return (*found, mu)
+
+
 def thrust_face(
     geometry: ThrustPadGeometry,
     state: ThrustState,
@@ -141,20 +159,7 @@ def thrust_face(
     ThrustSolveError
         If no land film carries the load.
     """
-    film = (
-        state.solution.mean_film
-        if state.solution is not None
-        else ((state.c_min or 10e-6) + 0.5 * geometry.taper_height * geometry.taper_fraction)
-    )
-    mu = float(oil.viscosity(state.mean_temperature, abs(omega) * geometry.mean_radius / film))
-    # a cold start guesses a land film of a quarter of the taper depth
-    start = state if state.c_min is not None else replace(state, c_min=_cold_guess(geometry))
-    found = _secant_c_min(geometry, load, mu, omega, start, settings)
-    if found is None:
-        grid = settings.thrust_grid
-        cold = find_c_min(geometry, load=load, viscosity=mu, omega=omega, grid=grid)
-        found = (cold, state.log_slope)
-    solution, slope = found
+    solution, slope, mu = _land_film(geometry, state, load, omega, oil, settings)
     if not energy:
         return ThrustState(
             mean_temperature=state.mean_temperature,
@@ -164,11 +169,12 @@ def thrust_face(
         )
     h = pad_coefficient(oil, mu, omega, geometry, solution.mean_film, settings)
     t_fresh = inlet_temperature
-    flows = solution.pad_flows
-    drawn = geometry.n_pads * (flows.inflow_leading - carry_over * flows.outflow_trailing)
-    if make_up_temperature is not None and 0.0 <= inlet_flow < drawn:
-        t_fresh = inlet_flow * inlet_temperature + (drawn - inlet_flow) * make_up_temperature
-        t_fresh /= drawn
+    if make_up_temperature is not None:
+        flows = solution.pad_flows
+        drawn = geometry.n_pads * (flows.inflow_leading - carry_over * flows.outflow_trailing)
+        if 0.0 <= inlet_flow < drawn:
+            made_up = (drawn - inlet_flow) * make_up_temperature
+            t_fresh = (inlet_flow * inlet_temperature + made_up) / drawn
     balance = thrust_energy(
         solution,
         inlet_temperature=t_fresh,
