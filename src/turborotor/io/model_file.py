@@ -8,14 +8,13 @@ the file, the line, the field path and the problem.
 
 from __future__ import annotations
 
-import re
-import tomllib
 from pathlib import Path
 
 import numpy as np
 
 from turborotor.io._analysis_section import read_analysis
 from turborotor.io._bearing_section import read_bearing
+from turborotor.io._extends import load_toml
 from turborotor.io._reader import Context, ModelFileError, Table, check_speeds
 from turborotor.io._stations import BodyIndex, station_index, station_ref
 from turborotor.io._toml_lines import LineMap
@@ -80,12 +79,7 @@ def parse_model(text: str, *, path: str = "<string>") -> Turbocharger:
     -------
     Turbocharger
     """
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        match = re.search(r"line (\d+)", str(exc))
-        line = int(match.group(1)) if match else None
-        raise ModelFileError(path, "(syntax)", f"not valid TOML: {exc}", line) from None
+    data, sources = load_toml(text, path)
     ctx = Context(path, LineMap(text))
     top = Table(ctx, data, ())
     name = top.string("name", Path(path).stem)
@@ -102,7 +96,7 @@ def parse_model(text: str, *, path: str = "<string>") -> Turbocharger:
         description=description,
         system=system,
         analysis=analysis,
-        source=ModelSource(path=path, text=text),
+        source=ModelSource(path=path, text=sources),
         bearing=bearing,
     )
 
