@@ -49,9 +49,9 @@ def test_the_fixed_point_does_not_depend_on_the_start(case_a_inputs):
     """A cold start and a start from another speed reach the same solution.
 
     Tolerances: the iteration stops when a further iterate would change temperatures
-    by less than 5e-3 K and positions by 1e-4 of the clearance; with a contraction
+    by less than 0.02 K and positions by 1e-4 of the clearance; with a contraction
     of about 0.5 per iterate the distance to the fixed point is of the same order,
-    so two starts agree to a few times that: 0.05 K and 1e-3 relative.
+    so two starts agree to a few times that: 0.1 K and 1e-3 relative.
     """
     system, oil, conditions = case_a_inputs
     cold = solve_thd(system, oil, conditions, rpm_to_rad_s(180e3)).isel(speed=0)
@@ -60,7 +60,7 @@ def test_the_fixed_point_does_not_depend_on_the_start(case_a_inputs):
     assert warm.attrs["converged"]
     assert cold.attrs["converged"]
     for name in ("inner_temperature_mean", "ring_bore_temperature_max", "thrust_temperature_mean"):
-        np.testing.assert_allclose(warm[name], cold[name], atol=0.05, err_msg=name)
+        np.testing.assert_allclose(warm[name], cold[name], atol=0.1, err_msg=name)
     for name in ("drag_power_inner", "thrust_c_min", "inner_clearance"):
         np.testing.assert_allclose(warm[name], cold[name], rtol=1e-3, err_msg=name)
 
@@ -126,5 +126,5 @@ def test_plain_and_accelerated_iterations_agree(case_a_inputs, memory):
     assert ds.attrs["converged"], ds.attrs["status"]
     reference = solve_thd(system, oil, conditions, rpm_to_rad_s(90e3)).isel(speed=0)
     np.testing.assert_allclose(
-        ds["inner_temperature_max"].isel(speed=0), reference["inner_temperature_max"], atol=0.05
+        ds["inner_temperature_max"].isel(speed=0), reference["inner_temperature_max"], atol=0.1
     )

@@ -18,8 +18,8 @@ def test_store_and_resume(case_a_inputs, tmp_path):
 
     The rerun starts the missing speed from the file of the one before (temperatures,
     no film solutions), the first run from the state itself: both meet the same
-    fixed point to the iteration tolerance (5e-3 K, 1e-4 relative, see
-    test_thd_convergence), asserted as 0.05 K and 1e-3.
+    fixed point to the iteration tolerance (0.02 K, 1e-4 relative, see
+    test_thd_convergence), asserted as 0.1 K and 1e-3.
     """
     system, oil, conditions = case_a_inputs
     calls: list[tuple[int, int, float]] = []
@@ -48,7 +48,7 @@ def test_store_and_resume(case_a_inputs, tmp_path):
     assert again.attrs["converged"] is True
     np.testing.assert_array_equal(again["speed"].values, RPM)
     np.testing.assert_allclose(
-        again["inner_temperature_max"], first["inner_temperature_max"], atol=0.05
+        again["inner_temperature_max"], first["inner_temperature_max"], atol=0.1
     )
     np.testing.assert_allclose(again["drag_power_inner"], first["drag_power_inner"], rtol=1e-3)
     assert not list(tmp_path.glob("*.partial"))

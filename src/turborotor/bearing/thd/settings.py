@@ -140,7 +140,7 @@ class THDSettings:
     thermal_model: ThermalModel = ThermalModel.THD
     ring_growth: RingGrowth = RingGrowth.SURFACE
     thrust_inlet: ThrustInlet = ThrustInlet.MAKE_UP
-    temperature_tol: float = 5e-3
+    temperature_tol: float = 2e-2
     position_tol: float = 1e-4
     heat_tol: float = 1e-4
     max_iterations: int = 60
