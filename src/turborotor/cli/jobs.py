@@ -179,26 +179,36 @@ def run_campbell(model: Turbocharger, out: Path, progress: Progress = _no_progre
 
 
 def _campbell_table(ds: xr.Dataset) -> list[str]:
+    """The modes at the first and the last speed, each with its own whirl and shape.
+
+    Modes are ordered by frequency at each speed (not tracked across speeds), so a
+    row per mode index would mix modes where Campbell curves cross: each speed is
+    listed on its own instead.
+    """
     lines = [
         f"damped modes at {ds.sizes['speed']} speeds "
         f"({ds.attrs.get('unstable_modes', 0)} unstable points; status: "
-        f"{ds.attrs.get('status', '?')})",
-        f"  {'mode':>4}  {'f at first speed':>16}  {'f at last speed':>15}  "
-        f"{'min zeta':>9}  {'whirl':>8}  shape",
+        f"{ds.attrs.get('status', '?')})"
     ]
     whirl_names = {1: "forward", -1: "backward", 0: "planar"}
-    for mode in range(ds.sizes["mode"]):
-        f = ds["natural_frequency"].isel(mode=mode).values
-        zeta = ds["damping_ratio"].isel(mode=mode).values
-        if not np.any(np.isfinite(f)):
-            continue
-        last = ds.isel(mode=mode, speed=-1)
-        whirl = whirl_names.get(int(last["whirl"]), "")
-        flag = "  UNSTABLE" if np.nanmin(zeta) < 0 else ""
+    picks = [0] if ds.sizes["speed"] == 1 else [0, ds.sizes["speed"] - 1]
+    for s in picks:
+        at = ds.isel(speed=s)
         lines.append(
-            f"  {mode + 1:>4}  {f[0]:>13,.0f} Hz  {f[-1]:>12,.0f} Hz  "
-            f"{np.nanmin(zeta):>9.4f}  {whirl:>8}  {last['shape'].values}{flag}"
+            f"  at {float(at['speed_rad_s']) * _RPM / 1e3:,.0f} krpm: "
+            f"{'f, Hz':>9}  {'zeta':>8}  {'whirl':>8}  shape"
         )
+        for mode in range(ds.sizes["mode"]):
+            f = float(at["natural_frequency"].isel(mode=mode))
+            if not np.isfinite(f):
+                continue
+            zeta = float(at["damping_ratio"].isel(mode=mode))
+            whirl = whirl_names.get(int(at["whirl"].isel(mode=mode)), "")
+            flag = "  UNSTABLE" if zeta < 0 else ""
+            lines.append(
+                f"    {mode + 1:>4} {f:>13,.0f}  {zeta:>8.4f}  {whirl:>8}  "
+                f"{at['shape'].isel(mode=mode).values}{flag}"
+            )
     return lines
 
 
