@@ -1,4 +1,4 @@
-"""Grid study and timings of the film solver (run: python tests/bearing/film/grid_study.py).
+"""Grid study and timings of the film solver (run: python benchmarks/film.py).
 
 Not collected by pytest. Prints
 
