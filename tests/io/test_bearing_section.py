@@ -134,3 +134,16 @@ def test_example_bearing_section_is_case_a():
     for mine, theirs in zip(bearing.system.bearings, system.bearings, strict=True):
         assert mine == theirs
     assert bearing.system.thrust.taper_height == pytest.approx(system.thrust.taper_height, rel=1e-3)
+
+
+def test_solver_section_sets_thd_settings():
+    bearing = _parse(
+        SECTION + "\n[bearing.solver]\nmax_iterations = 5\ntemperature_tol = 0.05\n"
+    ).bearing
+    assert bearing.settings.max_iterations == 5
+    assert bearing.settings.temperature_tol == pytest.approx(0.05)
+
+
+def test_solver_section_typo_is_named():
+    with pytest.raises(ModelFileError, match="did you mean 'max_iterations'"):
+        _parse(SECTION + "\n[bearing.solver]\nmax_iteration = 5\n")
