@@ -176,12 +176,12 @@ def _read_settings(tab: Table | None) -> Any:
         return None
     from turborotor.bearing.thd import THDSettings
 
-    known = {f.name: f for f in dataclasses.fields(THDSettings)}
     values: dict[str, Any] = {}
-    for key in list(tab.data):
-        if key not in known:
+    for field in dataclasses.fields(THDSettings):
+        key = field.name
+        raw = tab.raw(key, None)  # every field is asked for, so typos get a hint
+        if raw is None:
             continue
-        raw = tab.raw(key)
         if isinstance(raw, bool) or not isinstance(raw, int | float):
             tab.fail(key, f"expected a number, got {raw!r}")
         values[key] = raw
