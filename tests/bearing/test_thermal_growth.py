@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from turborotor.bearing import thermal_growth
+from turborotor.bearing.thd import case_a
 from turborotor.bearing.thermal_growth import (
     ClearanceClosedError,
     grown_radius,
@@ -16,8 +17,6 @@ from turborotor.bearing.thermal_growth import (
     outer_clearance,
     radial_clearance,
 )
-from turborotor.model.bearing import BearingGeometry, BearingSystem
-from turborotor.model.materials import Material
 
 # Case A (spec 05): radii from the diameters 6, 6.015, 10.920, 11 mm; materials at 20 degC
 R_S, R_I, R_O, R_C = 3.0e-3, 3.0075e-3, 5.46e-3, 5.5e-3
@@ -210,38 +209,8 @@ def test_bad_input_is_named(kwargs, message):
 
 
 def test_operating_clearances_of_a_bearing_system():
-    def material(name, kappa, alpha, cp, rho):
-        return Material(
-            name=name, density=rho, conductivity=kappa, expansion=alpha, specific_heat=cp
-        )
-
-    system = BearingSystem(
-        shaft_diameter=2 * R_S,
-        ring_bore=2 * R_I,
-        ring_outer_diameter=2 * R_O,
-        casing_bore=2 * R_C,
-        ring_length=14e-3,
-        bearings=(
-            BearingGeometry(
-                name="TB",
-                inner_length=4.3e-3,
-                outer_length=7e-3,
-                specific_load=36e3,
-                shaft_temperature=213.0,
-            ),
-            BearingGeometry(
-                name="CB",
-                inner_length=4.4e-3,
-                outer_length=5e-3,
-                specific_load=2e3,
-                shaft_temperature=195.0,
-            ),
-        ),
-        shaft=material("steel", 43.2, A_S, 519.0, 7833.0),
-        ring=material("brass", 58.1, A_R, 377.0, 8500.0),
-        casing=material("cast iron", 53.6, A_C, 550.0, 7170.0),
-        reference_temperature=T_REF,
-    )
+    system, _, _ = case_a()  # the Case A system: the diameters and materials above
+    assert system.reference_temperature == T_REF
     got = operating_clearances(
         system,
         shaft_temperature=213.0,
