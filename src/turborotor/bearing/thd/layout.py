@@ -229,7 +229,7 @@ def _inner_template(
 ) -> FilmGeometry:
     length = b.inner_length
     supply = conditions.ambient_pressure + conditions.supply_pressure
-    z = (0.5 * (1.0 - b.inner_groove_length) * length, 0.5 * (1.0 + b.inner_groove_length) * length)
+    z = _centred(b.inner_groove_length, length)
     half = 0.5 * b.inner_groove_width
     grooves = tuple(
         _groove((centre - half, centre + half), z, grid, length, supply)
@@ -248,6 +248,11 @@ def _inner_template(
     )
 
 
+def _centred(fraction: float, length: float) -> tuple[float, float]:
+    """Axial extent of a groove covering ``fraction`` of a film, centred on it, m."""
+    return 0.5 * (1.0 - fraction) * length, 0.5 * (1.0 + fraction) * length
+
+
 def _outer_template(
     system: BearingSystem,
     b: BearingGeometry,
@@ -259,10 +264,7 @@ def _outer_template(
     grooves = ()
     if b.outer_groove_extent > 0:
         half = 0.5 * b.outer_groove_extent
-        z = (
-            0.5 * (1.0 - b.outer_groove_length) * length,
-            0.5 * (1.0 + b.outer_groove_length) * length,
-        )
+        z = _centred(b.outer_groove_length, length)
         supply = conditions.ambient_pressure + conditions.supply_pressure
         theta = (b.outer_groove_center - half, b.outer_groove_center + half)
         grooves = (_groove(theta, z, grid, length, supply),)
