@@ -94,11 +94,8 @@ def test_solution_matches_reference_solve(model):
     assert np.allclose(u, u_ref, rtol=0, atol=1e-9)
 
 
-@pytest.mark.parametrize(("n", "m"), [(3, 1), (4, 3), (17, 5)])
-def test_block_cyclic_solver_matches_dense(n, m):
-    rng = np.random.default_rng(n * m)
-    A, C, Bl, Bu = (-rng.random((n, m)) for _ in range(4))
-    Bd = 4.5 + rng.random((n, m))
+def _dense(A, Bd, Bl, Bu, C):
+    n, m = A.shape
     dense = np.zeros((n * m, n * m))
     for j in range(n):
         for k in range(m):
@@ -110,24 +107,42 @@ def test_block_cyclic_solver_matches_dense(n, m):
                 dense[i, i - 1] = Bl[j, k]
             if k < m - 1:
                 dense[i, i + 1] = Bu[j, k]
-    d = rng.random((n, m))
+    return dense
+
+
+def _block_solve(A, Bd, Bl, Bu, C, d):
+    n, m = A.shape
     Minv, G, S, x = np.empty((n, m, m)), np.empty((n, m, m)), np.empty((m, m)), np.empty((n, m))
     factor_cyclic(A, Bd, Bl, Bu, C, Minv, G, S)
     solve_cyclic(A, C, Minv, G, S, d, x)
+    return x
+
+
+@pytest.mark.parametrize(("n", "m"), [(3, 1), (4, 3), (17, 5)])
+def test_block_cyclic_solver_matches_dense(n, m):
+    rng = np.random.default_rng(n * m)
+    A, C, Bl, Bu = (-rng.random((n, m)) for _ in range(4))
+    Bd = 4.5 + rng.random((n, m))
+    d = rng.random((n, m))
+    x = _block_solve(A, Bd, Bl, Bu, C, d)
     # a well-conditioned (diagonally dominant) system: round-off level agreement
+    dense = _dense(A, Bd, Bl, Bu, C)
     assert np.allclose(x.ravel(), np.linalg.solve(dense, d.ravel()), rtol=1e-12, atol=1e-14)
     assert math.isfinite(float(x.sum()))
 
 
-def test_block_inverse_pivots():
-    # a matrix whose leading entries vanish needs row exchanges
-    from turborotor.bearing.film.blocksolve import _invert
-
+def test_block_cyclic_solver_pivots():
+    # zero leading diagonal entries: the block inverses need row exchanges
     rng = np.random.default_rng(7)
-    for m in (2, 5, 9):
-        M = rng.standard_normal((m, m))
-        M[0, 0] = 0.0
-        out, lu, piv = np.empty((m, m)), np.empty((m, m)), np.empty(m, dtype=np.int64)
-        _invert(M, out, piv, lu)
-        # these random matrices have condition numbers below 1e3: 1e-10 is round-off
-        assert np.allclose(out @ M, np.eye(m), rtol=0, atol=1e-10)
+    n, m = 6, 5
+    A, C = (-0.1 * rng.random((n, m)) for _ in range(2))
+    Bl, Bu = (3.0 + rng.random((n, m)) for _ in range(2))
+    Bd = rng.random((n, m))
+    Bd[:, 0] = 0.0
+    d = rng.random((n, m))
+    dense = _dense(A, Bd, Bl, Bu, C)
+    x = _block_solve(A, Bd, Bl, Bu, C, d)
+    # without row exchanges the first pivot is zero (inf/nan); with them, agreement to
+    # round-off times the condition number (below 1e3 here)
+    assert np.linalg.cond(dense) < 1e3
+    assert np.allclose(x.ravel(), np.linalg.solve(dense, d.ravel()), rtol=1e-11, atol=1e-13)
