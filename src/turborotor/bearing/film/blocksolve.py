@@ -25,7 +25,8 @@ perturbation solves of the force coefficients alike. No pivoting across blocks i
 done: the film Jacobian is an M-matrix in the full film and close to one elsewhere
 (the dense block inverses use partial pivoting). The dense block inverses and
 products are LAPACK/BLAS calls (``getrf``/``getri``, ``gemm``): at ``n_z`` = 28 they
-factor a 180-column film in 0.6 times the time of plain compiled loops.
+factor a 180-column film in 0.7 times the time of plain compiled loops (about 1.1
+times at ``n_z`` <= 16).
 
 References
 ----------
