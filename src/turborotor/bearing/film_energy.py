@@ -58,8 +58,11 @@ mass; it enters at the cell's own temperature (the advective form), and is
 reported. Cavitated cells carry only the film fraction (the fluxes do) and, by
 default, insulate the walls, as the spec's ring conduction assumes.
 
-The system is linear in T for fixed viscosity and is solved directly (sparse LU,
-see :mod:`turborotor.bearing._film_energy_network`). Summing the cell equations
+The system is linear in T for fixed viscosity and is solved directly: its rows
+refer only to upstream nodes, so a substitution along the flow solves it, with a
+small dense Schur complement for the nodes that close cycles (oil circulating
+around the film, recirculation through grooves); sparse LU where there are many
+(see :mod:`turborotor.bearing._film_energy_network`). Summing the cell equations
 every interior flow cancels, so the solution closes
 :math:`E + Q_{out} = P + Q_{in}` to round-off;
 :attr:`FilmEnergySolution.balance_residual` reports it, computed from the
@@ -122,17 +125,29 @@ class EnergyStatus(enum.Enum):
 
 
 def _field(name: str, value: Any, shape: tuple[int, ...]) -> np.ndarray:
-    """``value`` broadcast to ``shape`` as a read-only float array, or a ValueError."""
+    """``value`` broadcast to ``shape`` as a read-only float array (a copy), or a ValueError."""
     try:
-        arr = np.broadcast_to(np.asarray(value, dtype=float), shape).copy()
+        if isinstance(value, np.ndarray) and value.shape == shape:
+            arr = np.array(value, dtype=float)
+        elif isinstance(value, int | float):
+            arr = np.full(shape, float(value))
+        else:
+            arr = np.broadcast_to(np.asarray(value, dtype=float), shape).copy()
     except (ValueError, TypeError):
         raise ValueError(
             f"{name} must be a number or an array of shape {shape}, got shape {np.shape(value)}"
         ) from None
-    if not np.all(np.isfinite(arr)):
+    # a NaN or an infinity makes the sum non-finite; only then is each value looked at
+    # (a sum of finite values may still overflow)
+    if not math.isfinite(arr.sum()) and not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} holds non-finite values")
     arr.setflags(write=False)
     return arr
+
+
+def _within_unit(arr: np.ndarray) -> bool:
+    """Whether every value of the (finite) array lies in [0, 1]."""
+    return bool(arr.min() >= 0.0 and arr.max() <= 1.0)
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -208,11 +223,12 @@ class FilmFlow:
             ("fraction", "film fraction", shape),
         ):
             object.__setattr__(self, name, _field(what, getattr(self, name), where))
-        if np.any(self.thickness <= 0):
+        # the fields are finite now: their extremes decide the ranges
+        if not self.thickness.min() > 0:
             raise ValueError("film thickness must be positive in every cell")
-        if np.any(self.viscosity <= 0):
+        if not self.viscosity.min() > 0:
             raise ValueError("film viscosity must be positive in every cell")
-        if np.any((self.fraction < 0) | (self.fraction > 1)):
+        if not _within_unit(self.fraction):
             raise ValueError("film fraction must lie in [0, 1] in every cell")
         for name in ("speed_1", "speed_2"):
             if not math.isfinite(getattr(self, name)):
@@ -225,16 +241,16 @@ class FilmFlow:
                 mask = np.array(given, dtype=dtype)
                 mask.setflags(write=False)
                 object.__setattr__(self, name, mask)
-        if self.grooves is not None and np.any(self.grooves < -1):
+        if self.grooves is not None and self.grooves.min() < -1:
             raise ValueError("film grooves must be -1 (no groove) or a groove number >= 0")
         if self.land is not None:
             land = _field("film land share", self.land, shape)
-            if np.any((land < 0) | (land > 1)):
+            if not _within_unit(land):
                 raise ValueError("film land share must lie in [0, 1] in every cell")
             object.__setattr__(self, "land", land)
         if self.dz is not None:
             dz = _field("film cell lengths dz", self.dz, shape[1:])
-            if np.any(dz <= 0):
+            if not dz.min() > 0:
                 raise ValueError("film cell lengths dz must be positive")
             # the cells must tile the film: 1e-9 allows the round-off of summed faces
             if abs(float(dz.sum()) - self.length) > 1e-9 * self.length:
@@ -403,6 +419,7 @@ class OilStream:
 
 _STREAMS_IN = ("inlet_start", "inlet_end", "sources", "unbalanced")
 _STREAMS_OUT = ("exit_start", "exit_end", "sinks")
+_STREAMS = (*_STREAMS_IN, *_STREAMS_OUT)  # the order of network.stream_sums
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -528,12 +545,7 @@ def _cell_velocities(flow: FilmFlow) -> tuple[np.ndarray, np.ndarray]:
     fraction * h (in a cavitated cell the streamers fill the gap over a share
     ``fraction`` of the width and move at the Couette speed).
     """
-    q_theta = 0.5 * (flow.flux_theta + np.roll(flow.flux_theta, -1, axis=0))
-    q_z = 0.5 * (flow.flux_z[:, :-1] + flow.flux_z[:, 1:])
-    oil = flow.fraction * flow.thickness
-    u = np.divide(q_theta, oil, out=np.zeros_like(oil), where=oil > 0)
-    w = np.divide(q_z, oil, out=np.zeros_like(oil), where=oil > 0)
-    return u, w
+    return network.cell_velocities(flow.flux_theta, flow.flux_z, flow.fraction, flow.thickness)
 
 
 def dissipation_function(flow: FilmFlow) -> np.ndarray:
@@ -564,18 +576,19 @@ def _wall_coefficient(
     lubricant: Lubricant,
     convection: ConvectionModel,
     cavitation: CavitationExchange,
+    labels: np.ndarray,
 ) -> np.ndarray:
     """H per cell from the local Re = rho |U| h / mu and Pr, land share and cavitation applied."""
     u, w = _cell_velocities(flow)
     re = lubricant.density * np.hypot(u, w) * flow.thickness / flow.viscosity
     pr = prandtl_number(lubricant.specific_heat, flow.viscosity, lubricant.conductivity)
     h_wall = convection.coefficient(re, pr, flow.thickness, lubricant.conductivity)
-    h_wall *= flow.land_share
+    h_wall *= np.where(labels >= 0, 0.0, 1.0) if flow.land is None else flow.land
     cavitated = flow.cavitated_cells
     if cavitation is CavitationExchange.INSULATED:
         h_wall[cavitated] = 0.0
     else:
-        h_wall[cavitated] *= flow.fraction[cavitated]
+        h_wall *= np.where(cavitated, flow.fraction, 1.0)
     return h_wall
 
 
@@ -615,103 +628,53 @@ def solve_film_energy(
         streamlines neither exchanges heat nor receives inflow.
     """
     convection = ConvectionModel() if convection is None else convection
-    temps = conditions.resolved(flow.shape, flow.n_grooves)
+    labels = flow.groove_labels
+    n_grooves = int(labels.max()) + 1
+    temps = conditions.resolved(flow.shape, n_grooves)
     rho_cp = lubricant.density * lubricant.specific_heat
+    area = flow.cell_area
     phi = dissipation_function(flow) if dissipation is None else dissipation
-    dissipated = _field("dissipation", phi, flow.shape) * flow.cell_area
-    h_wall = _wall_coefficient(flow, lubricant, convection, cavitation)
+    dissipated = _field("dissipation", phi, flow.shape) * area
+    h_wall = _wall_coefficient(flow, lubricant, convection, cavitation, labels)
     n_theta = flow.shape[0]
-    flows = network.cell_flows(
-        flow.flux_theta * flow.cell_lengths,
-        flow.flux_z * (flow.radius * 2.0 * math.pi / n_theta),
-        flow.groove_labels,
-        flow.n_grooves,
+    conductance = h_wall * area
+    walls = {"wall_1": temps.wall_1, "wall_2": temps.wall_2, "supply": temps.supply}
+    walls |= {"inlet_start": temps.start, "inlet_end": temps.end}
+    net = network.assemble(
+        flow.flux_theta,
+        flow.flux_z,
+        dz=flow.cell_lengths,
+        r_dtheta=flow.radius * 2.0 * math.pi / n_theta,
+        grooves=labels,
+        n_grooves=n_grooves,
+        conductance=conductance,
+        dissipated=dissipated,
+        rho_cp=rho_cp,
+        **walls,
     )
-    conductance = h_wall * flow.cell_area
-    n_cells = flow.thickness.size
-    solution = network.solve_network(
-        network.network_edges(flows),
-        network.boundary_terms(flows, temps.start, temps.end, temps.supply),
-        rho_cp,
-        exchange=network.to_nodes(flows, 2.0 * conductance),
-        source=network.to_nodes(flows, dissipated + conductance * (temps.wall_1 + temps.wall_2)),
-        pinned_value=np.concatenate([(0.5 * (temps.wall_1 + temps.wall_2)).ravel(), temps.supply]),
-        stirred=np.arange(n_cells + flow.n_grooves) >= n_cells,
-    )
+    solution = network.solve(net)
     message = solution.message
+    n_cells = flow.thickness.size
     # groove cells are aliases of their groove node, not cells without flow
-    empty = np.count_nonzero(solution.empty & (np.arange(solution.empty.size) >= n_cells))
-    empty += np.count_nonzero(solution.empty[:n_cells] & (flow.groove_labels.ravel() < 0))
+    empty = np.count_nonzero(net.empty[n_cells:])
+    empty += np.count_nonzero(net.empty[:n_cells] & (labels.ravel() < 0))
     if empty:
         message += f"; {empty} cells or grooves without flow or wall contact"
-    node = flows.node
-    return _collect(
-        flow,
-        _Nodes(
-            mean=solution.mean[node],
-            passed=solution.passed[node],
-            groove=solution.passed[n_cells:],
-        ),
-        EnergyStatus.SOLVED if solution.solved else EnergyStatus.SINGULAR,
-        message,
-        temps,
-        h_wall,
-        dissipated,
-        rho_cp,
-        flows,
-    )
-
-
-class _Nodes(NamedTuple):
-    mean: np.ndarray  # (n_theta, n_z) cell mean temperatures
-    passed: np.ndarray  # (n_theta, n_z) temperature of the oil each cell passes on
-    groove: np.ndarray  # (n_grooves,) mixing temperatures
-
-
-def _collect(
-    flow: FilmFlow,
-    nodes: _Nodes,
-    status: EnergyStatus,
-    message: str,
-    temps: _Temperatures,
-    h_wall: np.ndarray,
-    dissipated: np.ndarray,
-    rho_cp: float,
-    flows: network.CellFlows,
-) -> FilmEnergySolution:
-    """Heat flows, boundary streams and the global balance residual."""
-    temperature, passed, groove_temperature = nodes
-    area = flow.cell_area
-    heat_1 = h_wall * area * (temps.wall_1 - temperature)
-    heat_2 = h_wall * area * (temps.wall_2 - temperature)
-    returned = np.maximum(-flows.groove_net, 0.0)
+    cells = network.cells(net, solution, labels, conductance=conductance, **walls)
+    temperature, passed, heat_1, heat_2, _ = cells
+    groove_temperature = solution.passed[n_cells:]
     streams = {
-        "inlet_start": OilStream.mixed(flows.in_start, temps.start),
-        "inlet_end": OilStream.mixed(flows.in_end, temps.end),
-        "sources": OilStream.mixed(np.maximum(flows.groove_net, 0.0), temps.supply),
-        "unbalanced": OilStream.mixed(flows.appearing, passed),
-        "exit_start": OilStream.mixed(flows.out_start, passed[:, 0]),
-        "exit_end": OilStream.mixed(flows.out_end, passed[:, -1]),
-        "sinks": OilStream.mixed(
-            np.concatenate([flows.vanishing.ravel(), returned]),
-            np.concatenate([passed.ravel(), groove_temperature]),
-        ),
+        name: OilStream(flow=total, temperature=carried / total if total > 0 else math.nan)
+        for name, (total, carried) in zip(_STREAMS, cells.streams.tolist(), strict=True)
     }
     out = sum(streams[name].enthalpy for name in _STREAMS_OUT)
     into = sum(streams[name].enthalpy for name in _STREAMS_IN)
     carried = rho_cp * (out - into)
     residual = carried - float(dissipated.sum()) - float(heat_1.sum()) - float(heat_2.sum())
-    for arr in (
-        temperature,
-        passed,
-        groove_temperature,
-        heat_1,
-        heat_2,
-        dissipated,
-        h_wall,
-        flows.groove_net,
-    ):
+    groove_flow = net.groove_net
+    for arr in (temperature, passed, groove_temperature, heat_1, heat_2, dissipated, h_wall):
         arr.setflags(write=False)
+    groove_flow.setflags(write=False)
     return FilmEnergySolution(
         temperature=temperature,
         outflow_temperature=passed,
@@ -720,10 +683,10 @@ def _collect(
         dissipation=dissipated,
         heat_transfer_coefficient=h_wall,
         groove_temperature=groove_temperature,
-        groove_flow=flows.groove_net,
+        groove_flow=groove_flow,
         energy_carried=carried,
         balance_residual=residual,
-        status=status,
+        status=EnergyStatus.SOLVED if solution.solved else EnergyStatus.SINGULAR,
         message=message,
         length=flow.length,
         dz=flow.dz,

@@ -31,7 +31,9 @@ lie (``docs/design/thd.md``, grid study).
 from __future__ import annotations
 
 import math
+from functools import cached_property
 
+import numba as nb
 import numpy as np
 
 from turborotor.bearing.film import FilmGeometry, FilmGrid, FilmSolution
@@ -72,6 +74,75 @@ def land_fraction(geometry: FilmGeometry, grid: FilmGrid) -> np.ndarray:
     return np.clip(land, 0.0, 1.0)
 
 
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def _cell_gradients(p, r_theta, r_z, held, step_theta, step_z, p0, p1):
+    """Cell pressure gradients (theta, z), Pa/m, from the face gradients of :class:`_Edges`."""
+    n, m = p.shape
+    f_theta = np.empty((n, m))
+    f_z = np.empty((n, m + 1))
+    for j in range(n):
+        jb = j - 1 if j > 0 else n - 1
+        for k in range(m):
+            f_theta[j, k] = (p[j, k] - p[jb, k]) / (step_theta * r_theta[j, k])
+        f_z[j, 0] = (p[j, 0] - p0) / step_z[0]
+        f_z[j, m] = (p1 - p[j, m - 1]) / step_z[m]
+        for k in range(1, m):
+            f_z[j, k] = (p[j, k] - p[j, k - 1]) / (step_z[k] * r_z[j, k])
+    g_theta = np.empty((n, m))
+    g_z = np.empty((n, m))
+    for j in range(n):
+        jb = j - 1 if j > 0 else n - 1
+        jn = j + 1 if j + 1 < n else 0
+        for k in range(m):
+            west, east = f_theta[j, k], f_theta[jn, k]
+            south, north = f_z[j, k], f_z[j, k + 1]
+            if not held[j, k]:
+                g_theta[j, k] = 0.5 * (west + east)
+                g_z[j, k] = 0.5 * (south + north)
+                continue
+            # a groove cell: the mean over its faces towards land cells (not the ends)
+            a, b = not held[jb, k], not held[jn, k]
+            count = (1.0 if a else 0.0) + (1.0 if b else 0.0)
+            total = (west if a else 0.0) + (east if b else 0.0)
+            g_theta[j, k] = total / count if count > 0 else 0.0
+            a = k > 0 and not held[j, k - 1]
+            b = k < m - 1 and not held[j, k + 1]
+            count = (1.0 if a else 0.0) + (1.0 if b else 0.0)
+            total = (south if a else 0.0) + (north if b else 0.0)
+            g_z[j, k] = total / count if count > 0 else 0.0
+    return g_theta, g_z
+
+
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def _edge_cells(r_theta, r_z, held, land):
+    """Groove cells with land, and land cells beside a groove edge or with less land."""
+    n, m = land.shape
+    cells = np.empty((n, m), np.bool_)
+    for j in range(n):
+        jn = j + 1 if j + 1 < n else 0
+        for k in range(m):
+            if held[j, k]:
+                cells[j, k] = 0.0 < land[j, k] < 1.0
+            else:
+                near = r_theta[j, k] < 1.0 or r_theta[jn, k] < 1.0
+                near = near or r_z[j, k] < 1.0 or r_z[j, k + 1] < 1.0
+                cells[j, k] = near or land[j, k] < 1.0
+    return cells
+
+
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def _land_phi(phi, cells, land, h, mu, content, g_theta, g_z, sliding):
+    """``phi`` of the ``cells`` replaced by the land's (:func:`land_dissipation`), in place."""
+    n, m = phi.shape
+    for j in range(n):
+        for k in range(m):
+            if cells[j, k]:
+                hh, mm = h[j, k], mu[j, k]
+                poiseuille = hh**3 / (12.0 * mm) * (g_theta[j, k] ** 2 + g_z[j, k] ** 2)
+                couette = content[j, k] * mm * sliding**2 / hh
+                phi[j, k] = land[j, k] * (poiseuille + couette)
+
+
 class _Edges:
     """Pressure gradients of the cells beside groove edges, the edge at its true place.
 
@@ -91,52 +162,37 @@ class _Edges:
         r_theta, r_z = groove_edge_ratios(geometry, grid, self.owner)
         held = self.owner >= 0
         self.held = held
-        p = np.asarray(solution.pressure, dtype=float)
-        self.p = p
+        self.p = np.ascontiguousarray(solution.pressure, dtype=float)
         self.geometry = geometry
         self.step_theta = geometry.radius * grid.d_theta
         self.step_z = grid.z_face_distances(geometry.length)  # (n_z + 1,)
-        near_edge = (r_theta < 1.0) | np.roll(r_theta < 1.0, -1, axis=0)
-        near_edge |= (r_z[:, :-1] < 1.0) | (r_z[:, 1:] < 1.0)
         #: cells whose shear and dissipation are recomputed here
-        self.cells = np.where(held, (land > 0.0) & (land < 1.0), near_edge | (land < 1.0))
-        self.theta, self.z = self._cell_gradients(r_theta, r_z)
-        ones_t, ones_z = np.ones(r_theta.shape), np.ones(r_z.shape)
-        #: the solver's centred gradients (all faces at distance d)
-        self.theta_solver, self.z_solver = self._cell_gradients(ones_t, ones_z)
+        self.cells = _edge_cells(
+            np.ascontiguousarray(r_theta, dtype=float),
+            np.ascontiguousarray(r_z, dtype=float),
+            held,
+            np.ascontiguousarray(land, dtype=float),
+        )
+        self.theta, self.z = self._gradients(r_theta, r_z)
 
-    def _face_gradients(self, r_theta: np.ndarray, r_z: np.ndarray):
-        p = self.p
-        f_theta = (p - np.roll(p, 1, axis=0)) / (self.step_theta * r_theta)
+    def _gradients(self, r_theta: np.ndarray, r_z: np.ndarray):
         p0, p1 = self.geometry.end_pressures
-        step = self.step_z
-        f_z = np.empty(r_z.shape)
-        f_z[:, 0] = (p[:, 0] - p0) / step[0]
-        f_z[:, -1] = (p1 - p[:, -1]) / step[-1]
-        f_z[:, 1:-1] = (p[:, 1:] - p[:, :-1]) / (step[None, 1:-1] * r_z[:, 1:-1])
-        return f_theta, f_z
+        return _cell_gradients(
+            self.p,
+            np.ascontiguousarray(r_theta, dtype=float),
+            np.ascontiguousarray(r_z, dtype=float),
+            self.held,
+            float(self.step_theta),
+            np.ascontiguousarray(self.step_z, dtype=float),
+            float(p0),
+            float(p1),
+        )
 
-    def _cell_gradients(self, r_theta: np.ndarray, r_z: np.ndarray):
-        f_theta, f_z = self._face_gradients(r_theta, r_z)
-        west, east = f_theta, np.roll(f_theta, -1, axis=0)
-        south, north = f_z[:, :-1], f_z[:, 1:]
-        g_theta = 0.5 * (west + east)
-        g_z = 0.5 * (south + north)
-        # groove cells: the faces towards land cells only (not the film ends)
-        film = ~self.held
-        land_w, land_e = np.roll(film, 1, axis=0), np.roll(film, -1, axis=0)
-        land_s = np.zeros_like(film)
-        land_n = np.zeros_like(film)
-        land_s[:, 1:], land_n[:, :-1] = film[:, :-1], film[:, 1:]
-        for g, (a, b), (fa, fb) in (
-            (g_theta, (land_w, land_e), (west, east)),
-            (g_z, (land_s, land_n), (south, north)),
-        ):
-            count = a.astype(float) + b
-            total = np.where(a, fa, 0.0) + np.where(b, fb, 0.0)
-            one_sided = np.divide(total, count, out=np.zeros(count.shape), where=count > 0)
-            g[self.held] = one_sided[self.held]
-        return g_theta, g_z
+    @cached_property
+    def solver(self) -> tuple[np.ndarray, np.ndarray]:
+        """The solver's centred gradients (theta, z) (all faces at distance d)."""
+        n, m = self.p.shape
+        return self._gradients(np.ones((n, m)), np.ones((n, m + 1)))
 
 
 def land_dissipation(
@@ -160,15 +216,22 @@ def land_dissipation(
     """
     phi = np.array(solution.dissipation, dtype=float)
     edges = _Edges(solution, geometry, land)
-    cells = edges.cells
-    if not np.any(cells):
-        return phi
-    h = np.asarray(solution.h)
-    mu = np.broadcast_to(viscosity, h.shape)
-    content = np.asarray(solution.fraction)
-    poiseuille = h**3 / (12.0 * mu) * (edges.theta**2 + edges.z**2)
-    couette = content * mu * sliding**2 / h
-    phi[cells] = (land * (poiseuille + couette))[cells]
+    h = np.ascontiguousarray(solution.h, dtype=float)
+
+    def field(value):
+        return np.ascontiguousarray(np.broadcast_to(np.asarray(value, dtype=float), h.shape))
+
+    _land_phi(
+        phi,
+        edges.cells,
+        field(land),
+        h,
+        field(viscosity),
+        field(solution.fraction),
+        edges.theta,
+        edges.z,
+        float(sliding),
+    )
     return phi
 
 
@@ -198,7 +261,7 @@ def land_torques(
     arm = geometry.radius * geometry.radius * grid.d_theta * grid.dz(geometry.length)[None, :]
     new = np.where(cells, land, 0.0) * arm
     old = np.where(cells & ~edges.held, arm, 0.0)
-    p_new, p_old = -0.5 * h * edges.theta, -0.5 * h * edges.theta_solver
+    p_new, p_old = -0.5 * h * edges.theta, -0.5 * h * edges.solver[0]
     return (
         t_j + float(np.sum(new * (p_new - couette) - old * (p_old - couette))),
         t_b + float(np.sum(new * (p_new + couette) - old * (p_old + couette))),
