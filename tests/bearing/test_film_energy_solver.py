@@ -1,7 +1,7 @@
 """The film energy network's direct solver against sparse LU of the same matrix.
 
 The solve substitutes along the flow and closes the cycles with a dense Schur
-complement on a feedback set (``_film_energy_network``, *Solve*): it must give
+complement on a feedback set (``_film_energy_network``, *the solve*): it must give
 the sparse LU solution to round-off whatever the flow pattern, fall back to LU
 where the cycles are many, and find small feedback sets on the flows a bearing
 film has (circulation around the film, grooves, eddies).
@@ -14,7 +14,7 @@ import math
 import numpy as np
 import pytest
 import scipy.sparse.linalg
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from turborotor.bearing import _film_energy_network as network
@@ -221,6 +221,8 @@ def _film(rng, n, m, *, swirl, eddies, n_grooves):
     eddies=st.sampled_from([0.02, 0.2, 0.6]),
     cavitation=st.sampled_from(list(CavitationExchange)),
 )
+# a film of grooves only: no dissipation, no wall exchange
+@example(seed=348796, shape=(4, 3), eddies=0.02, cavitation=CavitationExchange.INSULATED)
 def test_film_energy_solution_is_that_of_sparse_lu(seed, shape, eddies, cavitation):
     # The whole solve (fields, streams, balance) through substitution and through
     # sparse LU of the same matrix.
@@ -254,7 +256,12 @@ def test_film_energy_solution_is_that_of_sparse_lu(seed, shape, eddies, cavitati
         elif isinstance(a, film_energy.OilStream):
             assert a.flow == b.flow
             assert a.temperature == pytest.approx(b.temperature, rel=SOLVE_ROUNDOFF, nan_ok=True)
-    assert fast.relative_balance_residual < 1e-12
-    # E is a difference of enthalpy flows: round-off of the largest of them
-    enthalpy = RHO_CP * sum(getattr(fast, name).enthalpy for name in ("exit_start", "exit_end"))
-    assert fast.energy_carried == pytest.approx(slow.energy_carried, abs=SOLVE_ROUNDOFF * enthalpy)
+    # E is a difference of enthalpy flows: round-off of the largest of them (the
+    # relative residual is no measure where E is all: a film of grooves only)
+    streams = ("inlet_start", "inlet_end", "sources", "exit_start", "exit_end", "sinks")
+    enthalpy = RHO_CP * sum(getattr(fast, name).enthalpy for name in streams)
+    scale = (
+        enthalpy + fast.drag_power + np.abs(fast.heat_wall_1).sum() + np.abs(fast.heat_wall_2).sum()
+    )
+    assert abs(fast.balance_residual) < 1e-12 * scale
+    assert fast.energy_carried == pytest.approx(slow.energy_carried, abs=SOLVE_ROUNDOFF * scale)

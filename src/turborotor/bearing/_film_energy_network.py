@@ -46,17 +46,18 @@ exchanges heat with a wall or receives oil at a given temperature [2]_. Flows th
 cross the film's boundary (through z-faces) add to the diagonal (leaving, at the
 node's temperature) or to the right-hand side (entering at a given temperature).
 
-Solve
------
-Row d holds, besides its diagonal, only the nodes upstream of d: were the flow
-graph free of cycles, ordering the nodes along the flow would make the matrix
-triangular. Its cycles are few: oil circulating around the film (one per axial
-row that it closes) and the recirculation through grooves. A depth-first search
-against the flow, taking the upstream theta neighbour first, puts every node
-after those it depends on (its finishing order) except along the back edges that
-close a cycle; the nodes those edges return to form a feedback set F whose
-removal leaves the graph acyclic [3]_ (on Case A's inner films about 18 of 5000
-nodes; the outer films have none). With R the other nodes, in finishing order,
+*The solve.* Row d holds, besides its diagonal, only the nodes upstream of d:
+were the flow graph free of cycles, ordering the nodes along the flow would make
+the matrix triangular. Its cycles are few: oil circulating around the film (one
+per axial row that it closes) and the recirculation through grooves. A
+depth-first search against the flow, taking the upstream theta neighbour first,
+puts every node after those it depends on (its finishing order) except along the
+back edges that close a cycle; the nodes those edges return to form a feedback
+set F whose removal leaves the graph acyclic [3]_ (on Case A's inner films 8 of
+5044 nodes; the outer films have none). Eddies of cell size can make that set
+large; as every cycle around the film crosses each theta column, the search is
+then repeated with the nodes of the column of fewest in F from the start, and
+the smaller set is kept. With R the other nodes, in finishing order,
 :math:`A_{RR}` is lower triangular and
 
 .. math::
@@ -695,7 +696,7 @@ class NodeTemperatures(NamedTuple):
 
 
 def solve(net: Network, *, max_feedback: int = MAX_FEEDBACK) -> NodeTemperatures:
-    """Node temperatures of the upwind network (module notes, *Solve*).
+    """Node temperatures of the upwind network (module notes, *the solve*).
 
     ``max_feedback = -1`` sends every solve to sparse LU (the reference path).
     """
