@@ -12,6 +12,9 @@ Prints
   kernels from numba's cache, is run beforehand and not counted;
 - the time of the 15-speed sweep, 30 to 240 krpm in steps of 15 krpm (warm
   starts), and the iterations per speed, at both grids;
+- the time of one ring factorisation (``build_coupling``, once per operating point)
+  and one ring solve on the default ring grid and on the films' theta cells
+  (``ring_theta_cells = None``), alternated, medians;
 - the grid study at 45 and 240 krpm: the relative change of each result
   (temperatures as rises above the supply temperature) when one grid is refined,
   and of the default and coarse film grids against the fine film grids of
@@ -35,18 +38,24 @@ from turborotor.bearing.thd import (
     solve_thd,
     thd_sweep,
 )
+from turborotor.bearing.thd.layout import build_layout
 from turborotor.bearing.thd.results import GRID_STUDY_QUANTITIES
+from turborotor.bearing.thd.ring import FilmGaps, build_coupling
 from turborotor.bearing.thrust import ThrustGrid
 
 QUANTITIES = GRID_STUDY_QUANTITIES
-#: film grids far finer than the default (the grid study's reference)
-FINE = THDSettings(inner_grid=FilmGrid(252, 68), outer_grid=FilmGrid(252, 34))
+#: film grids far finer than the default, the ring on their 252 theta cells (the grid
+#: study's reference)
+FINE = THDSettings(
+    inner_grid=FilmGrid(252, 68), outer_grid=FilmGrid(252, 34), ring_theta_cells=None
+)
 #: the film grids of earlier versions: a point about 2.4x cheaper, errors up to 5 %
 COARSE = THDSettings(inner_grid=FilmGrid(108, 12), outer_grid=FilmGrid(108, 10))
 REFINED = {
     "films 252x44/252x42": THDSettings(inner_grid=FilmGrid(252, 44), outer_grid=FilmGrid(252, 42)),
     "ring 8 radial cells": THDSettings(ring_radial_cells=8),
     "main body 12 cells": THDSettings(ring_main_body_cells=12),
+    "ring 180 theta cells": THDSettings(ring_theta_cells=None),
     "thrust 21x101": THDSettings(thrust_grid=ThrustGrid(n_r=21, n_theta=101)),
 }
 
@@ -94,6 +103,29 @@ def time_sweep(settings: THDSettings) -> None:
     print("  seconds per speed:  ", " ".join(f"{t:.2f}" for t in ds["wall_time"].values))
 
 
+def time_ring(repeats: int = 7) -> None:
+    system, oil, conditions = case_a()
+    cases = {"default": THDSettings(), "films' theta cells": THDSettings(ring_theta_cells=None)}
+    layouts = {k: build_layout(system, conditions, s) for k, s in cases.items()}
+    factor = {k: [] for k in cases}
+    solve = {k: [] for k in cases}
+    for _ in range(repeats):
+        for k, s in cases.items():
+            gaps = FilmGaps.nominal(system, layouts[k])
+            start = time.perf_counter()
+            coupling = build_coupling(system, oil, s, layouts[k], gaps, thrust=True)
+            factor[k].append(time.perf_counter() - start)
+            start = time.perf_counter()
+            coupling.operator.solve(bore=130.0, outer=125.0, face_min=128.0, face_max=128.0)
+            solve[k].append(time.perf_counter() - start)
+    for k in cases:
+        g = layouts[k].ring_grid
+        f, s = statistics.median(factor[k]), 1e3 * statistics.median(solve[k])
+        print(
+            f"ring {g.n_r} x {g.n_theta} x {g.n_z} ({k}): factorisation {f:.3f} s, solve {s:.1f} ms"
+        )
+
+
 def _change(base: dict, fine: dict) -> dict[str, float]:
     return {k: float(np.max(np.abs(base[k] - fine[k]) / np.abs(fine[k]))) for k in base}
 
@@ -138,6 +170,7 @@ def main() -> None:
     for settings in (THDSettings(), COARSE):
         time_operating_point(settings)
         time_sweep(settings)
+    time_ring()
     if not args.no_grid:
         grid_study()
 

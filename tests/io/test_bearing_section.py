@@ -165,6 +165,18 @@ def test_solver_section_ring_section_cells_typo_and_bad_value():
         _parse(SECTION + "\n[bearing.solver]\nring_section_cells = 2.5\n")
 
 
+def test_solver_section_sets_ring_theta_cells():
+    bearing = _parse(SECTION + "\n[bearing.solver]\nring_theta_cells = 45\n").bearing
+    assert bearing.settings.ring_theta_cells == 45
+    assert bearing.settings.ring_n_theta == 45
+    unset = _parse(SECTION + "\n[bearing.solver]\nmax_iterations = 5\n").bearing.settings
+    assert unset.ring_theta_cells == THDSettings().ring_theta_cells
+    with pytest.raises(ModelFileError, match="did you mean 'ring_theta_cells'"):
+        _parse(SECTION + "\n[bearing.solver]\nring_theta_cell = 45\n")
+    with pytest.raises(ModelFileError, match="ring_theta_cells must be an integer >= 1"):
+        _parse(SECTION + "\n[bearing.solver]\nring_theta_cells = 0\n")
+
+
 def test_solver_section_sets_the_film_axial_cells():
     text = "\n[bearing.solver]\ninner_axial_cells = [5, 8, 5]\nouter_axial_cells = [4, 6, 4]\n"
     settings = _parse(SECTION + text + "film_theta_cells = 120\n").bearing.settings

@@ -53,9 +53,10 @@ def _map(fig, ax, x_edges, y_edges, values, label: str, cmap: str = "inferno"):
     return mesh
 
 
-def _theta_edges_deg(ds: xr.Dataset) -> np.ndarray:
-    theta = np.asarray(ds["theta"].values)
-    step = theta[1] - theta[0]
+def _theta_edges_deg(ds: xr.Dataset, name: str = "theta") -> np.ndarray:
+    """Cell edges in degrees of the uniform theta cells ``name`` (film or ring cells)."""
+    theta = np.asarray(ds[name].values)
+    step = 2.0 * np.pi / theta.size  # uniform cells around the circumference
     return np.degrees(np.concatenate([theta - 0.5 * step, [theta[-1] + 0.5 * step]]))
 
 
@@ -65,11 +66,13 @@ def plot_ring_temperature_maps(ds: xr.Dataset, speed: float | None = None) -> Fi
     fig = new_figure(8.0, 6.0)
     axes = fig.subplots(2, 1, sharex=True)
     z_edges = np.asarray(one["z_ring_edge"].values) * 1e3
+    # the ring's own theta cells (results written before it had them: the films')
+    theta = _theta_edges_deg(one, "theta_ring" if "theta_ring" in one.coords else "theta")
     for ax, name, title in (
         (axes[0], "ring_bore_temperature_map", "ring bore"),
         (axes[1], "ring_outer_temperature_map", "ring outside"),
     ):
-        _map(fig, ax, z_edges, _theta_edges_deg(one), one[name].values, "temperature, °C")
+        _map(fig, ax, z_edges, theta, one[name].values, "temperature, °C")
         ax.set_ylabel("θ, deg")
         ax.set_title(f"{title} temperature, {label}")
         for b in _bearings(one):

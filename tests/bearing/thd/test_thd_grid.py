@@ -3,9 +3,10 @@
 The measure is the relative change of each result when one grid is refined (the
 film grids from 180 x 28 / 180 x 26 to 252 x 44 / 252 x 42, the ring from 4 to 8
 radial cells, the bearing sections from 16 to 24 axial ring cells, the main body
-from 6 to 12 axial cells, the thrust pad from 11 x 51 to 21 x 101 nodes), and
-the departure of the default from the solution on far finer film grids
-(252 x 68 / 252 x 34); temperatures are compared as rises above the supply
+from 6 to 12 axial cells, the ring from 72 theta cells to the films' 180, the thrust
+pad from 11 x 51 to 21 x 101 nodes), and the departure of the default from the
+solution on far finer film grids (252 x 68 / 252 x 34, the ring on their 252 theta
+cells); temperatures are compared as rises above the supply
 temperature. The issue asks for results converged to 1 %; the measured figures
 are in ``docs/design/thd.md`` (largest 0.7 %).
 """
@@ -58,13 +59,17 @@ def test_ring_and_thrust_grids(case_a_inputs):
     "refined",
     [
         THDSettings(inner_grid=FilmGrid(252, 44), outer_grid=FilmGrid(252, 42)),
-        THDSettings(inner_grid=FilmGrid(252, 68), outer_grid=FilmGrid(252, 34)),
+        # the ring on the fine films' 252 theta cells
+        THDSettings(
+            inner_grid=FilmGrid(252, 68), outer_grid=FilmGrid(252, 34), ring_theta_cells=None
+        ),
         THDSettings(ring_radial_cells=8),
         THDSettings(ring_section_cells=24),
         THDSettings(ring_main_body_cells=12),
+        THDSettings(ring_theta_cells=None),
         THDSettings(thrust_grid=ThrustGrid(n_r=21, n_theta=101)),
     ],
-    ids=["films", "fine films", "ring", "sections", "main body", "thrust"],
+    ids=["films", "fine films", "ring", "sections", "main body", "ring theta", "thrust"],
 )
 def test_default_grid_converged_to_one_percent(case_a_inputs, rpm, refined):
     changes = _changes(case_a_inputs, rpm, refined)

@@ -89,6 +89,26 @@ def test_ring_section_cells_are_checked(bad):
         THDSettings(ring_section_cells=bad)
 
 
+@pytest.mark.parametrize("bad", [0, -3, 4.0, True, "6"])
+def test_ring_theta_cells_are_checked(bad):
+    with pytest.raises(ValueError, match=r"ring_theta_cells must be an integer >= 1 or None"):
+        THDSettings(ring_theta_cells=bad)
+
+
+def test_ring_theta_cells_default_and_accepted():
+    assert THDSettings().ring_theta_cells == 72
+    assert THDSettings().ring_n_theta == 72
+    assert THDSettings(ring_theta_cells=None).ring_n_theta == 180
+    assert (
+        THDSettings(
+            ring_theta_cells=None, film_theta_cells=120, inner_grid=None, outer_grid=None
+        ).ring_n_theta
+        == 120
+    )
+    assert THDSettings(ring_theta_cells=50).ring_n_theta == 50
+    assert THDSettings(ring_theta_cells=1).ring_n_theta == 1
+
+
 def test_ring_section_cells_default_and_accepted():
     assert THDSettings().ring_section_cells == 16
     assert THDSettings(ring_section_cells=1).ring_section_cells == 1

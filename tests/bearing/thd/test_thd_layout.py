@@ -11,14 +11,16 @@ from turborotor.bearing.film import FilmGeometry, FilmGrid, Groove, solve_film
 from turborotor.bearing.film.geometry import groove_map
 from turborotor.bearing.thd import THDSettings
 from turborotor.bearing.thd.grooves import land_dissipation, land_fraction, land_torques
-from turborotor.bearing.thd.layout import build_layout
+from turborotor.bearing.thd.layout import _theta_maps, build_layout
 
 
 @pytest.fixture(scope="module")
 def layout(case_a_inputs):
     system, _, conditions = case_a_inputs
-    # the union grid: every ring surface cell lies in one film cell
-    return build_layout(system, conditions, THDSettings(ring_section_cells=None))
+    # the union grid on the films' theta cells: every ring surface cell lies in one film cell
+    return build_layout(
+        system, conditions, THDSettings(ring_section_cells=None, ring_theta_cells=None)
+    )
 
 
 def test_ring_edges_contain_every_film_cell_edge(layout):
@@ -178,8 +180,14 @@ def test_hydrostatic_flow_sees_the_exact_land_length(fraction):
 
 
 # Ring grids of their own: films 108 x 20 / 108 x 18 on ring sections of about 5 cells,
-# so that ring cells span several film cells and film cells straddle ring edges.
-_OWN = THDSettings(inner_grid=FilmGrid(108, 20), outer_grid=FilmGrid(108, 18), ring_section_cells=5)
+# so that ring cells span several film cells and film cells straddle ring edges (axially;
+# the theta maps are tested below).
+_OWN = THDSettings(
+    inner_grid=FilmGrid(108, 20),
+    outer_grid=FilmGrid(108, 18),
+    ring_section_cells=5,
+    ring_theta_cells=None,
+)
 # Round-off of sums and products of O(1) weights over a few tens of cells.
 _ROUND_OFF = 1e-12
 
@@ -310,7 +318,9 @@ def test_graded_film_maps(case_a_inputs):
     each ring cell by its length; a ring field linear in z reaches the film cells' centres
     exactly, and a film field keeps its length-weighted mean on the ring."""
     system, _, conditions = case_a_inputs
-    settings = THDSettings(inner_grid=None, outer_grid=None, ring_section_cells=5)
+    settings = THDSettings(
+        inner_grid=None, outer_grid=None, ring_section_cells=5, ring_theta_cells=None
+    )
     graded = build_layout(system, conditions, settings)
     grid = graded.ring_grid
     rng = np.random.default_rng(4)
@@ -330,3 +340,177 @@ def test_graded_film_maps(case_a_inputs):
         np.testing.assert_allclose(on_ring, field @ dz_film / np.sum(dz_film), atol=_ROUND_OFF)
         totals = rng.normal(size=film.grid.shape)
         np.testing.assert_allclose(film.spread(totals).sum(axis=1), totals.sum(axis=1), rtol=1e-12)
+
+
+# Ring theta cells of their own (THDSettings.ring_theta_cells): divisors of the films'
+# count, others (overlaps that straddle ring faces) and a ring finer than the films.
+_THETA_PAIRS = [(180, 60), (180, 45), (180, 40), (108, 50), (36, 72), (180, 7)]
+
+
+def _seam_free(weights: np.ndarray) -> np.ndarray:
+    """Film theta cells whose ring cells and their neighbours do not cross theta = 0
+    (where a field linear in theta jumps)."""
+    n_ring = weights.shape[0]
+    inner = np.zeros(n_ring, dtype=bool)
+    inner[1:-1] = True
+    return np.all(np.where(weights > 0, inner[:, None], True), axis=0)
+
+
+@pytest.mark.parametrize(("n_film", "n_ring"), _THETA_PAIRS)
+def test_theta_maps_share_exactly(n_film, n_ring):
+    """Theta weights: columns sum to 1 (each film cell shared out); shares: rows sum to 1;
+    both the overlap lengths, over the film cell's and the ring cell's width; means: columns
+    sum to 1 (a constant passes exactly)."""
+    weights, means, shares = _theta_maps(n_film, n_ring)
+    assert weights.shape == means.shape == shares.shape == (n_ring, n_film)
+    np.testing.assert_allclose(weights.sum(axis=0), 1.0, rtol=_ROUND_OFF)
+    np.testing.assert_allclose(shares.sum(axis=1), 1.0, rtol=_ROUND_OFF)
+    np.testing.assert_allclose(means.sum(axis=0), 1.0, rtol=_ROUND_OFF)
+    np.testing.assert_allclose(weights * (2 * math.pi / n_film), shares * (2 * math.pi / n_ring))
+    constant = np.full((n_ring, 3), 4.25)
+    np.testing.assert_allclose(means.T @ constant, 4.25, rtol=_ROUND_OFF)
+    np.testing.assert_allclose(shares @ np.full((n_film, 3), 4.25), 4.25, rtol=_ROUND_OFF)
+
+
+@pytest.mark.parametrize(("n_film", "n_ring"), _THETA_PAIRS)
+def test_theta_maps_conserve_and_keep_linear_fields(n_film, n_ring):
+    """Heat spread to the ring cells sums back to each film cell's (round-off); a ring field
+    linear in theta reaches the film cells' centres exactly away from the periodic seam; a
+    film field keeps its mean over the circumference on the ring."""
+    weights, means, shares = _theta_maps(n_film, n_ring)
+    rng = np.random.default_rng(5)
+    totals = rng.normal(size=(n_film, 4))
+    spread = weights @ totals
+    np.testing.assert_allclose(spread.sum(axis=0), totals.sum(axis=0), rtol=_ROUND_OFF)
+    np.testing.assert_allclose(weights.T @ np.ones(n_ring), 1.0, rtol=_ROUND_OFF)
+    theta_ring = (np.arange(n_ring) + 0.5) * 2 * math.pi / n_ring
+    theta_film = (np.arange(n_film) + 0.5) * 2 * math.pi / n_film
+    a, b = rng.normal(size=2)
+    film = means.T @ (a + b * theta_ring)
+    free = _seam_free(weights)
+    assert free.sum() >= n_film // 2
+    np.testing.assert_allclose(film[free], (a + b * theta_film)[free], rtol=0, atol=1e-12)
+    field = rng.normal(size=n_film)
+    assert np.mean(shares @ field) == pytest.approx(np.mean(field), rel=_ROUND_OFF, abs=1e-14)
+    if n_ring > n_film:
+        # ring cells inside film cells: a film cell takes the mean of its ring cells
+        np.testing.assert_array_equal(means, weights)
+
+
+def test_theta_maps_of_one_grid_are_none():
+    assert _theta_maps(180, 180) is None
+
+
+_RING_THETA = THDSettings(ring_theta_cells=50)
+
+
+@pytest.fixture(scope="module")
+def theta_layout(case_a_inputs):
+    system, _, conditions = case_a_inputs
+    return build_layout(system, conditions, _RING_THETA)
+
+
+def test_ring_theta_grid(theta_layout):
+    grid = theta_layout.ring_grid
+    assert grid.n_theta == 50
+    for film in _films(theta_layout):
+        assert film.grid.n_theta == 180
+        assert film.theta_weights.shape == (50, 180)
+        assert film.to_ring(np.ones(film.grid.shape)).shape == (
+            50,
+            film.cells.stop - film.cells.start,
+        )
+
+
+def test_ring_theta_maps_conserve_heat(theta_layout):
+    """The product maps: film cell totals spread to the ring's theta x z cells sum back
+    to each film cell's (round-off), whatever the overlaps in theta and z."""
+    rng = np.random.default_rng(6)
+    for film in _films(theta_layout):
+        totals = rng.normal(size=film.grid.shape)
+        spread = film.spread(totals)
+        assert spread.sum() == pytest.approx(totals.sum(), rel=_ROUND_OFF, abs=1e-12)
+        # a film cell's heat, alone, reaches the ring whole; film cell 3 (6 to 8 deg)
+        # straddles the ring face at 7.2 deg
+        k = (3, film.grid.n_z // 2)
+        one = np.zeros(film.grid.shape)
+        one[k] = 2.5
+        assert film.spread(one).sum() == pytest.approx(2.5, rel=_ROUND_OFF)
+        assert np.count_nonzero(film.spread(one)) >= 2  # it straddles a ring face here
+
+
+def test_ring_theta_maps_keep_linear_fields(theta_layout):
+    """A ring field a + b theta + c z + d theta z reaches the film cells' centres exactly
+    (away from the periodic seam), constants pass both ways, and a film field keeps its
+    area mean on the ring."""
+    grid = theta_layout.ring_grid
+    rng = np.random.default_rng(7)
+    a, b, c, d = rng.normal(size=4)
+    length = grid.z_edges[-1]
+
+    def bilinear(theta, z):
+        t, s = theta[:, None], (z / length)[None, :]
+        return a + b * t + c * s + d * t * s
+
+    surface = bilinear(grid.theta, grid.z)
+    for film in _films(theta_layout):
+        free = _seam_free(film.theta_weights)
+        expected = bilinear(film.grid.theta(), film.z_ring())
+        np.testing.assert_allclose(film.to_film(surface)[free], expected[free], rtol=0, atol=1e-11)
+        np.testing.assert_allclose(film.to_ring(np.full(film.grid.shape, 3.0)), 3.0, rtol=1e-12)
+        np.testing.assert_allclose(
+            film.to_film(np.full((grid.n_theta, grid.n_z), 3.0)), 3.0, rtol=1e-12
+        )
+        field = rng.normal(size=film.grid.shape)
+        dz_ring = grid.dz[film.cells]
+        on_ring = np.mean(film.to_ring(field) @ dz_ring) / np.sum(dz_ring)
+        assert on_ring == pytest.approx(np.mean(field @ film.dz()) / film.length, rel=1e-12)
+
+
+@pytest.mark.parametrize("setting", [None, 180])
+def test_ring_theta_none_keeps_the_old_maps(case_a_inputs, layout, setting):
+    """ring_theta_cells None (or the films' 180): no theta maps, and every map is the axial
+    one alone, bit for bit; the pads are the old mask of cell centres on a pad."""
+    system, _, conditions = case_a_inputs
+    same = build_layout(
+        system, conditions, THDSettings(ring_section_cells=None, ring_theta_cells=setting)
+    )
+    grid = same.ring_grid
+    assert grid.n_theta == 180
+    rng = np.random.default_rng(8)
+    surface = rng.normal(size=(grid.n_theta, grid.n_z))
+    default = build_layout(system, conditions, THDSettings(ring_section_cells=None))
+    assert default.ring_grid.n_theta == 72
+    for film, old, own in zip(_films(same), _films(layout), _films(default), strict=True):
+        # the axial maps do not depend on the theta cells
+        for name in ("weights", "means", "shares"):
+            np.testing.assert_array_equal(getattr(own, name), getattr(film, name))
+        assert film.theta_weights is None
+        assert film.theta_means is None
+        assert film.theta_shares is None
+        np.testing.assert_array_equal(film.weights, old.weights)
+        np.testing.assert_array_equal(film.means, old.means)
+        field = rng.normal(size=film.grid.shape)
+        np.testing.assert_array_equal(film.to_film(surface), surface[:, film.cells] @ film.means)
+        np.testing.assert_array_equal(film.to_ring(field), field @ film.shares.T)
+        np.testing.assert_array_equal(film.spread(field), field @ film.weights.T)
+    pitch = 2 * math.pi / 4
+    old_pads = np.mod(grid.theta, pitch) < math.radians(70.0)
+    np.testing.assert_array_equal(same.pads, old_pads.astype(float))
+
+
+@pytest.mark.parametrize("n_ring", [180, 60, 50, 45, 36, 7])
+def test_pad_cover(case_a_inputs, n_ring):
+    """The pads (4 x 70 deg from 0 deg) cover their share of each ring theta cell: 280 deg
+    in all, a cell a pad edge crosses in part."""
+    system, _, conditions = case_a_inputs
+    lay = build_layout(system, conditions, THDSettings(ring_theta_cells=n_ring))
+    pads, step = lay.pads, lay.ring_grid.dtheta
+    assert np.all((pads >= 0.0) & (pads <= 1.0))
+    assert pads.sum() * step == pytest.approx(math.radians(280.0), rel=1e-12)
+    assert pads[0] == 1.0
+    if step <= math.radians(20.0):
+        # the cell holding the first pad's trailing edge (70 deg), no other pad in it
+        j = int(math.radians(70.0) // step)
+        edge_share = (math.radians(70.0) - j * step) / step
+        assert pads[j] == pytest.approx(edge_share if edge_share > 1e-9 else 0.0, abs=1e-12)

@@ -20,3 +20,13 @@ def test_maps_at_a_chosen_speed(case_a_sweep, tmp_path):
     assert "60 krpm" in fig.axes[0].get_title()
     with pytest.raises(ValueError, match="film must be"):
         thd_plots.plot_film_maps(case_a_sweep, film="thrust")
+
+
+def test_ring_maps_on_the_rings_theta_cells(case_a_sweep):
+    """The ring maps are drawn on the ring's own theta cells (not the films')."""
+    fig = thd_plots.plot_ring_temperature_maps(case_a_sweep)
+    mesh = fig.axes[0].collections[0]
+    n_theta, n_z = case_a_sweep.sizes["theta_ring"], case_a_sweep.sizes["z_ring"]
+    assert n_theta != case_a_sweep.sizes["theta"]
+    assert mesh.get_array().shape in ((n_theta, n_z), (n_theta * n_z,))
+    assert mesh.get_coordinates().shape == (n_theta + 1, n_z + 1, 2)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from turborotor.bearing.thd import THDSettings
 from turborotor.io.results import open_dataset, save_dataset
 
 SCALARS = (
@@ -59,8 +60,12 @@ def test_variables_dims_and_units(case_a_sweep):
     assert ds["inner_pressure_map"].dims == ("speed", "bearing", "theta", "z_inner")
     assert ds["inner_temperature_map"].dims == ("speed", "bearing", "theta", "z_inner")
     assert ds["outer_pressure_map"].dims == ("speed", "bearing", "theta", "z_outer")
-    assert ds["ring_temperature"].dims == ("speed", "r", "theta", "z_ring")
-    assert ds["ring_bore_temperature_map"].dims == ("speed", "theta", "z_ring")
+    # the ring has theta cells of its own (THDSettings.ring_theta_cells)
+    assert ds["ring_temperature"].dims == ("speed", "r", "theta_ring", "z_ring")
+    assert ds["ring_bore_temperature_map"].dims == ("speed", "theta_ring", "z_ring")
+    assert ds["ring_face_temperature_map"].dims == ("speed", "bearing", "r", "theta_ring")
+    assert ds.sizes["theta"] == 180
+    assert ds.sizes["theta_ring"] == THDSettings().ring_n_theta
     assert ds["thrust_pressure_map"].dims == ("speed", "bearing", "r_pad", "theta_pad")
     assert ds["energy_balance_residual"].dims == ("speed", "bearing")
     assert ds["balance_residual"].dims == ("speed", "balance")

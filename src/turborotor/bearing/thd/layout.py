@@ -14,9 +14,9 @@ surface bathed in supply oil.
 
 Grids. Every film has its own finite-volume grid (:class:`FilmGrid`), by default
 graded axially with its segment breaks at the film's groove edges
-(:meth:`THDSettings.film_grid`); the ring grid has the films' theta cells and
-``ring_main_body_cells`` uniform axial cells in the main body. Its axial edges in
-the sections are either
+(:meth:`THDSettings.film_grid`); the ring grid has ``ring_theta_cells`` uniform
+theta cells (the films' where None) and ``ring_main_body_cells`` uniform axial cells
+in the main body. Its axial edges in the sections are either
 
 - the union of the section's film cell edges (``ring_section_cells = None``): every
   ring surface cell then lies in one cell of the film above it, or
@@ -42,6 +42,30 @@ the film (one-sided at the film's ends), so that a field linear in z reaches the
 film exactly (:meth:`FilmLayout.to_film`); the reconstruction keeps each ring cell's
 mean. On nested grids (a ring cell in one film cell) the overlap centre is the ring
 cell's and the maps reduce to copying and length-weighted averaging.
+
+Theta. The films' theta cells (uniform, periodic, one grid for all films) and the
+ring's (``ring_theta_cells``, uniform, periodic, both starting at theta = 0) are
+mapped alike: overlap weights :math:`w_{nj} = \ell_{nj} / \Delta\theta_f` of ring
+cell n and film cell j (columns sum to 1) for heat, overlap means
+:math:`\sum_j \ell_{nj} f_j / \Delta\theta_R` for film fields, and for ring fields
+the mean over the film cell of :math:`T_n + s_n (\bar\theta_{nj} - \theta_n)`, the
+slope :math:`s_n` the periodic central difference of ring cells n - 1 and n + 1. The
+overlaps are exact (integers in units of :math:`2\pi / (n_f n_R)`), so any pair of
+cell counts works, not only ring counts that divide the films'. Each map is the
+product of its theta and its z map: a film field f (n_theta, n_z) reaches the ring
+as :math:`S_\theta f S_z^T`, heat as :math:`W_\theta Q W_z^T`, and a ring field T
+reaches the film as :math:`M_\theta^T T M_z`. The last is the film cell mean of the
+ring field reconstructed in each ring cell as
+:math:`T + s_\theta \delta\theta + s_z \delta z + s_{\theta z} \delta\theta\,\delta z`
+(the cross slope the theta difference of the z slopes), which keeps each ring cell's
+mean and passes fields linear in theta and in z, and their products, exactly (away
+from the periodic seam, where a field linear in theta jumps). With the films' theta
+cells (``ring_theta_cells`` None or equal to the films' count) the theta maps are the
+identity and are not applied (:attr:`FilmLayout.theta_weights` None): the maps are
+the axial ones alone, bit for bit those before the ring had theta cells of its own.
+
+The thrust pads cover a share of each ring theta cell of the end faces
+(:attr:`THDLayout.pads`, 1 or 0 where the pad edges lie on cell faces).
 """
 
 from __future__ import annotations
@@ -102,6 +126,10 @@ class FilmLayout:
     land : ndarray, shape (n_theta, n_z)
         Share of each cell's area that is land (1 outside grooves, between 0 and 1
         in the cells a groove edge crosses), see :func:`.grooves.land_fraction`.
+    theta_weights, theta_means, theta_shares : ndarray, shape (n_theta_ring, n_theta), or None
+        The theta counterparts of ``weights``, ``means`` and ``shares`` (ring theta
+        cell n, film theta cell j; module docstring); None where the ring has the
+        films' theta cells (the identity, not applied).
     """
 
     label: str
@@ -115,6 +143,9 @@ class FilmLayout:
     shares: np.ndarray
     outboard_end: str
     land: np.ndarray
+    theta_weights: np.ndarray | None = None
+    theta_means: np.ndarray | None = None
+    theta_shares: np.ndarray | None = None
 
     @property
     def length(self) -> float:
@@ -147,18 +178,25 @@ class FilmLayout:
         )
 
     def to_film(self, surface: np.ndarray) -> np.ndarray:
-        """Mean over each film cell of a ring surface field (n_theta, n_z_ring), linear in
-        each ring cell (module docstring); exact for fields linear in z."""
-        return surface[:, self.cells] @ self.means
+        """Mean over each film cell (n_theta, n_z) of a ring surface field
+        (n_theta_ring, n_z_ring), linear in theta and z in each ring cell (module
+        docstring); exact for fields linear in theta and in z."""
+        out = surface[:, self.cells] @ self.means
+        return out if self.theta_means is None else self.theta_means.T @ out
 
     def to_ring(self, field: np.ndarray) -> np.ndarray:
-        """Length-weighted mean of a film cell field (n_theta, n_z) over each ring cell
-        under the film (n_theta, n_cells)."""
+        """Area-weighted mean of a film cell field (n_theta, n_z) over each ring cell
+        under the film (n_theta_ring, n_cells)."""
+        if self.theta_shares is not None:
+            field = self.theta_shares @ field
         return field @ self.shares.T
 
     def spread(self, totals: np.ndarray) -> np.ndarray:
-        """Film cell totals (e.g. W) shared out to the ring cells by their overlap; the
-        ring cells' totals sum back to each film cell's exactly (round-off)."""
+        """Film cell totals (e.g. W, (n_theta, n_z)) shared out to the ring cells
+        (n_theta_ring, n_cells) by their overlap; the ring cells' totals sum back to
+        each film cell's exactly (round-off)."""
+        if self.theta_weights is not None:
+            totals = self.theta_weights @ totals
         return totals @ self.weights.T
 
 
@@ -213,9 +251,10 @@ class THDLayout:
     ring_grid : RingGrid
     bore_bathed, outer_bathed : ndarray of bool, shape (n_z_ring,)
         Ring z cells whose bore / outside is not under a film (bathed in supply oil).
-    pads : ndarray of bool, shape (n_theta,)
-        Theta cells of the end faces under a thrust pad (pad k starts at
-        theta = k 2 pi / n_pads, the pads of both faces alike).
+    pads : ndarray, shape (n_theta_ring,)
+        Share of each ring theta cell of the end faces under a thrust pad, in
+        [0, 1] (pad k starts at theta = k 2 pi / n_pads, the pads of both faces
+        alike; 1 or 0 where the pad edges lie on cell faces).
     main_body : slice
         Ring z cells of the main body.
     ring_weight : float
@@ -300,6 +339,56 @@ def _slopes(z: np.ndarray) -> np.ndarray:
     d[np.arange(n), right] += step
     d[np.arange(n), left] -= step
     return d
+
+
+def _periodic_slopes(n: int) -> np.ndarray:
+    """Matrix D with ``D @ T`` the theta gradient (per rad) of a field of n uniform,
+    periodic cells: central differences, zero for one or two cells."""
+    d = np.zeros((n, n))
+    step = 1.0 / (2.0 * (2.0 * math.pi / n))
+    rows = np.arange(n)
+    d[rows, (rows + 1) % n] += step
+    d[rows, (rows - 1) % n] -= step
+    return d
+
+
+def _theta_maps(n_film: int, n_ring: int) -> tuple | None:
+    r"""Theta weights, means and shares (n_ring, n_film) between uniform periodic grids
+    of ``n_film`` film cells and ``n_ring`` ring cells (module docstring); None where
+    the grids are one.
+
+    In units of :math:`2\pi / (n_f n_R)` film cell j spans [j n_R, (j + 1) n_R] and ring
+    cell n [n n_f, (n + 1) n_f]: the overlaps are integers, exact.
+    """
+    if n_film == n_ring:
+        return None
+    ring, film = np.arange(n_ring)[:, None], np.arange(n_film)[None, :]
+    lo = np.maximum(ring * n_film, film * n_ring)
+    hi = np.minimum((ring + 1) * n_film, (film + 1) * n_ring)
+    overlap = np.maximum(hi - lo, 0)
+    weights = overlap / n_ring
+    shares = overlap / n_film
+    unit = 2.0 * math.pi / (n_film * n_ring)
+    offset = np.where(overlap > 0, 0.5 * (lo + hi) - (ring + 0.5) * n_film, 0) * unit
+    means = weights + _periodic_slopes(n_ring).T @ (weights * offset)
+    for a in (weights, means, shares):
+        a.setflags(write=False)
+    return weights, means, shares
+
+
+def _pad_cover(n_theta: int, pads: ThrustPadGeometry) -> np.ndarray:
+    """Share of each of ``n_theta`` uniform theta cells under a pad (pad k from
+    k 2 pi / n_pads over ``pad_arc``); shares within 1e-9 of 0 or 1 are taken as such."""
+    step = 2.0 * math.pi / n_theta
+    lo = np.arange(n_theta) * step
+    starts = np.arange(pads.n_pads) * (2.0 * math.pi / pads.n_pads)
+    covered = np.minimum(lo[:, None] + step, starts[None, :] + pads.pad_arc) - np.maximum(
+        lo[:, None], starts[None, :]
+    )
+    cover = np.sum(np.maximum(covered, 0.0), axis=1) / step
+    cover[cover < 1e-9] = 0.0
+    cover[cover > 1.0 - 1e-9] = 1.0
+    return cover
 
 
 def _groove(theta: tuple[float, float], z: tuple[float, float], pressure: float) -> Groove:
@@ -453,13 +542,18 @@ def _film_layout(
     ring: RingGrid,
     z_start: float,
     outboard: str,
+    theta_maps: tuple | None,
 ) -> FilmLayout:
     cells, weights, means, shares = _film_weights(
         ring, z_start, template.length, grid.z_faces(template.length)
     )
     land = land_fraction(template, grid)
     land.setflags(write=False)
+    theta_weights, theta_means, theta_shares = theta_maps or (None, None, None)
     return FilmLayout(
+        theta_weights=theta_weights,
+        theta_means=theta_means,
+        theta_shares=theta_shares,
         label=label,
         land=land,
         surface=surface,
@@ -533,6 +627,7 @@ def _bearing(
     p_cav = settings.cavitation_pressure
     zi, zo, outboard = _film_starts(system, b)
     inner_grid, outer_grid = _film_grids(settings, b)
+    theta_maps = _theta_maps(settings.n_theta, ring.n_theta)
     inner = _film_layout(
         f"{b.name} inner",
         "bore",
@@ -541,6 +636,7 @@ def _bearing(
         ring,
         zi,
         outboard,
+        theta_maps,
     )
     outer = _film_layout(
         f"{b.name} outer",
@@ -550,6 +646,7 @@ def _bearing(
         ring,
         zo,
         outboard,
+        theta_maps,
     )
     z_cb, z_tb = _section_planes(system)
     at_zero = b.name == _AT_ZERO
@@ -587,7 +684,7 @@ def build_layout(
         inner_radius=0.5 * system.ring_bore,
         outer_radius=0.5 * system.ring_outer_diameter,
         n_r=settings.ring_radial_cells,
-        n_theta=settings.n_theta,
+        n_theta=settings.ring_n_theta,
         z_edges=_z_edges(system, settings),
         wall_clustering=settings.ring_wall_clustering,
     )
@@ -602,7 +699,7 @@ def build_layout(
     for b in bearings:
         bore_bathed[b.inner.cells] = False
         outer_bathed[b.outer.cells] = False
-    on_pads = np.mod(ring.theta, 2.0 * math.pi / pads.n_pads) < pads.pad_arc
+    on_pads = _pad_cover(ring.n_theta, pads)
     z_cb, z_tb = _section_planes(system)
     for arr in (bore_bathed, outer_bathed, on_pads):
         arr.setflags(write=False)

@@ -1,10 +1,11 @@
 """The results of one operating point as a labelled ``xarray.Dataset`` (``docs/design/thd.md``).
 
 Dimensions: ``speed`` (length 1 here; coordinate in rpm, with ``speed_rad_s``),
-``bearing`` (TB, CB), ``theta`` (the shared cell centres of films and ring, rad),
+``bearing`` (TB, CB), ``theta`` (the films' cell centres, rad),
 ``z_inner`` / ``z_outer`` (film cells, as a fraction of the film length from the
 film's local z = 0; ``z_inner_ring`` / ``z_outer_ring`` give the ring-frame
-position per bearing), ``r`` and ``z_ring`` (ring cells), ``r_pad`` and
+position per bearing), ``r``, ``theta_ring`` and ``z_ring`` (ring cells; the ring
+has theta cells of its own, ``THDSettings.ring_theta_cells``), ``r_pad`` and
 ``theta_pad`` (thrust pad nodes), ``row`` / ``col`` and ``direction`` (x, y),
 ``balance`` and ``path``. Every variable carries ``units`` and ``description``.
 """
@@ -319,7 +320,11 @@ _BEARING_VARIABLES: dict[str, tuple[tuple[str, ...], str, str]] = {
     "outer_viscosity_map": (_OUTER, "Pa s", "outer film viscosity"),
     "outer_clearance_map": (_OUTER, "m", "outer operating clearance"),
     "outer_cavitated_map": (_OUTER, "1", "1 where the outer film is cavitated"),
-    "ring_face_temperature_map": (("r", "theta"), "degC", "ring end face temperature (pads side)"),
+    "ring_face_temperature_map": (
+        ("r", "theta_ring"),
+        "degC",
+        "ring end face temperature (pads side)",
+    ),
     "thrust_pressure_map": (("r_pad", "theta_pad"), "Pa", "thrust pad pressure (gauge)"),
 }
 
@@ -353,7 +358,16 @@ def _coords(p) -> dict[str, Any]:
         "speed": ("speed", [rpm], {"units": "rpm", "description": "shaft speed"}),
         "speed_rad_s": ("speed", [p.speed], {"units": "rad/s", "description": "shaft speed"}),
         "bearing": ("bearing", [b.name for b in layout.bearings]),
-        "theta": ("theta", grid.theta, {"units": "rad", "description": "from +x with rotation"}),
+        "theta": (
+            "theta",
+            b0.inner.grid.theta(),
+            {"units": "rad", "description": "film cell centres, from +x with rotation"},
+        ),
+        "theta_ring": (
+            "theta_ring",
+            grid.theta,
+            {"units": "rad", "description": "ring cell centres, from +x with rotation"},
+        ),
         "z_inner": _film_axis(layout, "inner"),
         "z_outer": _film_axis(layout, "outer"),
         "z_inner_ring": (
@@ -446,13 +460,13 @@ def _ring_variables(p, it: Iterate, supply: float) -> dict[str, xr.Variable]:
         cells, bore, outer = ring.temperature, ring.bore_temperature, ring.outer_temperature
     return {
         "ring_temperature": _v(
-            ("speed", "r", "theta", "z_ring"), [cells], "degC", "ring cell temperature"
+            ("speed", "r", "theta_ring", "z_ring"), [cells], "degC", "ring cell temperature"
         ),
         "ring_bore_temperature_map": _v(
-            ("speed", "theta", "z_ring"), [bore], "degC", "ring bore wall temperature"
+            ("speed", "theta_ring", "z_ring"), [bore], "degC", "ring bore wall temperature"
         ),
         "ring_outer_temperature_map": _v(
-            ("speed", "theta", "z_ring"), [outer], "degC", "ring outside wall temperature"
+            ("speed", "theta_ring", "z_ring"), [outer], "degC", "ring outside wall temperature"
         ),
         "ring_speed_ratio": _v(
             ("speed",), [it.ratio if p.floating else 0.0], "1", "ring speed over shaft speed"

@@ -21,9 +21,10 @@ A film cell between two walls of coefficient H responds with
 the heat away), and 0 where it is insulated (cavitated): G is taken as the
 laminar H of each film cell's thickness times its exchange share
 (:func:`~.films.exchange_share`), scaled by ``THDSettings.transmission_factor``;
-a ring face under several film cells (a ring grid coarser than the film's, see
-:mod:`.layout`) takes their length-weighted mean (:meth:`~.layout.FilmLayout.to_ring`),
-the response of the face to a change of its wall temperature. The heat the films
+a ring face under several film cells (a ring grid coarser than the film's, in z
+or theta, see :mod:`.layout`) takes their area-weighted mean
+(:meth:`~.layout.FilmLayout.to_ring`), the response of the face to a change of its
+wall temperature. The heat the films
 deliver reaches the ring faces by overlap (:meth:`~.layout.FilmLayout.spread`),
 and sums back to each film cell's exactly.
 
@@ -75,14 +76,14 @@ class RingCoupling:
     Attributes
     ----------
     operator : RingConductionOperator
-    g_bore, g_outer : ndarray, shape (n_theta, n_z)
+    g_bore, g_outer : ndarray, shape (n_theta_ring, n_z)
         Conductance of each bore / outside face, W/(m^2 K): G of the film above it
-        (the length-weighted mean over the film cells the face spans), or H_MB where
+        (the area-weighted mean over the film cells the face spans), or H_MB where
         bathed.
-    g_face_min, g_face_max : ndarray, shape (n_r, n_theta)
-    area_bore, area_outer : ndarray, shape (n_theta, n_z)
+    g_face_min, g_face_max : ndarray, shape (n_r, n_theta_ring)
+    area_bore, area_outer : ndarray, shape (n_theta_ring, n_z)
         Face areas, m^2.
-    area_face : ndarray, shape (n_r, n_theta)
+    area_face : ndarray, shape (n_r, n_theta_ring)
     thrust : bool
         Whether the end faces carry thrust films (else they are bathed).
     """
@@ -158,7 +159,7 @@ class FilmGaps:
 
 
 def _surface_g(layout, settings, oil, gaps: FilmGaps, h_mb: float, *, exchange: bool = True):
-    """Conductances of the bore and outside faces, (n_theta, n_z) each.
+    """Conductances of the ring's bore and outside faces, (n_theta_ring, n_z) each.
 
     ``exchange=False`` leaves out the exchange shares (the laminar H of the gap).
     """
@@ -308,8 +309,10 @@ def solve_ring(
         outer[:, cells] = surfaces.outer[:, cells] + _over(flux, coupling.g_outer[:, cells])
         if coupling.thrust:
             g = coupling.g_face_min if b.face == "face_min" else coupling.g_face_max
-            pad_area = float(np.sum(coupling.area_face[:, layout.pads]))
-            flux = np.where(layout.pads[None, :], q_th / pad_area, 0.0)
+            # the pads' heat over their area; a cell partly under a pad takes its share
+            on = layout.pads > 0
+            pad_area = float(np.sum(coupling.area_face[:, on] * layout.pads[on]))
+            flux = np.where(on[None, :], (q_th / pad_area) * layout.pads[None, :], 0.0)
             faces[b.face] = surfaces.face(b.face) + _over(flux, g)
     return coupling.operator.solve(
         bore=bore, outer=outer, face_min=faces["face_min"], face_max=faces["face_max"]

@@ -86,8 +86,8 @@ class THDSettings:
         cells the groove ends (0.125 L_i, 0.25 L_o) on centres. ``None``: a graded
         grid built for each film from its own geometry (``film_theta_cells``, the
         axial cells below). A grid given here takes precedence over those. All
-        films must have the same ``n_theta`` (the film and ring fields share the
-        theta cells; checked).
+        films must have the same ``n_theta`` (checked): the films' theta cells are
+        one grid, mapped onto the ring's (``ring_theta_cells``).
     film_theta_cells : int
         Cells around the circumference of the graded film grids (those of a film
         whose grid is None), default 180.
@@ -117,6 +117,19 @@ class THDSettings:
         16 (within 0.14 % of the union grid on Case A but for the hottest ring bore
         cell, 0.66 %); ``None``: the section takes the union of its films' cell
         edges, so that every ring surface cell lies in one film cell.
+    ring_theta_cells : int or None
+        Cells around the circumference of the ring conduction grid, independent of
+        the films' (uniform, periodic, from theta = 0; the maps between the two grids
+        share heat by overlap and carry fields linear in theta exactly, see
+        :mod:`.layout`; any count, not only a divisor of the films' ``n_theta``).
+        Default 72: 5 deg cells, whose faces hold every edge of Case A's bore grooves
+        (35 and 55 deg + k 90 deg), casing groove (200, 340 deg) and thrust pads
+        (0, 70 deg + k 90 deg); every result within 0.08 % of the films' 180 cells
+        at 45 and 240 krpm, and within 0.23 % with the bore grooves moved by up to
+        4.5 deg (``docs/design/thd.md``). Below 72 the error depends more on where
+        the bore groove edges fall in the ring cells (the bore temperature drops
+        by 3-4 K within 2 deg there) than on the count. ``None``: the films'
+        theta cells (:attr:`n_theta`), the maps of the axial direction alone.
     ring_wall_clustering : float
         Radial grading of the ring grid (see :class:`~..ring_conduction.RingGrid`).
     thrust_grid : ThrustGrid
@@ -172,6 +185,7 @@ class THDSettings:
     ring_radial_cells: int = 4
     ring_main_body_cells: int = 6
     ring_section_cells: int | None = 16
+    ring_theta_cells: int | None = 72
     ring_wall_clustering: float = 0.5
     thrust_grid: ThrustGrid = field(default_factory=lambda: ThrustGrid(n_r=11, n_theta=51))
     cavitation: Cavitation = Cavitation.JFO
@@ -199,12 +213,10 @@ class THDSettings:
             raise ValueError("THDSettings.thrust_grid must be a ThrustGrid")
         _positive_int("ring_radial_cells", self.ring_radial_cells, 1)
         _positive_int("ring_main_body_cells", self.ring_main_body_cells, 1)
-        if self.ring_section_cells is not None:
-            n = self.ring_section_cells
-            if isinstance(n, bool) or not isinstance(n, int) or n < 1:
-                raise ValueError(
-                    f"THDSettings.ring_section_cells must be an integer >= 1 or None, got {n!r}"
-                )
+        for name in ("ring_section_cells", "ring_theta_cells"):
+            n = getattr(self, name)
+            if n is not None and (isinstance(n, bool) or not isinstance(n, int) or n < 1):
+                raise ValueError(f"THDSettings.{name} must be an integer >= 1 or None, got {n!r}")
         _positive_int("max_iterations", self.max_iterations, 1)
         _positive_int("anderson_memory", self.anderson_memory, 0)
         _positive_int("workers", self.workers, 1)
@@ -263,17 +275,23 @@ class THDSettings:
         )
         if n_a != n_b:
             raise ValueError(
-                f"THDSettings: {a} ({n_a}) and {b} ({n_b}) must be equal: films and ring "
-                f"share the theta cells"
+                f"THDSettings: {a} ({n_a}) and {b} ({n_b}) must be equal: the films share "
+                f"one theta grid, mapped onto the ring's (ring_theta_cells)"
             )
 
     @property
     def n_theta(self) -> int:
-        """Cells around the circumference of every film and of the ring."""
+        """Cells around the circumference of every film."""
         for grid in (self.inner_grid, self.outer_grid):
             if grid is not None:
                 return grid.n_theta
         return self.film_theta_cells
+
+    @property
+    def ring_n_theta(self) -> int:
+        """Cells around the circumference of the ring: ``ring_theta_cells``, or the
+        films' :attr:`n_theta` where that is None."""
+        return self.n_theta if self.ring_theta_cells is None else self.ring_theta_cells
 
     def film_grid(self, film: str, groove_length: float) -> FilmGrid:
         """The grid of an ``"inner"`` or ``"outer"`` film whose groove spans the central

@@ -94,7 +94,8 @@ class BearingState:
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class RingSurfaces:
-    """Ring wall temperatures, degC: bore, outside (n_theta, n_z_ring); faces (n_r, n_theta)."""
+    """Ring wall temperatures, degC, on the ring's cells: bore, outside
+    (n_theta_ring, n_z_ring); faces (n_r, n_theta_ring)."""
 
     bore: np.ndarray
     outer: np.ndarray
@@ -201,8 +202,9 @@ class THDState:
         )
         if surfaces.bore.shape != (grid.n_theta, grid.n_z):
             raise ValueError(
-                f"the dataset's ring grid {surfaces.bore.shape} does not match the settings' "
-                f"{(grid.n_theta, grid.n_z)}"
+                f"the dataset's ring grid {surfaces.bore.shape} (theta x z cells) does not "
+                f"match the settings' {(grid.n_theta, grid.n_z)} (ring_theta_cells, "
+                f"ring_section_cells, ring_main_body_cells)"
             )
         bearings = []
         for b in layout.bearings:

@@ -196,6 +196,12 @@ def thrust_face(
 
 
 def face_mean(values: np.ndarray, areas: np.ndarray, pads: np.ndarray) -> float:
-    """Area mean of an end-face field (n_r, n_theta) over the pad cells."""
-    weights = areas[:, pads]
-    return float(np.sum(values[:, pads] * weights) / np.sum(weights))
+    """Area mean of an end-face field (n_r, n_theta) over the pads.
+
+    ``pads`` (n_theta,) is the share of each theta cell under a pad (bool or in
+    [0, 1], :attr:`.layout.THDLayout.pads`): a cell counts with its area times its share.
+    """
+    share = np.asarray(pads, dtype=float)
+    on = share > 0
+    weights = areas[:, on] * share[on]
+    return float(np.sum(values[:, on] * weights) / np.sum(weights))
