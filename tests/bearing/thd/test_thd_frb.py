@@ -93,7 +93,7 @@ def test_ring_speed_ratio_matches_the_torque_balance(ring_od, c_i, c_o, l_i, l_o
 
     Tolerance 1e-4 (relative): the neglected pressure torque is below 1e-5 of the
     Couette torque at these loads, the grid sum of 1/h is exact to round-off for
-    the cosine film, and the ring speed is solved to 1e-5 (0.1 x position_tol).
+    the cosine film, and the ring speed is solved to 1e-5 (0.01 x position_tol).
     """
     system = _floating(ring_od, c_i, c_o, l_i, l_o)
     conditions = OperatingConditions(

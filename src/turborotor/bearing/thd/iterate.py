@@ -216,7 +216,7 @@ def solve_all_films(
             *([float(np.mean(x[k])) for x in inputs] for k in (2, 3, 4, 5)),
         )
     return floating_ring_speed(
-        at, ratio, thrust_torque, state.ring_speed_ratio, 0.1 * p.settings.position_tol
+        at, ratio, thrust_torque, state.ring_speed_ratio, 0.01 * p.settings.position_tol
     )
 
 

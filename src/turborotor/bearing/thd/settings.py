@@ -197,7 +197,7 @@ class THDSettings:
     ring_growth: RingGrowth = RingGrowth.SURFACE
     thrust_inlet: ThrustInlet = ThrustInlet.MAKE_UP
     temperature_tol: float = 2e-2
-    position_tol: float = 1e-4
+    position_tol: float = 1e-3
     heat_tol: float = 1e-4
     max_iterations: int = 60
     relaxation: float = 1.0
