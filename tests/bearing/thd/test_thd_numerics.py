@@ -126,6 +126,56 @@ def test_warm_equilibrium_search_starts_where_it_is(case_a_inputs, monkeypatch):
     np.testing.assert_allclose(again.eccentricity, found.eccentricity, rtol=1e-9)
 
 
+@pytest.mark.parametrize("film", ["inner", "outer"])
+def test_cold_search_from_the_half_grid_finds_the_same_equilibrium(
+    case_a_inputs, monkeypatch, film
+):
+    """A cold load search on Case A's TB films (outer: the ring pressed by its groove at
+    the equivalent spin) started from its equilibrium on the grid of half the cells
+    ends at the equilibrium the search from the centre finds: both meet the load to
+    load_tol (1e-6 of the force scale), so the positions agree to that over the
+    stiffness, a few 1e-6 of the clearance."""
+    import turborotor.bearing.thd.films as films
+
+    system, _, conditions = case_a_inputs
+    settings = THDSettings()
+    b = build_layout(system, conditions, settings).bearing("TB")
+    layout = b.inner if film == "inner" else b.outer
+    grid = layout.grid
+    # a clearance and a viscosity that vary over the film, as in the THD
+    theta = grid.theta()[:, None]
+    c = layout.template.clearance * (1.0 + 0.05 * np.cos(theta - 0.3)) * np.ones(grid.shape)
+    geometry = layout.geometry(c)
+    mu = 4e-3 * (1.0 + 0.2 * np.sin(theta)) * np.ones(grid.shape)
+    omega = rpm_to_rad_s(120e3)
+    if film == "inner":
+        kwargs = {"omega_journal": omega, "omega_bearing": 0.0, "load": (0.0, -b.journal_load)}
+    else:
+        kwargs = {"omega_journal": 0.01 * omega, "load": (0.0, -b.ring_load)}
+    starts = []
+    coarse_start = films._coarse_start
+
+    def recorded(*args, **kw):
+        starts.append(coarse_start(*args, **kw))
+        return starts[-1]
+
+    monkeypatch.setattr(films, "_coarse_start", recorded)
+    solved = {}
+    for cells in (10**9, films.COARSE_START_CELLS):
+        monkeypatch.setattr(films, "COARSE_START_CELLS", cells)
+        solved[cells] = films._solve(geometry, mu, settings, None, grid=grid, **kwargs)
+    # the half grid was used: the fine search started from its equilibrium
+    assert starts[0] is None
+    assert starts[-1] is not None
+    load = np.array(kwargs["load"])
+    supply = max(g.pressure - geometry.ambient_pressure for g in geometry.grooves)
+    scale = max(np.hypot(*load), supply * 2.0 * geometry.radius * geometry.length)
+    for sol in solved.values():
+        assert np.hypot(*(sol.force + load)) <= settings.load_tol * scale
+    a, b_ = solved.values()
+    assert np.hypot(*(a.eccentricity - b_.eccentricity)) < 1e-5 * geometry.clearance
+
+
 def test_equilibrium_failure_is_loud(case_a_inputs):
     """A load the film cannot carry (10 kN on the outer film) ends in FilmConvergenceError."""
     system, _, conditions = case_a_inputs

@@ -43,7 +43,7 @@ __all__ = ["DiskMap", "find_equilibrium"]
 _MARGIN = 1.0 - 1e-6
 _NEWTON_STEPS = 8
 #: largest share of the reach at which a search starts from a given position
-_WARM_PULL = 0.999
+WARM_PULL = 0.999
 
 
 class _DoneError(Exception):
@@ -196,7 +196,7 @@ def find_equilibrium(
     # a warm start (the last iterate's position, usually within a few 1e-3 of the
     # reach; or where solve_film's own search stopped) is tried where it is first;
     # pulled back to 0.9 of the reach it would cost four or five more steps
-    sol = search.newton(search.map.parameter(e0, _WARM_PULL))
+    sol = search.newton(search.map.parameter(e0, WARM_PULL))
     if sol is None and failure is None:
         search.solution = start
         sol = search.newton(q0)

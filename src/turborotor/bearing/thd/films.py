@@ -34,7 +34,13 @@ from dataclasses import dataclass, replace
 import numpy as np
 import scipy.optimize as so
 
-from turborotor.bearing.film import Cavitation, FilmConvergenceError, FilmSolution, solve_film
+from turborotor.bearing.film import (
+    Cavitation,
+    FilmConvergenceError,
+    FilmGrid,
+    FilmSolution,
+    solve_film,
+)
 from turborotor.bearing.film_energy import (
     CavitationExchange,
     FilmEnergySolution,
@@ -43,7 +49,7 @@ from turborotor.bearing.film_energy import (
     solve_film_energy,
 )
 from turborotor.bearing.lubricant import Lubricant
-from turborotor.bearing.thd.equilibrium import DiskMap, find_equilibrium
+from turborotor.bearing.thd.equilibrium import WARM_PULL, DiskMap, find_equilibrium
 from turborotor.bearing.thd.grooves import land_dissipation, land_torques
 from turborotor.bearing.thd.layout import BearingLayout, FilmLayout, area_mean
 from turborotor.bearing.thd.settings import THDSettings
@@ -110,6 +116,8 @@ def _solve(geometry, mu, settings: THDSettings, initial, **kwargs) -> FilmSoluti
     does not find, is searched by :func:`~.equilibrium.find_equilibrium` instead.
     """
     if kwargs.get("load") is not None and initial is None:
+        initial = _coarse_start(geometry, mu, settings, **kwargs)
+    if kwargs.get("load") is not None and initial is None:
         initial = _pushed_start(geometry, mu, settings, **kwargs)
     if kwargs.get("load") is not None and initial is not None:
         c_min = geometry.min_clearance(kwargs["grid"])
@@ -138,6 +146,55 @@ def _solve(geometry, mu, settings: THDSettings, initial, **kwargs) -> FilmSoluti
             failure=exc,
             **kwargs,
         )
+
+
+#: a cold load search runs on a grid of half the cells each way first while the
+#: finer grid has at least this many theta cells (and even cell counts)
+COARSE_START_CELLS = 72
+
+
+def _halved(field: np.ndarray) -> np.ndarray:
+    """Means of 2 x 2 cell blocks of a (n_theta, n_z) field with even counts."""
+    n, m = field.shape
+    return field.reshape(n // 2, 2, m // 2, 2).mean(axis=(1, 3))
+
+
+def _coarse_start(geometry, mu, settings: THDSettings, *, grid, **kwargs) -> FilmSolution | None:
+    """A cold load search's start: its equilibrium on the grid of half the cells, or None.
+
+    The film is the same (groove edges, clearance and viscosity as 2 x 2 cell means)
+    on a grid about 16 times cheaper to solve; the fine film solved at that position
+    (pulled inside its own positive region) starts the fine search a few per cent of
+    the clearance from its end, where a cold search from the centre takes several
+    times the steps (each on the fine grid). None for graded grids, odd cell counts
+    or fewer than :data:`COARSE_START_CELLS` theta cells, and when the coarse search
+    or the fine solve fails (the cold search then runs as without it).
+    """
+    n, m = grid.shape
+    if not grid.uniform or n < COARSE_START_CELLS or n % 2 or m % 2:
+        return None
+    coarse = FilmGrid(n // 2, m // 2)
+    field = geometry.clearance_field
+    g_coarse = geometry if field is None else replace(geometry, clearance_field=_halved(field))
+    mu_field = np.broadcast_to(np.asarray(mu, dtype=float), grid.shape)
+    try:
+        found = _solve(g_coarse, _halved(mu_field), settings, None, grid=coarse, **kwargs)
+    except FilmConvergenceError:
+        return None
+    disk = DiskMap(geometry, grid)
+    e = disk.position(disk.parameter(np.asarray(found.eccentricity), WARM_PULL))[0]
+    speeds = {k: v for k, v in kwargs.items() if k not in ("load", "coefficients")}
+    start = solve_film(
+        geometry,
+        viscosity=mu,
+        cavitation=settings.cavitation,
+        tol=settings.film_tol,
+        grid=grid,
+        eccentricity=e,
+        coefficients=True,
+        **speeds,
+    )
+    return start if start.converged else None
 
 
 def _pushed_start(
