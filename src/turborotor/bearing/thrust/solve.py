@@ -7,9 +7,11 @@ result in a frozen :class:`ThrustPadSolution`.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 import scipy.optimize as so
 import xarray as xr
@@ -19,7 +21,10 @@ from turborotor.bearing.thrust.reynolds import (
     PadOperator,
     build_operator,
     control_volume_bounds,
+    film_at,
+    film_integral_at,
     flux_residual,
+    pad_statics,
     solve_complementarity,
 )
 from turborotor.model._validate import require_positive
@@ -31,6 +36,9 @@ __all__ = [
     "find_c_min",
     "solve_thrust_pad",
 ]
+
+
+_DEFAULT_GRID = ThrustGrid()
 
 
 class ThrustSolveError(RuntimeError):
@@ -129,13 +137,15 @@ class ThrustPadSolution:
     @property
     def mean_viscosity(self) -> float:
         """Area-weighted mean viscosity over the pad, Pa s."""
-        return float(np.average(self.viscosity, weights=_cell_area(self)))
+        # np.average's own arithmetic, without its overheads
+        area = _cell_area(self)
+        return float(np.multiply(self.viscosity, area).sum() / area.sum())
 
     @property
     def mean_film(self) -> float:
         """Area-weighted mean film thickness, m."""
-        weights = np.sum(_cell_area(self), axis=0)
-        return float(np.average(self.film, weights=weights))
+        weights = pad_statics(self.geometry, self.grid).column_area
+        return float(np.multiply(self.film, weights).sum() / weights.sum())
 
     @property
     def mean_shear_rate(self) -> float:
@@ -178,13 +188,16 @@ class ThrustPadSolution:
 
 
 def _cell_area(solution: ThrustPadSolution) -> np.ndarray:
-    r_s, r_n, th_w, th_e = control_volume_bounds(solution.geometry, solution.grid)
-    return 0.5 * (r_n**2 - r_s**2)[:, None] * (th_e - th_w)[None, :]
+    return pad_statics(solution.geometry, solution.grid).cell_area
 
 
 def _viscosity_field(viscosity: float | np.ndarray, grid: ThrustGrid) -> np.ndarray:
-    mu = np.array(viscosity, dtype=float)  # a copy: the solution freezes its own
     shape = (grid.n_r, grid.n_theta)
+    if isinstance(viscosity, float | int) and not isinstance(viscosity, bool):
+        if not (math.isfinite(viscosity) and viscosity > 0):
+            raise ValueError("viscosity must be positive and finite everywhere")
+        return np.full(shape, float(viscosity))
+    mu = np.array(viscosity, dtype=float)  # a copy: the solution freezes its own
     if mu.ndim == 0:
         mu = np.full(shape, float(mu))
     elif mu.shape != shape:
@@ -194,8 +207,9 @@ def _viscosity_field(viscosity: float | np.ndarray, grid: ThrustGrid) -> np.ndar
     return mu
 
 
+@functools.lru_cache(maxsize=64)
 def _edge_pressures(geometry: ThrustPadGeometry, grid: ThrustGrid) -> tuple[np.ndarray, np.ndarray]:
-    """Mask and values of the nodes with prescribed pressure.
+    """Mask and values of the nodes with prescribed pressure (read-only, cached).
 
     The leading and trailing edges (grooves) are ambient, corners included: a
     supplied inner edge meets the grooves at ambient pressure.
@@ -211,6 +225,8 @@ def _edge_pressures(geometry: ThrustPadGeometry, grid: ThrustGrid) -> tuple[np.n
             values[row, :] = level[edge]
     fixed[:, 0] = fixed[:, -1] = True
     values[:, 0] = values[:, -1] = geometry.ambient_pressure
+    fixed.setflags(write=False)
+    values.setflags(write=False)
     return fixed, values
 
 
@@ -221,19 +237,37 @@ def _pad_flows(op: PadOperator, pressure: np.ndarray, fixed: np.ndarray) -> Thru
     through its interior faces, so the sum over the pad closes discretely. A
     corner volume is booked to the leading or trailing edge.
     """
-    net = flux_residual(op.theta_conductance, op.radial_conductance, op.couette_flux, pressure)
-    edge = np.where(fixed, net, 0.0)
-    inner = float(-np.sum(edge[0, 1:-1]))
-    outer = float(-np.sum(edge[-1, 1:-1]))
+    lead, trail, inner, outer = _edge_flows(
+        op.theta_conductance, op.radial_conductance, op.couette_flux, pressure, fixed
+    )
     return ThrustPadFlows(
-        inflow_leading=float(np.sum(edge[:, 0])),
-        outflow_trailing=float(-np.sum(edge[:, -1])),
-        leakage_inner=inner,
-        leakage_outer=outer,
+        inflow_leading=float(lead),
+        outflow_trailing=float(trail),
+        leakage_inner=float(inner),
+        leakage_outer=float(outer),
     )
 
 
-def _friction_torque(
+@numba.njit(cache=True, nogil=True)
+def _edge_flows(g_t, g_r, c_t, pressure, fixed):  # pragma: no cover - compiled
+    """(leading inflow, trailing outflow, inner, outer leakage) of :func:`_pad_flows`."""
+    net = flux_residual(g_t, g_r, c_t, pressure)
+    n_r, n_t = net.shape
+    lead = trail = inner = outer = 0.0
+    for i in range(n_r):
+        if fixed[i, 0]:
+            lead += net[i, 0]
+        if fixed[i, n_t - 1]:
+            trail -= net[i, n_t - 1]
+    for j in range(1, n_t - 1):
+        if fixed[0, j]:
+            inner -= net[0, j]
+        if fixed[n_r - 1, j]:
+            outer -= net[n_r - 1, j]
+    return lead, trail, inner, outer
+
+
+def _friction_torque_reference(
     geometry: ThrustPadGeometry,
     grid: ThrustGrid,
     *,
@@ -263,6 +297,55 @@ def _friction_torque(
     r_int = 0.5 * (r_n**2 - r_s**2)
     poiseuille = np.sum(0.5 * h_face[None, :] * r_int[:, None] * np.diff(pressure, axis=1))
     return float(couette + poiseuille)
+
+
+@numba.njit(cache=True, nogil=True)
+def _torque_kernel(
+    theta, r_s, r_n, th_w, th_e, c_min, slope, kink, omega, viscosity, pressure
+):  # pragma: no cover - compiled
+    """Compiled :func:`_friction_torque_reference` (same quadratures), N m per pad."""
+    n_r, n_t = pressure.shape
+    couette = 0.0
+    for j in range(n_t):
+        inv_h = film_integral_at(th_w[j], th_e[j], c_min, slope, kink, -1)
+        for i in range(n_r):
+            r4 = 0.25 * (r_n[i] ** 4 - r_s[i] ** 4)
+            couette += viscosity[i, j] * r4 * inv_h
+    poiseuille = 0.0
+    for j in range(n_t - 1):
+        h_face = film_at(0.5 * (theta[j + 1] + theta[j]), c_min, slope, kink)
+        for i in range(n_r):
+            r_int = 0.5 * (r_n[i] ** 2 - r_s[i] ** 2)
+            poiseuille += 0.5 * h_face * r_int * (pressure[i, j + 1] - pressure[i, j])
+    return omega * couette + poiseuille
+
+
+def _friction_torque(
+    geometry: ThrustPadGeometry,
+    grid: ThrustGrid,
+    *,
+    c_min: float,
+    omega: float,
+    viscosity: np.ndarray,
+    pressure: np.ndarray,
+) -> float:
+    """Torque of one pad on the collar, N m: :func:`_friction_torque_reference`, compiled."""
+    st = pad_statics(geometry, grid)
+    return float(
+        _torque_kernel(
+            st.theta,
+            st.r_s,
+            st.r_n,
+            st.th_w,
+            st.th_e,
+            float(c_min),
+            geometry.slope,
+            geometry.taper_arc,
+            float(omega),
+            viscosity,
+            pressure,
+        )
+    )
 
 
 def solve_thrust_pad(
@@ -297,7 +380,7 @@ def solve_thrust_pad(
         ``converged`` is False, and the field the last iterate, if the cavitation
         set did not settle.
     """
-    grid = grid or ThrustGrid()
+    grid = grid or _DEFAULT_GRID
     geometry.check_film(c_min)
     if not math.isfinite(omega):
         raise ValueError(f"omega must be finite, got {omega!r}")
@@ -312,7 +395,8 @@ def solve_thrust_pad(
     fixed, p_edge = _edge_pressures(geometry, grid)
     result = solve_complementarity(op, fixed, p_edge, p_cav=p_cav)
     p = result.pressure
-    r, theta = grid.nodes(geometry)
+    st = pad_statics(geometry, grid)
+    r, theta = st.r, st.theta  # read-only, shared by the solutions on this pad and grid
     peak = np.unravel_index(int(np.argmax(p)), p.shape)
     torque = _friction_torque(geometry, grid, c_min=c_min, omega=omega, viscosity=mu, pressure=p)
     n = geometry.n_pads
