@@ -33,9 +33,11 @@ complementarity problem [2]_
 
     A p - b \\ge 0, \\quad p - p_{cav} \\ge 0, \\quad (A p - b)(p - p_{cav}) = 0,
 
-solved exactly by a primal-dual active-set iteration (each step one sparse
-direct solve); for the M-matrix ``A`` of this scheme the iteration is monotone
-and ends in finitely many steps [3]_.
+solved exactly by a primal-dual active-set iteration (each step one direct
+solve, a banded Cholesky factorisation of the free-node system); for the
+M-matrix ``A`` of this scheme the iteration is monotone and ends in finitely
+many steps [3]_. The kernels are compiled; each keeps a readable NumPy/SciPy
+``*_reference`` twin that the tests hold it to.
 
 References
 ----------
