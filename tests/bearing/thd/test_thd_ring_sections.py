@@ -7,7 +7,6 @@ exactly the heat the films give, so every energy balance closes as on the union 
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from turborotor.bearing.film import FilmGrid
@@ -56,22 +55,10 @@ def test_every_balance_closes(own):
     assert leaving == pytest.approx(total, rel=SHARE)
 
 
-def test_ring_takes_each_films_heat(solved, case_a_inputs):
+def test_ring_takes_each_films_heat(solved, case_a_inputs, check_ring_film_heat):
     """The heat into the ring under each film is what the film gives it, to the
     iteration's heat tolerance (1e-4 of the total energy flow, THDSettings.heat_tol),
     though the film's cells and the ring's do not line up."""
     ds, state = solved
     system, _, conditions = case_a_inputs
-    layout = build_layout(system, conditions, SETTINGS)
-    total = float(ds["total_energy_flow"].sum())
-    ring = state.ring
-    for b, bs in zip(layout.bearings, state.bearings, strict=True):
-        # the films report the heat into their walls: the ring is wall 2 of the inner
-        # film and wall 1 of the outer film
-        for film, given, heat in (
-            (b.inner, -float(bs.inner.energy.total_heat_wall_2), ring.bore_heat),
-            (b.outer, -float(bs.outer.energy.total_heat_wall_1), ring.outer_heat),
-        ):
-            taken = float(np.sum(heat[:, film.cells]))
-            assert abs(taken - given) <= SETTINGS.heat_tol * total, (film.label, taken, given)
-            assert abs(given) > 100 * SETTINGS.heat_tol * total  # a heat flow worth checking
+    check_ring_film_heat(ds, state, build_layout(system, conditions, SETTINGS), SETTINGS)

@@ -7,7 +7,6 @@ and the pads give, so every energy balance closes as on the films' theta cells.
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from turborotor.bearing.film import FilmGrid
@@ -50,23 +49,17 @@ def test_every_balance_closes(solved):
         assert abs(value) < SHARE * total, f"{label}: residual {value:.3g} W of {total:.1f} W"
 
 
-def test_ring_takes_each_films_and_pads_heat(solved, case_a_inputs):
+def test_ring_takes_each_films_and_pads_heat(solved, case_a_inputs, check_ring_film_heat):
     """The heat into the ring under each film and through each pad face is what the film
     or the pads give it, to the iteration's heat tolerance, though the cells do not line
     up in theta."""
     ds, state = solved
     system, _, conditions = case_a_inputs
     layout = build_layout(system, conditions, SETTINGS)
+    check_ring_film_heat(ds, state, layout, SETTINGS)
     total = float(ds["total_energy_flow"].sum())
     ring = state.ring
     for b, bs in zip(layout.bearings, state.bearings, strict=True):
-        for film, given, heat in (
-            (b.inner, -float(bs.inner.energy.total_heat_wall_2), ring.bore_heat),
-            (b.outer, -float(bs.outer.energy.total_heat_wall_1), ring.outer_heat),
-        ):
-            taken = float(np.sum(heat[:, film.cells]))
-            assert abs(taken - given) <= SETTINGS.heat_tol * total, (film.label, taken, given)
-            assert abs(given) > 100 * SETTINGS.heat_tol * total
         face = ring.face_min_heat_total if b.face == "face_min" else ring.face_max_heat_total
         given = bs.thrust.energy.heat_to_ring
         assert abs(face - given) <= SETTINGS.heat_tol * total, (b.name, face, given)
