@@ -175,8 +175,8 @@ _CELL_TUPLES = ("inner_axial_cells", "outer_axial_cells")
 
 
 def _read_settings(tab: Table | None) -> Any:
-    """``[bearing.solver]``: grid sizes and tolerances of the THD solution (numbers, and
-    the films' axial cells per segment as arrays)."""
+    """``[bearing.solver]``: grid sizes and tolerances of the THD solution (numbers,
+    switches as booleans, and the films' axial cells per segment as arrays)."""
     if tab is None:
         return None
     from turborotor.bearing.thd import THDSettings
@@ -197,6 +197,11 @@ def _read_settings(tab: Table | None) -> Any:
             values[key] = tuple(raw)
             # the axial cells select the graded grids of those films
             values[key.replace("axial_cells", "grid")] = None
+            continue
+        if isinstance(field.default, bool):
+            if not isinstance(raw, bool):
+                tab.fail(key, f"expected true or false, got {raw!r}")
+            values[key] = raw
             continue
         if isinstance(raw, bool) or not isinstance(raw, int | float):
             tab.fail(key, f"expected a number, got {raw!r}")

@@ -43,9 +43,12 @@ def test_load_is_balanced_and_consistent_with_the_position_solve(model, load):
     assert found.converged
     # the search stops at 1e-8 of the load (load_tol)
     assert np.allclose(found.force, -np.array(load), rtol=0, atol=1e-8 * np.hypot(*load))
-    # the same eccentricity solved directly gives the same film
+    # the same eccentricity solved directly gives the same film: both solves stop at
+    # the residual tolerance (1e-10 of the row conductance; chord steps stop just
+    # below it rather than at round-off), so the forces agree to that order of the
+    # film's force scale P_s R L (~30 N here), far inside 1e-9 of the load
     direct = solve_film(geometry, eccentricity=found.eccentricity, **kwargs)
-    assert np.allclose(direct.force, found.force, rtol=1e-8, atol=1e-10)
+    assert np.allclose(direct.force, found.force, rtol=0, atol=1e-9 * np.hypot(*load))
     assert 0 < found.eccentricity_ratio < 1
 
 

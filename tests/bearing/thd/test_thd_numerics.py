@@ -85,11 +85,23 @@ def test_equilibrium_of_a_ring_pressed_by_its_groove(case_a_inputs):
         load=load,
         grid=b.outer.grid,
         start=start,
+        coefficients=True,
         **speeds,
     )
     assert np.hypot(*(sol.force + load)) <= 1e-6 * b.ring_load
     assert 0.8 < np.hypot(*sol.eccentricity) / geometry.clearance < 1.0
-    assert sol.K is not None
+    # the search steps with an approximate stiffness; the coefficients it returns are
+    # those of the film at the equilibrium (a fresh solve there, to round-off)
+    exact = solve_film(
+        geometry,
+        viscosity=3e-3,
+        eccentricity=sol.eccentricity,
+        grid=b.outer.grid,
+        coefficients=True,
+        **speeds,
+    )
+    np.testing.assert_allclose(sol.K, exact.K, rtol=1e-7, atol=1e-9 * np.abs(exact.K).max())
+    np.testing.assert_allclose(sol.C, exact.C, rtol=1e-7, atol=1e-9 * np.abs(exact.C).max())
 
 
 def test_warm_equilibrium_search_starts_where_it_is(case_a_inputs, monkeypatch):
@@ -111,12 +123,13 @@ def test_warm_equilibrium_search_starts_where_it_is(case_a_inputs, monkeypatch):
         geometry, viscosity=3e-3, settings=settings, load=load, start=start, **common
     )
     calls = []
+    solve = equilibrium.FilmKernel.solution
 
     def counted(*args, **kwargs):
         calls.append(1)
-        return solve_film(*args, **kwargs)
+        return solve(*args, **kwargs)
 
-    monkeypatch.setattr(equilibrium, "solve_film", counted)
+    monkeypatch.setattr(equilibrium.FilmKernel, "solution", counted)
     again = find_equilibrium(
         geometry, viscosity=3e-3, settings=settings, load=load, start=found, **common
     )

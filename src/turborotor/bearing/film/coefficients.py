@@ -123,13 +123,17 @@ def state_derivatives(prob, work):
 
 
 @nb.njit(cache=True, error_model="numpy", nogil=True)
-def linearise(prob, work, u, K, C):
+def linearise(prob, work, u, K, C, exact=True):
     """Stiffness ``K`` and damping ``C`` (2x2, N/m and N s/m) at the solved state ``u``.
 
     Needs :func:`~.reynolds.evaluate` (or a converged :func:`~.reynolds.newton`) at
-    ``u``; reuses the Newton factorisation when it is current.
+    ``u``; reuses the Newton factorisation when it is current. With ``exact``
+    False, ``K`` is solved with whatever factorisation the work arrays hold (stale
+    after chord steps, so ``K`` is then an approximation, good for a search
+    direction) and ``C`` is left NaN: what an equilibrium search needs, at two
+    back-substitutions and no factorisation.
     """
-    if not factor_is_current(work):
+    if not factor_is_current(work) and (exact or work.flags[1] == 0):
         factor_jacobian(prob, work, u)
     n, m = u.shape
     dr = state_derivatives(prob, work)
@@ -137,7 +141,9 @@ def linearise(prob, work, u, K, C):
     x = np.empty((n, m))
     r_dth = prob.radius * prob.d_theta
     clip = prob.model == HALF_SOMMERFELD
-    for a in range(4):
+    if not exact:
+        C[:] = np.nan
+    for a in range(4 if exact else 2):
         for j in range(n):
             for k in range(m):
                 rhs[j, k] = -dr[a, j, k]

@@ -28,7 +28,24 @@ OK, NOT_CONVERGED, OUTSIDE_CLEARANCE = 0, 1, 2
 
 
 @nb.njit(cache=True, error_model="numpy", nogil=True)
-def film_force(prob, work, u, ex, ey, vx, vy, tol, max_iter, min_iter, out, K, C, jacobian):
+def film_force(
+    prob,
+    work,
+    u,
+    ex,
+    ey,
+    vx,
+    vy,
+    tol,
+    max_iter,
+    min_iter,
+    out,
+    K,
+    C,
+    jacobian,
+    reuse=False,
+    patience=-1,
+):
     """Film force and torques at a journal state; optionally their Jacobians.
 
     Parameters
@@ -51,6 +68,15 @@ def film_force(prob, work, u, ex, ey, vx, vy, tol, max_iter, min_iter, out, K, C
     K, C : ndarray, shape (2, 2)
         Output when ``jacobian``: ``K = -dF/de``, ``C = -dF/dv``.
     jacobian : bool
+    reuse : bool
+        Let Newton start from the factorisation the work arrays hold, even if it is
+        stale (chord steps while they contract, :func:`~.reynolds.newton`); the
+        Jacobian outputs are then those of a search: ``K`` from the factorisation in
+        hand (approximate where it is stale) and ``C`` NaN. Without ``reuse`` they
+        are exact.
+    patience : int
+        Newton steps the line search may shorten before the solve gives up
+        (``NOT_CONVERGED``; -1: no limit), see :func:`~.reynolds.newton`.
 
     Returns
     -------
@@ -64,9 +90,9 @@ def film_force(prob, work, u, ex, ey, vx, vy, tol, max_iter, min_iter, out, K, C
     hmin = set_kinematics(prob, work, ex, ey, vx, vy)
     if not hmin > 0.0:
         return OUTSIDE_CLEARANCE, 0, 0.0
-    converged, iterations, norm = newton(prob, work, u, tol, max_iter, min_iter)
+    converged, iterations, norm = newton(prob, work, u, tol, max_iter, min_iter, reuse, patience)
     if jacobian:
-        linearise(prob, work, u, K, C)
+        linearise(prob, work, u, K, C, not reuse)
     if prob.model == HALF_SOMMERFELD:
         # outputs of the clipped (Gumbel) field
         evaluate(prob, work, u, True)

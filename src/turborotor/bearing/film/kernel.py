@@ -23,9 +23,10 @@ from turborotor.bearing.film.cavitation import Cavitation
 from turborotor.bearing.film.force import NOT_CONVERGED, OUTSIDE_CLEARANCE, film_force
 from turborotor.bearing.film.geometry import FilmGeometry
 from turborotor.bearing.film.grid import FilmGrid
-from turborotor.bearing.film.problem import build_problem
-from turborotor.bearing.film.reynolds import make_work
-from turborotor.bearing.film.solve import _Film
+from turborotor.bearing.film.problem import check_viscosity
+from turborotor.bearing.film.reynolds import adopt_factorisation
+from turborotor.bearing.film.solution import FilmSolution
+from turborotor.bearing.film.solve import _Film, solve_state
 
 __all__ = ["FilmKernel"]
 
@@ -84,40 +85,64 @@ class FilmKernel:
         self.cavitation = cavitation
         self.tol = float(tol)
         self.max_iter = int(max_iter)
-        self._speeds = (float(omega_journal), float(omega_bearing))
-        self._velocity_scale = float(velocity_scale)
-        self.problem, _ = build_problem(
-            geometry,
-            grid,
-            viscosity=viscosity,
-            omega_journal=omega_journal,
-            omega_bearing=omega_bearing,
+        self._film = _Film(
+            geometry=geometry,
+            grid=grid,
+            viscosity=check_viscosity(viscosity, grid),
+            omega_journal=float(omega_journal),
+            omega_bearing=float(omega_bearing),
             cavitation=cavitation,
-            squeeze_speed=velocity_scale,
+            squeeze_speed=float(velocity_scale),
+            tol=self.tol,
+            max_iter=self.max_iter,
         )
-        self._viscosity = np.array(self.problem.mu_cell)
-        self.work = make_work(*grid.shape)
+        self.problem = self._film.problem
+        self.work = self._film.work
         self.state = np.zeros(grid.shape)
         self._started = False
 
     def start(self, eccentricity, velocity=(0.0, 0.0)) -> None:
         """Solve from scratch at a state (coarse-to-fine), so later calls start warm."""
-        film = _Film(
-            geometry=self.geometry,
-            grid=self.grid,
-            viscosity=self._viscosity,
-            omega_journal=self._speeds[0],
-            omega_bearing=self._speeds[1],
-            cavitation=self.cavitation,
-            squeeze_speed=self._velocity_scale,
-            tol=self.tol,
-            max_iter=self.max_iter,
-        )
         e = np.asarray(eccentricity, dtype=float)
         v = np.asarray(velocity, dtype=float)
-        u, _ = film.cold_solve(e, v)
+        u, _ = self._film.cold_solve(e, v)
         self.state[:] = u
         self._started = True
+
+    def seed(self, solution: FilmSolution) -> None:
+        """Start the next call from a solution of this film on the same grid (its state
+        and, if it carries one, its factorisation, :func:`~.solve.solve_film`)."""
+        if solution.state is None or solution.state.shape != self.grid.shape:
+            raise ValueError(f"the solution to seed from is not on the {self.grid} grid")
+        self.state[:] = solution.state
+        if solution.factorisation is not None:
+            adopt_factorisation(self.work, solution.factorisation)
+        self._started = True
+
+    def solution(
+        self,
+        eccentricity,
+        velocity=(0.0, 0.0),
+        *,
+        coefficients: bool = False,
+        search_stiffness: bool = False,
+    ) -> FilmSolution:
+        """Every output of the film at a journal state, as :func:`~.solve.solve_film`
+        gives them (``coefficients``, ``search_stiffness`` as there), warm from the
+        last call; the kernel's state then is this solution's.
+
+        The solution's ``factorisation`` is the kernel's own (not a copy): it is the
+        solution's until the next call changes it. A later solve warm-started from an
+        earlier solution then adopts a factorisation of another state, which its
+        chord steps test before they rely on it (:func:`~.reynolds.newton`).
+        """
+        e = np.asarray(eccentricity, dtype=float)
+        v = np.asarray(velocity, dtype=float)
+        u0 = self.state if self._started else None
+        u, sol = solve_state(self._film, e, v, u0, coefficients, search_stiffness)
+        self.state[:] = u
+        self._started = True
+        return sol
 
     def force(self, eccentricity, velocity=(0.0, 0.0), *, coefficients: bool = False):
         """``(F_x, F_y, T_j, T_b)``, or with ``coefficients`` also ``K`` and ``C``.

@@ -58,11 +58,15 @@ import numpy as np
 from turborotor.bearing.film.blocksolve import factor_cyclic, solve_cyclic
 
 __all__ = [
+    "CHORD_RATE",
+    "CHORD_STEPS",
     "FilmProblem",
     "FilmWork",
+    "adopt_factorisation",
     "assemble_jacobian",
     "evaluate",
     "factor_jacobian",
+    "factorisation_of",
     "make_work",
     "newton",
     "set_kinematics",
@@ -75,6 +79,14 @@ NONE, HALF_SOMMERFELD, SWIFT_STIEBER, JFO = 0, 1, 2, 3
 # Jacobian diagonal; this fraction of the row conductance keeps the Newton matrix
 # regular without touching the residual, so the converged solution is unchanged
 _REGULARISE = 1e-8
+#: a chord step (stale factorisation) is kept if it divides the largest scaled
+#: residual by at least 1 / CHORD_RATE (see :func:`newton`)
+CHORD_RATE = 0.25
+#: chord steps of one solve at most (a back-substitution and a residual cost about a
+#: tenth of a factorisation)
+CHORD_STEPS = 10
+#: the work arrays that make up a factorisation (what :func:`solve_factored` reads)
+_FACTOR_FIELDS = ("A", "C", "Minv", "G", "Sinv")
 
 
 class FilmProblem(NamedTuple):
@@ -135,23 +147,31 @@ class FilmWork(NamedTuple):
     du: np.ndarray
     u_trial: np.ndarray
     active: np.ndarray  # (n, m) int64 active set of the factored Jacobian
-    flags: np.ndarray  # (1,) int64: 1 when the factorisation matches kinematics
+    flags: np.ndarray  # (2,) int64: [0] 1 when the factorisation matches the kinematics
+    # and the active set; [1] 1 when the arrays hold a factorisation at all (maybe stale)
     kin: np.ndarray  # (5,) the kinematics (e_x, e_y, v_x, v_y) last set and their h_min
 
 
 def make_work(n_theta: int, n_z: int) -> FilmWork:
-    """Allocate the work arrays for an ``n_theta x n_z`` grid."""
+    """Allocate the work arrays for an ``n_theta x n_z`` grid.
+
+    Every kernel writes the arrays it reads later (:func:`set_kinematics` the
+    thickness and conductances, :func:`evaluate` the state and flows, the Jacobian
+    assembly and factorisation the rest), so they start uninitialised; only the
+    flags (no factorisation) and the last kinematics (none) are set.
+    """
     n, m = n_theta, n_z
     shapes = dict.fromkeys(FilmWork._fields, (n, m))
     shapes.update(h_zf=(n, m + 1), g_zf=(n, m + 1), q_z=(n, m + 1))
-    shapes.update(Minv=(n, m, m), G=(n, m, m), Sinv=(m, m), flags=(1,), kin=(5,))
+    shapes.update(Minv=(n, m, m), G=(n, m, m), Sinv=(m, m), flags=(2,), kin=(5,))
     integer = {"active", "flags"}
     work = FilmWork(
         **{
-            name: np.zeros(shape, dtype=np.int64 if name in integer else np.float64)
+            name: np.empty(shape, dtype=np.int64 if name in integer else np.float64)
             for name, shape in shapes.items()
         }
     )
+    work.flags[:] = 0
     work.kin[:] = np.nan
     return work
 
@@ -309,6 +329,7 @@ def factor_jacobian(prob, work, u):
     assemble_jacobian(prob, work, u)
     factor_cyclic(work.A, work.Bd, work.Bl, work.Bu, work.C, work.Minv, work.G, work.Sinv)
     work.flags[0] = 1
+    work.flags[1] = 1
 
 
 @nb.njit(cache=True, error_model="numpy", nogil=True)
@@ -366,7 +387,7 @@ def solve_factored(work, rhs, x):
 
 
 @nb.njit(cache=True, error_model="numpy", nogil=True)
-def newton(prob, work, u, tol, max_iter, min_iter=0):
+def newton(prob, work, u, tol, max_iter, min_iter=0, reuse=False, patience=-1):
     """Solve the film equations for ``u`` in place (semismooth Newton, line search).
 
     The residual is continuous and piecewise linear in ``u`` (linear for ``NONE``
@@ -374,12 +395,27 @@ def newton(prob, work, u, tol, max_iter, min_iter=0):
     the Armijo line search on the sum of squared scaled residuals guards the steps
     that change it. :func:`set_kinematics` must have been called.
 
+    With ``reuse``, a factorisation left in the work arrays by an earlier solve (at
+    other kinematics, or of a film with a slightly different viscosity or
+    clearance, :func:`adopt_factorisation`) serves as long as it contracts: chord
+    steps ``u <- u - J_0^{-1} r(u)`` are kept while each cuts the largest scaled
+    residual by :data:`CHORD_RATE` or more, up to :data:`CHORD_STEPS` of them; a step
+    that does not contract enough is discarded, and Newton goes on with the
+    Jacobian at the present state.
+    A chord step costs one back-substitution instead of a factorisation; the
+    converged state meets the same tolerance either way.
+
+    ``patience`` (if >= 0) is the number of Newton steps the line search may
+    shorten before the solve gives up (returns not converged): a warm start whose
+    cavitation boundary lies far from the solution's moves it a few cells per
+    damped step, and a solve from scratch on nested grids is then cheaper.
+
     Returns
     -------
     converged : bool
     iterations : int
-        Newton steps taken (factorisations are reused while the active set and the
-        kinematics do not change).
+        Steps taken, chord steps included (factorisations are reused while the
+        active set and the kinematics do not change).
     norm : float
         Largest scaled residual at the returned ``u``.
     """
@@ -390,7 +426,28 @@ def newton(prob, work, u, tol, max_iter, min_iter=0):
                 u[j, k] = prob.u_fixed[j, k]
     norm, merit = evaluate(prob, work, u)
     it = 0
+    chord = reuse and work.flags[1] == 1
+    damped = 0
     while (norm > tol or it < min_iter) and it < max_iter:
+        if chord and not factor_is_current(work):
+            for j in range(n):
+                for k in range(m):
+                    work.rhs[j, k] = -work.res[j, k]
+            solve_factored(work, work.rhs, work.du)
+            for j in range(n):
+                for k in range(m):
+                    work.u_trial[j, k] = u[j, k] + work.du[j, k]
+            norm_t, merit_t = evaluate(prob, work, work.u_trial)
+            if norm_t <= tol or (norm_t <= CHORD_RATE * norm and it < CHORD_STEPS):
+                for j in range(n):
+                    for k in range(m):
+                        u[j, k] = work.u_trial[j, k]
+                norm, merit = norm_t, merit_t
+                it += 1
+                continue
+            # no longer contracting: Newton from u with its own Jacobian
+            chord = False
+            norm, merit = evaluate(prob, work, u)
         if not factor_is_current(work):
             factor_jacobian(prob, work, u)
         for j in range(n):
@@ -416,7 +473,29 @@ def newton(prob, work, u, tol, max_iter, min_iter=0):
             for k in range(m):
                 u[j, k] = work.u_trial[j, k]
         norm, merit = norm_t, merit_t
+        damped += alpha < 1.0
+        if 0 <= patience < damped and norm > tol:
+            break
     return norm <= tol, it, norm
+
+
+def adopt_factorisation(work: FilmWork, factorisation: tuple) -> None:
+    """Copy a factorisation (:func:`factorisation_of`) into ``work`` as a stale one.
+
+    The next :func:`newton` with ``reuse`` starts with chord steps on it; nothing
+    else reads it until a factorisation of the present state replaces it.
+    """
+    for name, array in zip(_FACTOR_FIELDS, factorisation, strict=True):
+        np.copyto(getattr(work, name), array)
+    work.flags[0] = 0
+    work.flags[1] = 1
+
+
+def factorisation_of(work: FilmWork) -> tuple | None:
+    """The arrays of the factorisation in ``work`` (not copies), or None if it holds none."""
+    if work.flags[1] == 0:
+        return None
+    return tuple(getattr(work, name) for name in _FACTOR_FIELDS)
 
 
 @nb.njit(cache=True, error_model="numpy", nogil=True)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 import xarray as xr
@@ -101,6 +101,10 @@ class FilmSolution:
         N s/m (x = 0, y = 1), when requested.
     state : ndarray
         The universal variable of the solve, for a warm start of the next one.
+    factorisation : tuple of ndarray, or None
+        The last Newton factorisation of the film Jacobian (opaque; not part of the
+        result): a solve warm-started from this solution takes chord steps with it
+        while they contract (:func:`~.reynolds.newton`) instead of factoring anew.
     """
 
     grid: FilmGrid
@@ -134,6 +138,7 @@ class FilmSolution:
     K: np.ndarray | None = None
     C: np.ndarray | None = None
     state: np.ndarray | None = None
+    factorisation: tuple | None = field(default=None, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         for f in fields(self):

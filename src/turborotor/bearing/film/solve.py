@@ -34,7 +34,12 @@ from turborotor.bearing.film.force import OUTSIDE_CLEARANCE, film_force
 from turborotor.bearing.film.geometry import FilmGeometry
 from turborotor.bearing.film.grid import FilmGrid
 from turborotor.bearing.film.problem import build_problem, check_viscosity
-from turborotor.bearing.film.reynolds import content_guess, make_work
+from turborotor.bearing.film.reynolds import (
+    adopt_factorisation,
+    content_guess,
+    factorisation_of,
+    make_work,
+)
 from turborotor.bearing.film.solution import FilmSolution
 from turborotor.bearing.film.surface import surface_fields
 
@@ -152,8 +157,15 @@ class _Film:
         model: Cavitation | None = None,
         min_iter: int = 0,
         jacobian: bool = False,
+        reuse: bool = False,
+        patience: int = -1,
     ) -> _Run:
-        """One :func:`~.force.film_force` call; ``u`` is updated in place."""
+        """One :func:`~.force.film_force` call; ``u`` is updated in place.
+
+        ``reuse`` lets Newton start from the stored, possibly stale, factorisation;
+        ``run.K`` is then a search direction's approximation and ``run.C`` NaN.
+        ``patience`` as for :func:`~.reynolds.newton`.
+        """
         problem = self.problem if model is None else self.problem._replace(model=model.value)
         run = _Run()
         status, run.iterations, run.residual = film_force(
@@ -171,6 +183,8 @@ class _Film:
             run.K,
             run.C,
             jacobian,
+            reuse,
+            patience,
         )
         if status == OUTSIDE_CLEARANCE:
             raise ValueError(
@@ -279,6 +293,7 @@ def _assemble(film: _Film, e, v, u, run: _Run, steps: int, coefficients: bool) -
         K=run.K.copy() if coefficients else None,
         C=run.C.copy() if coefficients else None,
         state=u.copy(),
+        factorisation=factorisation_of(work),
     )
 
 
@@ -334,19 +349,71 @@ def _limited(e: np.ndarray, step: np.ndarray, c_min: float) -> np.ndarray:
 
 
 def _solve_at(
-    film: _Film, e, v, u: np.ndarray | None, *, min_iter: int = 0, jacobian: bool = False
+    film: _Film,
+    e,
+    v,
+    u: np.ndarray | None,
+    *,
+    min_iter: int = 0,
+    jacobian: bool = False,
+    reuse: bool = False,
 ) -> tuple[np.ndarray, _Run, int]:
     """Solve the film at one state, warm (from a copy of ``u``) or cold.
 
-    Returns ``(u, run, Newton steps on the fine grid)``.
+    A warm solve whose line search shortens more than :data:`WARM_PATIENCE` Newton
+    steps (its cavitation boundary far from this solution's) is solved cold
+    instead, and goes on from where it stopped if the cold solve fails too.
+    ``reuse`` as for :meth:`_Film.run`. Returns ``(u, run, Newton steps on the fine
+    grid)``.
     """
-    if u is None:
-        u, steps = film.cold_solve(e, v)
-        run = film.run(e, v, u, jacobian=jacobian)
-        return u, run, steps + run.iterations
-    u = u.copy()
-    run = film.run(e, v, u, min_iter=min_iter, jacobian=jacobian)
-    return u, run, run.iterations
+    if u is not None:
+        u = u.copy()
+        run = film.run(
+            e, v, u, min_iter=min_iter, jacobian=jacobian, reuse=reuse, patience=WARM_PATIENCE
+        )
+        if run.converged:
+            return u, run, run.iterations
+    u_cold, steps = film.cold_solve(e, v)
+    run_cold = film.run(e, v, u_cold, jacobian=jacobian, reuse=reuse)
+    if u is None or run_cold.converged:
+        return u_cold, run_cold, steps + run_cold.iterations
+    more = film.run(e, v, u, jacobian=jacobian, reuse=reuse)
+    return u, more, run.iterations + steps + more.iterations
+
+
+#: damped Newton steps of a warm solve before it is solved cold instead (a damped
+#: step moves the cavitation boundary a few cells; a cold solve on nested grids
+#: costs about four full steps of the finest grid)
+WARM_PATIENCE = 2
+
+
+def _exact_coefficients(film: _Film, e, v, u: np.ndarray, run: _Run) -> _Run:
+    """``run`` with K and C of the Jacobian at the solved state ``u`` (no Newton step).
+
+    Chord steps leave a stale factorisation behind; the coefficients a caller
+    receives are always those of the present state.
+    """
+    exact = film.run(e, v, u, jacobian=True)
+    exact.iterations = run.iterations
+    return exact
+
+
+def solve_state(
+    film: _Film, e, v, u0, coefficients: bool, search_stiffness: bool
+) -> tuple[np.ndarray, FilmSolution]:
+    """The film solved at the journal state ``(e, v)``, warm from ``u0`` (None: cold).
+
+    Returns the state and the solution (``coefficients`` and ``search_stiffness``
+    as for :func:`solve_film`); the factorisation of the solution is the film's own
+    work arrays, not a copy.
+    """
+    if search_stiffness:
+        u, run, steps = _solve_at(film, e, v, u0, jacobian=True, reuse=True)
+        return u, dataclasses.replace(_assemble(film, e, v, u, run, steps, True), C=None)
+    u, run, steps = _solve_at(film, e, v, u0, reuse=True)
+    if coefficients:
+        run = _exact_coefficients(film, e, v, u, run)
+    return u, _assemble(film, e, v, u, run, steps, coefficients)
 
 
 def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
@@ -355,7 +422,12 @@ def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
     ``F(e + d) ~ F(e) - K d = -W`` gives the step ``d = K^{-1} (F + W)``, limited to
     half the remaining clearance and halved until the imbalance falls; where the
     Newton direction does not reduce it (K nearly singular, over a groove) the
-    steepest-descent direction of ``|F + W|^2``, ``K^T (F + W)``, is tried. Returns
+    steepest-descent direction of ``|F + W|^2``, ``K^T (F + W)``, is tried. The
+    solves reuse the film's factorisation while it serves (chord steps,
+    :func:`~.reynolds.newton`), so K is the search direction's approximation and
+    ``run.C`` NaN (:func:`_exact_coefficients` gives the coefficients); where the
+    full step of an approximate K does not reduce the imbalance, the exact K of the
+    present state is computed and the step searched again with it. Returns
     ``(e, u, run, steps, message)``; ``message`` is empty on success.
     """
     c_min = film.geometry.min_clearance(film.grid)
@@ -363,7 +435,8 @@ def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
     geo = film.geometry
     scale = max(float(np.hypot(*load)), 1e-6 * film.problem.p_scale * geo.radius * geo.length)
     e = e0.copy()
-    u, run, steps = _solve_at(film, e, v, u, jacobian=True)
+    u, run, steps = _solve_at(film, e, v, u, jacobian=True, reuse=True)
+    exact = False  # whether run.K is the stiffness of the present state
     for _ in range(max_steps):
         miss = float(np.hypot(*(run.force + load)))
         if miss <= load_tol * scale and run.converged:
@@ -374,19 +447,26 @@ def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
         accepted = None
         for direction in directions:
             step = _limited(e, direction, c_min)
-            for _ in range(20):
-                u_new, run_new, n = _solve_at(film, e + step, v, u, min_iter=1, jacobian=True)
+            # an approximate stiffness gets one trial: if its full step fails, the
+            # exact stiffness is computed and the step searched again
+            for _ in range(20 if exact else 1):
+                u_new, run_new, n = _solve_at(
+                    film, e + step, v, u, min_iter=1, jacobian=True, reuse=True
+                )
                 steps += n
                 if run_new.converged and np.hypot(*(run_new.force + load)) < miss:
                     accepted = step
                     break
                 step *= 0.5
-            if accepted is not None:
+            if accepted is not None or not exact:
                 break
+        if accepted is None and not exact:
+            run, exact = _exact_coefficients(film, e, v, u, run), True
+            continue
         if accepted is None:
             run = film.run(e, v, u.copy())  # back to the last accepted state
             return e, u, run, steps, "no step reduced the force imbalance"
-        e, u, run = e + accepted, u_new, run_new
+        e, u, run, exact = e + accepted, u_new, run_new, False
     return e, u, run, steps, f"no equilibrium within {max_steps} steps"
 
 
@@ -431,6 +511,7 @@ def solve_film(
     max_iter: int = 200,
     load_tol: float = 1e-8,
     max_load_steps: int = 50,
+    search_stiffness: bool = False,
 ) -> FilmSolution:
     r"""Solve one fluid film at a given eccentricity, or find the eccentricity for a load.
 
@@ -479,6 +560,11 @@ def solve_film(
         Relative force imbalance at which the equilibrium search stops.
     max_load_steps : int
         Newton steps of the equilibrium search.
+    search_stiffness : bool
+        At an ``eccentricity``, return the stiffness an equilibrium search steps
+        with instead of the coefficients: ``K`` solved with the factorisation in
+        hand (which chord steps may leave stale, so ``K`` is then approximate),
+        ``C`` None; it saves a factorisation per solve. Overrides ``coefficients``.
 
     Returns
     -------
@@ -513,6 +599,8 @@ def solve_film(
     u0 = None
     if initial is not None and initial.state is not None and initial.state.shape == grid.shape:
         u0 = np.array(initial.state)
+        if initial.factorisation is not None:
+            adopt_factorisation(film.work, initial.factorisation)
     if eccentricity is not None:
         e = _pair("eccentricity", eccentricity)
         if np.hypot(*e) >= geometry.clearance:
@@ -520,8 +608,7 @@ def solve_film(
                 f"eccentricity |e| = {np.hypot(*e):.4g} m must be less than the clearance "
                 f"{geometry.clearance:.4g} m"
             )
-        u, run, steps = _solve_at(film, e, v, u0, jacobian=coefficients)
-        return _assemble(film, e, v, u, run, steps, coefficients)
+        return solve_state(film, e, v, u0, coefficients, search_stiffness)[1]
     w = _pair("load", load)
     if u0 is not None and initial is not None:
         e0, start_steps = np.array(initial.eccentricity, dtype=float), 0
@@ -529,9 +616,9 @@ def solve_film(
         e0, u0, start_steps = _start(film, w, v)
     e, u, run, steps, message = _equilibrium(film, w, v, e0, u0, load_tol, max_load_steps)
     steps += start_steps
-    solution = _assemble(film, e, v, u, run, steps, True)
-    if not coefficients:
-        solution = dataclasses.replace(solution, K=None, C=None)
+    if coefficients and not message:
+        run = _exact_coefficients(film, e, v, u, run)
+    solution = _assemble(film, e, v, u, run, steps, coefficients and not message)
     if message:
         solution = dataclasses.replace(solution, converged=False)
         raise FilmConvergenceError(f"solve_film: {message} (load {w} N)", solution)

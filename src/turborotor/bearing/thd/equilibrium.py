@@ -32,11 +32,12 @@ from __future__ import annotations
 
 import contextlib
 import math
+from dataclasses import replace
 
 import numpy as np
 import scipy.optimize as so
 
-from turborotor.bearing.film import FilmConvergenceError, FilmSolution, solve_film
+from turborotor.bearing.film import FilmConvergenceError, FilmKernel, FilmSolution
 
 __all__ = ["DiskMap", "find_equilibrium"]
 
@@ -97,7 +98,7 @@ class DiskMap:
 
 
 class _Search:
-    """Film solves along the search, warm-started from the last one."""
+    """Film solves along the search, each warm from the last (one prepared film)."""
 
     def __init__(self, geometry, mu, settings, load, grid, speeds, start) -> None:
         self.map = DiskMap(geometry, grid)
@@ -106,20 +107,30 @@ class _Search:
         pushed = supply * 2.0 * geometry.radius * geometry.length
         self.scale = max(float(np.hypot(*self.w)), pushed, 1e-12)
         self.tol = settings.load_tol
-        self.solution = start
-        self.kwargs = dict(
+        self.kernel = FilmKernel(
+            geometry,
             viscosity=mu,
             cavitation=settings.cavitation,
             grid=grid,
-            coefficients=True,
             tol=settings.film_tol,
+            max_iter=200,
             **speeds,
         )
-        self.geometry = geometry
+        self.restart(start)
 
-    def evaluate(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, FilmSolution]:
+    def restart(self, start: FilmSolution) -> None:
+        """Warm the next solve from ``start`` again."""
+        self.kernel.seed(start)
+        self.solution = start
+
+    def evaluate(
+        self, q: np.ndarray, exact: bool = False
+    ) -> tuple[np.ndarray, np.ndarray, FilmSolution]:
+        """Imbalance, its Jacobian and the solution at q; the Jacobian from the search
+        stiffness (approximate, :func:`~turborotor.bearing.film.solve_film`'s
+        ``search_stiffness``) unless ``exact``."""
         e, de_dq = self.map.position(q)
-        sol = solve_film(self.geometry, eccentricity=e, initial=self.solution, **self.kwargs)
+        sol = self.kernel.solution(e, coefficients=exact, search_stiffness=not exact)
         self.solution = sol
         return (sol.force + self.w) / self.scale, -sol.K @ de_dq / self.scale, sol
 
@@ -127,8 +138,13 @@ class _Search:
         return sol.converged and float(np.hypot(*miss)) <= self.tol
 
     def newton(self, q: np.ndarray) -> FilmSolution | None:
-        """Newton steps with backtracking from q; None if they stall."""
+        """Newton steps with backtracking from q; None if they stall.
+
+        A step of the approximate Jacobian that does not reduce the imbalance is
+        taken again with the exact one before it is shortened.
+        """
         miss, jac, sol = self.evaluate(q)
+        exact = False
         for _ in range(_NEWTON_STEPS):
             if self.met(miss, sol):
                 return sol
@@ -137,19 +153,23 @@ class _Search:
             except np.linalg.LinAlgError:
                 return None
             size = float(np.hypot(*miss))
-            for _ in range(8):
+            for _ in range(8 if exact else 1):
                 miss_t, jac_t, sol_t = self.evaluate(q + dq)
                 if sol_t.converged and float(np.hypot(*miss_t)) < size:
                     break
                 dq *= 0.5
             else:
-                return None
-            q, miss, jac, sol = q + dq, miss_t, jac_t, sol_t
+                if exact:
+                    return None
+                miss, jac, sol = self.evaluate(q, exact=True)
+                exact = True
+                continue
+            q, miss, jac, sol, exact = q + dq, miss_t, jac_t, sol_t, False
         return sol if self.met(miss, sol) else None
 
     def dogleg(self, q: np.ndarray, factor: float) -> FilmSolution:
         def residual(x):
-            miss, jac, sol = self.evaluate(x)
+            miss, jac, sol = self.evaluate(x, exact=True)
             if self.met(0.5 * miss, sol):
                 raise _DoneError
             return miss, jac
@@ -174,6 +194,7 @@ def find_equilibrium(
     grid,
     start: FilmSolution,
     failure: FilmConvergenceError | None = None,
+    coefficients: bool = False,
     **speeds,
 ) -> FilmSolution:
     """The film solution carrying ``load`` (N), searched from ``start`` (module docstring).
@@ -181,9 +202,10 @@ def find_equilibrium(
     ``start`` is a solution on the same grid (its state warm-starts the solves, its
     position the search); ``failure`` the error of an earlier search, if any (then
     Newton steps from where that search stopped, and the dogleg method if they
-    stall, not a second Newton search from the centre side). The solution carries
-    K and C whatever
-    ``coefficients`` says (every step of the search computes them).
+    stall, not a second Newton search from the centre side). The steps search with
+    the stiffness of the factorisation in hand (``search_stiffness``); with
+    ``coefficients`` the film is solved once more at the equilibrium for its exact
+    K and C.
 
     Raises
     ------
@@ -198,10 +220,10 @@ def find_equilibrium(
     # pulled back to 0.9 of the reach it would cost four or five more steps
     sol = search.newton(search.map.parameter(e0, WARM_PULL))
     if sol is None and failure is None:
-        search.solution = start
+        search.restart(start)
         sol = search.newton(q0)
     if sol is None:
-        search.solution = start
+        search.restart(start)
         sol = search.dogleg(q0, 100.0)
     miss = (sol.force + search.w) / search.scale
     if not search.met(miss, sol):
@@ -213,4 +235,7 @@ def find_equilibrium(
             f"(load {search.w} N)",
             sol,
         ) from failure
-    return sol
+    if coefficients:
+        # the kernel's state is that of sol, the last solve
+        return search.kernel.solution(sol.eccentricity, coefficients=True)
+    return replace(sol, K=None, C=None)

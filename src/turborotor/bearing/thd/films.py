@@ -115,6 +115,9 @@ def _solve(geometry, mu, settings: THDSettings, initial, **kwargs) -> FilmSoluti
     smallest clearance (where solve_film's steps cannot reach), or that solve_film
     does not find, is searched by :func:`~.equilibrium.find_equilibrium` instead.
     """
+    if kwargs.get("load") is not None and initial is not None and initial.grid != kwargs["grid"]:
+        # a solution on other grids (the half-grid start's): where it sits starts this one
+        initial = _start_at(geometry, mu, settings, initial.eccentricity, **kwargs)
     if kwargs.get("load") is not None and initial is None:
         initial = _coarse_start(geometry, mu, settings, **kwargs)
     if kwargs.get("load") is not None and initial is None:
@@ -181,8 +184,14 @@ def _coarse_start(geometry, mu, settings: THDSettings, *, grid, **kwargs) -> Fil
         found = _solve(g_coarse, _halved(mu_field), settings, None, grid=coarse, **kwargs)
     except FilmConvergenceError:
         return None
+    return _start_at(geometry, mu, settings, found.eccentricity, grid=grid, **kwargs)
+
+
+def _start_at(geometry, mu, settings: THDSettings, e, *, grid, **kwargs) -> FilmSolution | None:
+    """The film solved from scratch at ``e`` pulled inside its positive region (the
+    start of a load search found on other grids), or None if it does not converge."""
     disk = DiskMap(geometry, grid)
-    e = disk.position(disk.parameter(np.asarray(found.eccentricity), WARM_PULL))[0]
+    e = disk.position(disk.parameter(np.asarray(e, dtype=float), WARM_PULL))[0]
     speeds = {k: v for k, v in kwargs.items() if k not in ("load", "coefficients")}
     start = solve_film(
         geometry,
@@ -191,7 +200,6 @@ def _coarse_start(geometry, mu, settings: THDSettings, *, grid, **kwargs) -> Fil
         tol=settings.film_tol,
         grid=grid,
         eccentricity=e,
-        coefficients=True,
         **speeds,
     )
     return start if start.converged else None

@@ -30,10 +30,12 @@ import xarray as xr
 
 from turborotor.bearing.film import FilmConvergenceError
 from turborotor.bearing.lubricant import Lubricant
+from turborotor.bearing.ring_conduction import RingGrid
 from turborotor.bearing.thd.acceleration import Anderson
 from turborotor.bearing.thd.films import RingSpeedError, with_coefficients
 from turborotor.bearing.thd.heat_flows import account, undefined_account
 from turborotor.bearing.thd.iterate import Changes, Problem, StepError, iterate, problem
+from turborotor.bearing.thd.predictor import half_grid_settings, refined_state
 from turborotor.bearing.thd.results import build_dataset
 from turborotor.bearing.thd.settings import THDSettings
 from turborotor.bearing.thd.state import THDState, pack_temperatures, unpack_temperatures
@@ -111,6 +113,35 @@ def _converge(p: Problem, state: THDState) -> tuple[THDState, object, list[Chang
     )
 
 
+def _same_ring(a: RingGrid, b: RingGrid) -> bool:
+    return (a.n_r, a.n_theta, a.wall_clustering, a.inner_radius, a.outer_radius) == (
+        b.n_r,
+        b.n_theta,
+        b.wall_clustering,
+        b.inner_radius,
+        b.outer_radius,
+    ) and np.array_equal(a.z_edges, b.z_edges)
+
+
+def _half_grid_start(p: Problem, cold: THDState) -> tuple[THDState, int]:
+    """A cold start through the half-grid stage (:mod:`.predictor`): the start on the
+    settings' grids and the iterations taken on the half grids (``cold`` and 0 where
+    the stage does not apply; ``cold`` and its iterations where it fails)."""
+    settings = half_grid_settings(p.settings)
+    if settings is None:
+        return cold, 0
+    half = problem(p.system, p.oil, p.conditions, p.speed, settings)
+    if not _same_ring(half.layout.ring_grid, p.layout.ring_grid):
+        return cold, 0
+    try:
+        state, _, history, converged, _ = _converge(half, _start(half, None))
+    except THDError:
+        return cold, 0
+    if not converged:
+        return cold, len(history)
+    return refined_state(state, p.layout), len(history)
+
+
 def solve_operating_point(
     system: BearingSystem,
     oil: Lubricant,
@@ -124,7 +155,12 @@ def solve_operating_point(
     settings = THDSettings() if settings is None else settings
     start = time.perf_counter()
     p = problem(system, oil, conditions, speed, settings)
-    state, last, history, converged, message = _converge(p, _start(p, initial))
+    state, half_grid = _start(p, initial), 0
+    if initial is None:
+        state, half_grid = _half_grid_start(p, state)
+    state, last, history, converged, message = _converge(p, state)
+    if half_grid:
+        message += f" (after {half_grid} on the half film grids)"
     omega_r = last.ratio * p.speed if p.floating else 0.0
     coefficients = [
         with_coefficients(
@@ -157,6 +193,7 @@ def solve_operating_point(
         message=message,
         history=history,
         wall_time=time.perf_counter() - start,
+        half_grid_iterations=half_grid,
     )
     return ds, state
 

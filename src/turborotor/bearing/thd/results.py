@@ -474,7 +474,9 @@ def _ring_variables(p, it: Iterate, supply: float) -> dict[str, xr.Variable]:
     }
 
 
-def _status_variables(converged: bool, history, wall_time: float) -> dict[str, xr.Variable]:
+def _status_variables(
+    converged: bool, history, wall_time: float, half_grid_iterations: int
+) -> dict[str, xr.Variable]:
     last = history[-1]
     return {
         "converged": xr.Variable(
@@ -483,6 +485,12 @@ def _status_variables(converged: bool, history, wall_time: float) -> dict[str, x
             {"units": "1", "description": "1 if the iteration converged"},
         ),
         "iterations": _v(("speed",), [len(history)], "1", "coupled iterations"),
+        "half_grid_iterations": _v(
+            ("speed",),
+            [half_grid_iterations],
+            "1",
+            "coupled iterations of a cold start on the half film grids, before 'iterations'",
+        ),
         "residual_temperature": _v(
             ("speed",), [last.temperature], "K", "largest temperature change in the last iteration"
         ),
@@ -509,6 +517,7 @@ def build_dataset(
     message: str,
     history,
     wall_time: float,
+    half_grid_iterations: int = 0,
 ) -> xr.Dataset:
     """The Dataset of one operating point (module docstring for the dimensions)."""
     supply = p.conditions.supply_temperature
@@ -519,7 +528,7 @@ def build_dataset(
     heat_data, labels = _heat_variables(p, heat)
     data |= heat_data
     data |= _ring_variables(p, it, supply)
-    data |= _status_variables(converged, history, wall_time)
+    data |= _status_variables(converged, history, wall_time, half_grid_iterations)
     coords = _coords(p)
     coords["balance"] = ("balance", labels)
     ds = xr.Dataset(data, coords=coords)

@@ -171,6 +171,15 @@ class THDSettings:
     film_tol, load_tol : float
         Tolerances of :func:`~turborotor.bearing.film.solve_film` (residual and
         relative force imbalance).
+    half_grid_start : bool
+        Start a cold solve on film grids of half the cells each way
+        (:mod:`.predictor`): the iteration converges there to the loose
+        :data:`~.predictor.HALF_GRID_TOLERANCES` first, at about a tenth of the cost
+        per film solve, and the settings' grids start from its temperatures, ring,
+        thrust films and film positions. The converged result is that of the
+        settings' grids either way (to the tolerances). It applies to uniform film
+        grids with even cell counts of at least 72 theta cells and a ring grid of
+        its own (``ring_theta_cells`` and ``ring_section_cells`` given).
     workers : int
         Threads that solve the bearings' films side by side (their compiled
         kernels release the GIL); 1 solves them in turn. It changes no result, so
@@ -205,6 +214,7 @@ class THDSettings:
     transmission_factor: float = 1.0
     film_tol: float = 1e-10
     load_tol: float = 1e-6
+    half_grid_start: bool = True
     workers: int = field(default=2, repr=False)
 
     def __post_init__(self) -> None:
@@ -245,6 +255,10 @@ class THDSettings:
             "load_tol",
         ):
             _positive(name, getattr(self, name))
+        if not isinstance(self.half_grid_start, bool):
+            raise ValueError(
+                f"THDSettings.half_grid_start must be true or false, got {self.half_grid_start!r}"
+            )
         if not 0.0 < self.relaxation <= 1.0:
             raise ValueError(f"THDSettings.relaxation must lie in (0, 1], got {self.relaxation!r}")
 
