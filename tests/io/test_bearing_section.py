@@ -145,6 +145,13 @@ def test_solver_section_sets_thd_settings():
     assert bearing.settings.temperature_tol == pytest.approx(0.05)
 
 
+def test_solver_section_switches_are_booleans():
+    bearing = _parse(SECTION + "\n[bearing.solver]\nhalf_grid_start = false\n").bearing
+    assert bearing.settings.half_grid_start is False
+    with pytest.raises(ModelFileError, match=r"half_grid_start.*true or false"):
+        _parse(SECTION + "\n[bearing.solver]\nhalf_grid_start = 0\n")
+
+
 def test_solver_section_typo_is_named():
     with pytest.raises(ModelFileError, match="did you mean 'max_iterations'"):
         _parse(SECTION + "\n[bearing.solver]\nmax_iteration = 5\n")

@@ -182,8 +182,13 @@ class THDSettings:
         its own (``ring_theta_cells`` and ``ring_section_cells`` given).
     workers : int
         Threads that solve the bearings' films side by side (their compiled
-        kernels release the GIL); 1 solves them in turn. It changes no result, so
-        it is left out of the settings' ``repr`` and of the results' inputs hash.
+        kernels release the GIL); 1 (the default) solves them in turn. It changes
+        no result, so it is left out of the settings' ``repr`` and of the results'
+        inputs hash. On the 2-core reference machine two threads were slower than
+        one (a Case A point 0.80 against 0.68 s at best of six, the sweep 7.2
+        against 5.2 s): each film solve then took about 1.5 times the CPU time, the
+        two bearings' block factorisations contending for the shared cache and
+        memory bandwidth; machines with more cache per core may gain.
     """
 
     inner_grid: FilmGrid | None = field(default_factory=lambda: FilmGrid(180, 28))
@@ -215,7 +220,7 @@ class THDSettings:
     film_tol: float = 1e-10
     load_tol: float = 1e-6
     half_grid_start: bool = True
-    workers: int = field(default=2, repr=False)
+    workers: int = field(default=1, repr=False)
 
     def __post_init__(self) -> None:
         self._check_film_grids()
