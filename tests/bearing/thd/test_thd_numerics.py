@@ -62,7 +62,8 @@ def test_disk_map_reaches_the_wall_in_every_direction():
 def test_equilibrium_of_a_ring_pressed_by_its_groove(case_a_inputs):
     """Case A's TB outer film with the equivalent spin: the supply groove pushes the ring
     with about 15 N against a 1 N load, the equilibrium lies at an eccentricity ratio of
-    about 0.9, and the search meets the load to its tolerance (1e-6 relative)."""
+    about 0.9, and the search meets the load to its tolerance: load_tol (1e-6) of its
+    force scale, the groove's (p_g - p_a) 2 R L (23 N), as the module explains."""
     system, _, conditions = case_a_inputs
     settings = THDSettings()
     b = build_layout(system, conditions, settings).bearing("TB")
@@ -88,7 +89,10 @@ def test_equilibrium_of_a_ring_pressed_by_its_groove(case_a_inputs):
         coefficients=True,
         **speeds,
     )
-    assert np.hypot(*(sol.force + load)) <= 1e-6 * b.ring_load
+    supply = max(g.pressure - geometry.ambient_pressure for g in geometry.grooves)
+    scale = max(b.ring_load, supply * 2 * geometry.radius * geometry.length)
+    assert scale > 20.0
+    assert np.hypot(*(sol.force + load)) <= settings.load_tol * scale
     assert 0.8 < np.hypot(*sol.eccentricity) / geometry.clearance < 1.0
     # the search steps with an approximate stiffness; the coefficients it returns are
     # those of the film at the equilibrium (a fresh solve there, to round-off)
@@ -134,7 +138,9 @@ def test_warm_equilibrium_search_starts_where_it_is(case_a_inputs, monkeypatch):
         geometry, viscosity=3e-3, settings=settings, load=load, start=found, **common
     )
     assert len(calls) == 1
-    assert np.hypot(*(again.force + load)) <= 1e-6 * b.ring_load
+    supply = max(g.pressure - geometry.ambient_pressure for g in geometry.grooves)
+    scale = max(b.ring_load, supply * 2 * geometry.radius * geometry.length)
+    assert np.hypot(*(again.force + load)) <= settings.load_tol * scale
     # the same position to round-off of the film solve (tolerance 1e-10 of the residual)
     np.testing.assert_allclose(again.eccentricity, found.eccentricity, rtol=1e-9)
 

@@ -60,6 +60,7 @@ from turborotor.bearing.film.blocksolve import factor_cyclic, solve_cyclic
 __all__ = [
     "CHORD_RATE",
     "CHORD_STEPS",
+    "CHORD_TOL",
     "FilmProblem",
     "FilmWork",
     "adopt_factorisation",
@@ -82,6 +83,11 @@ _REGULARISE = 1e-8
 #: a chord step (stale factorisation) is kept if it divides the largest scaled
 #: residual by at least 1 / CHORD_RATE (see :func:`newton`)
 CHORD_RATE = 0.25
+#: chord steps go on to this share of the tolerance: a chord step leaves an error of
+#: the order of its residual (linear convergence) where a Newton step leaves its
+#: square, and a load search resolves forces to load_tol of a load that may be a
+#: thousandth of the film's force scale
+CHORD_TOL = 1e-2
 #: chord steps of one solve at most (a back-substitution and a residual cost about a
 #: tenth of a factorisation)
 CHORD_STEPS = 10
@@ -399,9 +405,9 @@ def newton(prob, work, u, tol, max_iter, min_iter=0, reuse=False, patience=-1):
     other kinematics, or of a film with a slightly different viscosity or
     clearance, :func:`adopt_factorisation`) serves as long as it contracts: chord
     steps ``u <- u - J_0^{-1} r(u)`` are kept while each cuts the largest scaled
-    residual by :data:`CHORD_RATE` or more, up to :data:`CHORD_STEPS` of them; a step
-    that does not contract enough is discarded, and Newton goes on with the
-    Jacobian at the present state.
+    residual by :data:`CHORD_RATE` or more, up to :data:`CHORD_STEPS` of them, and
+    go on to :data:`CHORD_TOL` times ``tol``; a step that does not contract enough
+    is discarded, and Newton goes on with the Jacobian at the present state.
     A chord step costs one back-substitution instead of a factorisation; the
     converged state meets the same tolerance either way.
 
@@ -428,7 +434,7 @@ def newton(prob, work, u, tol, max_iter, min_iter=0, reuse=False, patience=-1):
     it = 0
     chord = reuse and work.flags[1] == 1
     damped = 0
-    while (norm > tol or it < min_iter) and it < max_iter:
+    while (norm > (CHORD_TOL * tol if chord else tol) or it < min_iter) and it < max_iter:
         if chord and not factor_is_current(work):
             for j in range(n):
                 for k in range(m):
@@ -438,7 +444,7 @@ def newton(prob, work, u, tol, max_iter, min_iter=0, reuse=False, patience=-1):
                 for k in range(m):
                     work.u_trial[j, k] = u[j, k] + work.du[j, k]
             norm_t, merit_t = evaluate(prob, work, work.u_trial)
-            if norm_t <= tol or (norm_t <= CHORD_RATE * norm and it < CHORD_STEPS):
+            if norm_t <= CHORD_TOL * tol or (norm_t <= CHORD_RATE * norm and it < CHORD_STEPS):
                 for j in range(n):
                     for k in range(m):
                         u[j, k] = work.u_trial[j, k]

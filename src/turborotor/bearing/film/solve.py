@@ -417,18 +417,25 @@ def solve_state(
 
 
 def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
-    """Newton search for the eccentricity where the film force balances ``load``.
+    r"""Newton search for the eccentricity where the film force balances ``load``.
 
     ``F(e + d) ~ F(e) - K d = -W`` gives the step ``d = K^{-1} (F + W)``, limited to
     half the remaining clearance and halved until the imbalance falls; where the
     Newton direction does not reduce it (K nearly singular, over a groove) the
-    steepest-descent direction of ``|F + W|^2``, ``K^T (F + W)``, is tried. The
-    solves reuse the film's factorisation while it serves (chord steps,
-    :func:`~.reynolds.newton`), so K is the search direction's approximation and
-    ``run.C`` NaN (:func:`_exact_coefficients` gives the coefficients); where the
-    full step of an approximate K does not reduce the imbalance, the exact K of the
-    present state is computed and the step searched again with it. Returns
-    ``(e, u, run, steps, message)``; ``message`` is empty on success.
+    steepest-descent direction of ``|F + W|^2``, ``K^T (F + W)``, is tried.
+
+    The search stiffness K is the approximation of the first solve (from the
+    factorisation in hand, which chord steps may leave stale,
+    :func:`~.reynolds.newton`), then Broyden's secant update with each accepted
+    step ``d`` and the force change ``y`` it brought,
+
+    .. math:: K \leftarrow K + \frac{(-y - K d)\, d^T}{d^T d},
+
+    so that the steps need no linearisation; where the full step of such a K does
+    not reduce the imbalance, the exact K of the present state is computed and the
+    step searched again with it. ``run.K`` and ``run.C`` are not the coefficients
+    (:func:`_exact_coefficients` gives them). Returns ``(e, u, run, steps,
+    message)``; ``message`` is empty on success.
     """
     c_min = film.geometry.min_clearance(film.grid)
     # a zero load is met to a millionth of the film's force scale P_s R L
@@ -436,12 +443,12 @@ def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
     scale = max(float(np.hypot(*load)), 1e-6 * film.problem.p_scale * geo.radius * geo.length)
     e = e0.copy()
     u, run, steps = _solve_at(film, e, v, u, jacobian=True, reuse=True)
-    exact = False  # whether run.K is the stiffness of the present state
+    stiffness, exact = run.K.copy(), False  # exact: the stiffness of the present state
     for _ in range(max_steps):
         miss = float(np.hypot(*(run.force + load)))
         if miss <= load_tol * scale and run.converged:
             return e, u, run, steps, ""
-        directions = _directions(run, load, c_min)
+        directions = _directions(stiffness, run.force + load, c_min)
         if not directions:
             return e, u, run, steps, "the film stiffness is singular (no load capacity here)"
         accepted = None
@@ -450,9 +457,7 @@ def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
             # an approximate stiffness gets one trial: if its full step fails, the
             # exact stiffness is computed and the step searched again
             for _ in range(20 if exact else 1):
-                u_new, run_new, n = _solve_at(
-                    film, e + step, v, u, min_iter=1, jacobian=True, reuse=True
-                )
+                u_new, run_new, n = _solve_at(film, e + step, v, u, min_iter=1, reuse=True)
                 steps += n
                 if run_new.converged and np.hypot(*(run_new.force + load)) < miss:
                     accepted = step
@@ -461,22 +466,24 @@ def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
             if accepted is not None or not exact:
                 break
         if accepted is None and not exact:
-            run, exact = _exact_coefficients(film, e, v, u, run), True
+            run = _exact_coefficients(film, e, v, u, run)
+            stiffness, exact = run.K.copy(), True
             continue
         if accepted is None:
             run = film.run(e, v, u.copy())  # back to the last accepted state
             return e, u, run, steps, "no step reduced the force imbalance"
+        secant = -(run_new.force - run.force) - stiffness @ accepted
+        stiffness += np.outer(secant, accepted) / float(accepted @ accepted)
         e, u, run, exact = e + accepted, u_new, run_new, False
     return e, u, run, steps, f"no equilibrium within {max_steps} steps"
 
 
-def _directions(run: _Run, load: np.ndarray, c_min: float) -> list[np.ndarray]:
-    """Newton step (if K is regular), then steepest descent scaled to 0.1 c."""
-    residual = run.force + load
+def _directions(stiffness: np.ndarray, residual: np.ndarray, c_min: float) -> list[np.ndarray]:
+    """Newton step (if the stiffness is regular), then steepest descent scaled to 0.1 c."""
     out = []
     with contextlib.suppress(np.linalg.LinAlgError):
-        out.append(np.linalg.solve(run.K, residual))
-    descent = run.K.T @ residual
+        out.append(np.linalg.solve(stiffness, residual))
+    descent = stiffness.T @ residual
     size = float(np.hypot(*descent))
     if size > 0:
         out.append(0.1 * c_min * descent / size)

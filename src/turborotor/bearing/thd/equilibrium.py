@@ -124,15 +124,19 @@ class _Search:
         self.solution = start
 
     def evaluate(
-        self, q: np.ndarray, exact: bool = False
-    ) -> tuple[np.ndarray, np.ndarray, FilmSolution]:
-        """Imbalance, its Jacobian and the solution at q; the Jacobian from the search
-        stiffness (approximate, :func:`~turborotor.bearing.film.solve_film`'s
-        ``search_stiffness``) unless ``exact``."""
+        self, q: np.ndarray, stiffness: str | None = "search"
+    ) -> tuple[np.ndarray, np.ndarray | None, FilmSolution]:
+        """Imbalance, its Jacobian and the solution at q. The Jacobian comes from the
+        search stiffness (``"search"``: approximate, :func:`~turborotor.bearing.film.
+        solve_film`'s ``search_stiffness``), the exact one (``"exact"``) or not at
+        all (None)."""
         e, de_dq = self.map.position(q)
-        sol = self.kernel.solution(e, coefficients=exact, search_stiffness=not exact)
+        sol = self.kernel.solution(
+            e, coefficients=stiffness == "exact", search_stiffness=stiffness == "search"
+        )
         self.solution = sol
-        return (sol.force + self.w) / self.scale, -sol.K @ de_dq / self.scale, sol
+        jac = None if sol.K is None else -sol.K @ de_dq / self.scale
+        return (sol.force + self.w) / self.scale, jac, sol
 
     def met(self, miss: np.ndarray, sol: FilmSolution) -> bool:
         return sol.converged and float(np.hypot(*miss)) <= self.tol
@@ -140,12 +144,15 @@ class _Search:
     def newton(self, q: np.ndarray) -> FilmSolution | None:
         """Newton steps with backtracking from q; None if they stall.
 
-        A step of the approximate Jacobian that does not reduce the imbalance is
-        taken again with the exact one before it is shortened.
+        The Jacobian is the search stiffness's at q, then Broyden's secant update
+        with each accepted step (as in :func:`~turborotor.bearing.film.solve_film`'s
+        search); a step that does not reduce the imbalance is taken again with the
+        exact Jacobian before it is shortened. At most ``_NEWTON_STEPS`` steps are
+        accepted.
         """
         miss, jac, sol = self.evaluate(q)
-        exact = False
-        for _ in range(_NEWTON_STEPS):
+        exact, steps = False, 0
+        while steps < _NEWTON_STEPS:
             if self.met(miss, sol):
                 return sol
             try:
@@ -154,22 +161,23 @@ class _Search:
                 return None
             size = float(np.hypot(*miss))
             for _ in range(8 if exact else 1):
-                miss_t, jac_t, sol_t = self.evaluate(q + dq)
+                miss_t, _, sol_t = self.evaluate(q + dq, None)
                 if sol_t.converged and float(np.hypot(*miss_t)) < size:
                     break
                 dq *= 0.5
             else:
                 if exact:
                     return None
-                miss, jac, sol = self.evaluate(q, exact=True)
+                miss, jac, sol = self.evaluate(q, "exact")
                 exact = True
                 continue
-            q, miss, jac, sol, exact = q + dq, miss_t, jac_t, sol_t, False
+            jac = jac + np.outer(miss_t - miss - jac @ dq, dq) / float(dq @ dq)
+            q, miss, sol, exact, steps = q + dq, miss_t, sol_t, False, steps + 1
         return sol if self.met(miss, sol) else None
 
     def dogleg(self, q: np.ndarray, factor: float) -> FilmSolution:
         def residual(x):
-            miss, jac, sol = self.evaluate(x, exact=True)
+            miss, jac, sol = self.evaluate(x, "exact")
             if self.met(0.5 * miss, sol):
                 raise _DoneError
             return miss, jac
