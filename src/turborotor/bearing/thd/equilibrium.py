@@ -126,10 +126,12 @@ class _Search:
     def evaluate(
         self, q: np.ndarray, stiffness: str | None = "search"
     ) -> tuple[np.ndarray, np.ndarray | None, FilmSolution]:
-        """Imbalance, its Jacobian and the solution at q. The Jacobian comes from the
-        search stiffness (``"search"``: approximate, :func:`~turborotor.bearing.film.
-        solve_film`'s ``search_stiffness``), the exact one (``"exact"``) or not at
-        all (None)."""
+        """Imbalance, its Jacobian and the solution at q.
+
+        The Jacobian comes from the search stiffness (``"search"``: approximate, the
+        ``search_stiffness`` of :func:`~turborotor.bearing.film.solve_film`), the
+        exact one (``"exact"``) or not at all (None).
+        """
         e, de_dq = self.map.position(q)
         sol = self.kernel.solution(
             e, coefficients=stiffness == "exact", search_stiffness=stiffness == "search"
