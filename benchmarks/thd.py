@@ -8,8 +8,11 @@ Prints
   bearings, inner and outer films, thrust pads, ring conduction, coupled to
   convergence, force coefficients and the results Dataset included), the median
   and the range of a few runs, at the default grids and at the coarse film grids
-  of :data:`COARSE`; the first solve of the process, which loads the compiled
-  kernels from numba's cache, is run beforehand and not counted;
+  of :data:`COARSE`, and in the same run two baselines at the default grids:
+  without the half-grid start (``half_grid_start=False``) and with the bearings'
+  films in two threads (``workers=2``), runs of the three interleaved; the first
+  solve of the process, which loads the compiled kernels from numba's cache, is
+  run beforehand and not counted;
 - the time of the 15-speed sweep, 30 to 240 krpm in steps of 15 krpm (warm
   starts), and the iterations per speed, at both grids;
 - the time of one ring factorisation (``build_coupling``, once per operating point)
@@ -26,6 +29,7 @@ from __future__ import annotations
 import argparse
 import statistics
 import time
+from dataclasses import replace
 
 import numpy as np
 
@@ -77,20 +81,28 @@ def _grids(settings: THDSettings) -> str:
     return f"films {i.n_theta}x{i.n_z}/{o.n_theta}x{o.n_z}"
 
 
-def time_operating_point(settings: THDSettings, repeats: int = 5, label: str = "") -> None:
+def time_operating_points(cases: dict[str, THDSettings], repeats: int = 5) -> None:
+    """Cold 240 krpm points of each settings, their runs interleaved (the machine's
+    load changes over a run), medians and ranges, and each median over the first's."""
     system, oil, conditions = case_a()
-    # loads the compiled kernels
-    solve_thd(system, oil, conditions, rpm_to_rad_s(200e3), settings=settings)
-    times = []
+    for settings in cases.values():  # loads the compiled kernels
+        solve_thd(system, oil, conditions, rpm_to_rad_s(200e3), settings=settings)
+    times: dict[str, list[float]] = {label: [] for label in cases}
+    status = {}
     for _ in range(repeats):
-        start = time.perf_counter()
-        ds = solve_thd(system, oil, conditions, rpm_to_rad_s(240e3), settings=settings)
-        times.append(time.perf_counter() - start)
-    print(
-        f"one operating point, 240 krpm, cold start, {label or _grids(settings)}: median "
-        f"{statistics.median(times):.3f} s (range {min(times):.3f}-{max(times):.3f} s over "
-        f"{repeats}); {ds.attrs['status']}"
-    )
+        for label, settings in cases.items():
+            start = time.perf_counter()
+            ds = solve_thd(system, oil, conditions, rpm_to_rad_s(240e3), settings=settings)
+            times[label].append(time.perf_counter() - start)
+            status[label] = ds.attrs["status"]
+    first = statistics.median(next(iter(times.values())))
+    for label, t in times.items():
+        median = statistics.median(t)
+        print(
+            f"one operating point, 240 krpm, cold start, {label}: median {median:.3f} s "
+            f"(range {min(t):.3f}-{max(t):.3f} s over {repeats}, {median / first:.2f} x the "
+            f"first); {status[label]}"
+        )
 
 
 def time_sweep(settings: THDSettings) -> None:
@@ -100,6 +112,8 @@ def time_sweep(settings: THDSettings) -> None:
     elapsed = time.perf_counter() - start
     print(f"15-speed sweep 30-240 krpm, {_grids(settings)}: {elapsed:.2f} s; {ds.attrs['status']}")
     print("  iterations per speed:", " ".join(str(int(k)) for k in ds["iterations"].values))
+    half = ds["half_grid_iterations"].values
+    print("  before them on the half film grids:", " ".join(str(int(k)) for k in half))
     print("  seconds per speed:  ", " ".join(f"{t:.2f}" for t in ds["wall_time"].values))
 
 
@@ -167,8 +181,16 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--no-grid", action="store_true", help="skip the grid study")
     args = parser.parse_args()
-    for settings in (THDSettings(), COARSE):
-        time_operating_point(settings)
+    default = THDSettings()
+    time_operating_points(
+        {
+            _grids(default): default,
+            "no half-grid start": replace(default, half_grid_start=False),
+            "films in two threads": replace(default, workers=2),
+        }
+    )
+    time_operating_points({_grids(COARSE): COARSE})
+    for settings in (default, COARSE):
         time_sweep(settings)
     time_ring()
     if not args.no_grid:
