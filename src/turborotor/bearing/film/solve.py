@@ -472,8 +472,10 @@ def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
         if accepted is None:
             run = film.run(e, v, u.copy())  # back to the last accepted state
             return e, u, run, steps, "no step reduced the force imbalance"
-        secant = -(run_new.force - run.force) - stiffness @ accepted
-        stiffness += np.outer(secant, accepted) / float(accepted @ accepted)
+        length = float(accepted @ accepted)
+        if length > 0.0:  # a step of zero length (the same e solved again) tells nothing
+            secant = -(run_new.force - run.force) - stiffness @ accepted
+            stiffness += np.outer(secant, accepted) / length
         e, u, run, exact = e + accepted, u_new, run_new, False
     return e, u, run, steps, f"no equilibrium within {max_steps} steps"
 

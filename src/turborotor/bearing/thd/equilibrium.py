@@ -173,7 +173,8 @@ class _Search:
                 miss, jac, sol = self.evaluate(q, "exact")
                 exact = True
                 continue
-            jac = jac + np.outer(miss_t - miss - jac @ dq, dq) / float(dq @ dq)
+            if float(dq @ dq) > 0.0:
+                jac = jac + np.outer(miss_t - miss - jac @ dq, dq) / float(dq @ dq)
             q, miss, sol, exact, steps = q + dq, miss_t, sol_t, False, steps + 1
         return sol if self.met(miss, sol) else None
 

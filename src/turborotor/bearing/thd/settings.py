@@ -184,11 +184,11 @@ class THDSettings:
         Threads that solve the bearings' films side by side (their compiled
         kernels release the GIL); 1 (the default) solves them in turn. It changes
         no result, so it is left out of the settings' ``repr`` and of the results'
-        inputs hash. On the 2-core reference machine two threads were slower than
-        one (a Case A point 0.80 against 0.68 s at best of six, the sweep 7.2
-        against 5.2 s): each film solve then took about 1.5 times the CPU time, the
-        two bearings' block factorisations contending for the shared cache and
-        memory bandwidth; machines with more cache per core may gain.
+        inputs hash. On the 2-core machine of ``benchmarks/thd.py`` two threads
+        were slower than one (a Case A point 0.80 against 0.68 s at best of six,
+        the sweep 7.2 against 5.2 s): each film solve then took about 1.5 times the
+        CPU time, which points to the two factorisations contending for cache and
+        memory bandwidth; other machines may gain.
     """
 
     inner_grid: FilmGrid | None = field(default_factory=lambda: FilmGrid(180, 28))
