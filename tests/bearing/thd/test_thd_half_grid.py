@@ -13,6 +13,7 @@ from turborotor.bearing.thd.predictor import (
     half_grid_settings,
 )
 from turborotor.bearing.thd.results import GRID_STUDY_QUANTITIES
+from turborotor.bearing.thd.settings import ThermalModel
 
 
 def test_prolongation_is_bilinear_in_the_cell_centres():
@@ -52,6 +53,7 @@ def test_half_grid_settings_apply_to_even_uniform_grids_with_a_ring_grid_of_thei
         THDSettings(inner_grid=FilmGrid(180, 27)),
         THDSettings(inner_grid=FilmGrid(60, 12), outer_grid=FilmGrid(60, 12)),
         THDSettings(inner_grid=None),
+        THDSettings(thermal_model=ThermalModel.ISOTHERMAL),
     ):
         assert half_grid_settings(settings) is None
     with pytest.raises(ValueError, match="half_grid_start"):

@@ -18,9 +18,10 @@ settings' grids start from that state:
   film sits (:func:`~.films._solve`); the outer film of a pinned ring is solved at
   rest at the position the search finds, as always.
 
-The discretisation error of the half grids (Case A: up to a few per cent in K of
-the outer film, about 1 K in the film temperatures) is what the fine iterates
-remove; the result is that of the settings' grids to their tolerances.
+The discretisation error of the half grids (of the order of that of Case A's
+108 x 12 / 108 x 10 films: 5 % in K of the outer film, 1-2 K in the film
+temperatures) is what the fine iterates remove; the result is that of the
+settings' grids to their tolerances.
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ import numpy as np
 
 from turborotor.bearing.film import FilmGrid
 from turborotor.bearing.thd.layout import THDLayout
-from turborotor.bearing.thd.settings import THDSettings
+from turborotor.bearing.thd.settings import THDSettings, ThermalModel
 from turborotor.bearing.thd.state import BearingState, FilmState, THDState
 
 __all__ = ["HALF_GRID_TOLERANCES", "half_grid_settings", "refined_state"]
@@ -54,8 +55,9 @@ def _half(grid: FilmGrid | None) -> FilmGrid | None:
 
 
 def half_grid_settings(settings: THDSettings) -> THDSettings | None:
-    """The settings of the half-grid stage, or None where it does not apply."""
-    if not settings.half_grid_start:
+    """The settings of the half-grid stage, or None where it does not apply (an
+    isothermal solve, which converges in a few iterates, or grids it cannot halve)."""
+    if not settings.half_grid_start or settings.thermal_model is not ThermalModel.THD:
         return None
     if settings.ring_theta_cells is None or settings.ring_section_cells is None:
         return None

@@ -177,9 +177,10 @@ class THDSettings:
         :data:`~.predictor.HALF_GRID_TOLERANCES` first, at about a tenth of the cost
         per film solve, and the settings' grids start from its temperatures, ring,
         thrust films and film positions. The converged result is that of the
-        settings' grids either way (to the tolerances). It applies to uniform film
-        grids with even cell counts of at least 72 theta cells and a ring grid of
-        its own (``ring_theta_cells`` and ``ring_section_cells`` given).
+        settings' grids either way (to the tolerances). It applies to THD solves
+        (not isothermal ones) on uniform film grids with even cell counts of at
+        least 72 theta cells and a ring grid of its own (``ring_theta_cells`` and
+        ``ring_section_cells`` given).
     workers : int
         Threads that solve the bearings' films side by side (their compiled
         kernels release the GIL); 1 (the default) solves them in turn. It changes
