@@ -74,3 +74,21 @@ def check_jacobian():
         assert np.allclose(jac @ du.ravel(), step.ravel(), rtol=0, atol=1e-7 * np.abs(step).max())
 
     return check
+
+
+@pytest.fixture
+def case_a_inner_geometry():
+    """Case A's inner film (spec page 05): R 3 mm, L 4.3 mm, c 7.5 um, the ring bore's
+    four 20 deg axial feed grooves at 3 bar over the whole length."""
+    length = 4.3e-3
+    grooves = tuple(
+        Groove(
+            theta_start=math.radians(c - 10),
+            theta_end=math.radians(c + 10),
+            z_start=0.0,
+            z_end=length,
+            pressure=3e5,
+        )
+        for c in (45, 135, 225, 315)
+    )
+    return FilmGeometry(radius=0.003, length=length, clearance=7.5e-6, grooves=grooves)

@@ -8,7 +8,6 @@ meet the residual tolerance ``tol`` (1e-10 of the row conductance), so fields an
 forces agree to that order of the pressure and force scales.
 """
 
-import math
 from dataclasses import replace
 
 import numpy as np
@@ -16,32 +15,16 @@ import pytest
 
 from turborotor.bearing.film import (
     Cavitation,
-    FilmGeometry,
     FilmGrid,
     FilmKernel,
-    Groove,
     solve_film,
 )
 from turborotor.bearing.film.reynolds import CHORD_STEPS, newton, set_kinematics
 from turborotor.bearing.film.solve import _Film
 
-R, C_R, MU, OMEGA, L = 0.003, 7.5e-6, 6.39e-3, 25000.0, 4.3e-3
+MU, OMEGA = 6.39e-3, 25000.0  # Case A inner film at 240 krpm
 GRID = FilmGrid(72, 12)
 KW = {"viscosity": MU, "omega_journal": OMEGA, "grid": GRID, "cavitation": Cavitation.JFO}
-
-
-def _geometry() -> FilmGeometry:
-    grooves = tuple(
-        Groove(
-            theta_start=math.radians(c - 10),
-            theta_end=math.radians(c + 10),
-            z_start=0.0,
-            z_end=L,
-            pressure=3e5,
-        )
-        for c in (45, 135, 225, 315)
-    )
-    return FilmGeometry(radius=R, length=L, clearance=C_R, grooves=grooves)
 
 
 def _fresh(solution):
@@ -49,14 +32,14 @@ def _fresh(solution):
     return replace(solution, factorisation=None)
 
 
-def test_a_small_move_is_solved_by_chord_steps_alone():
+def test_a_small_move_is_solved_by_chord_steps_alone(case_a_inner_geometry):
     """A move of 1e-3 c of a film without cavitation (no active set to change, so the
     contraction is that of the conductances, about 3 |de| / h): the adopted
     factorisation serves every step (the solution's factorisation is still the
     start's, untouched), and the film is the fresh solve's. (Where a move shifts the
     JFO cavitation boundary across a cell centre, the chord step does not contract
     there and Newton takes over, as the next test shows.)"""
-    geometry = _geometry()
+    geometry = case_a_inner_geometry
     kw = {**KW, "cavitation": Cavitation.NONE}
     start = solve_film(geometry, eccentricity=(0.0, -3e-6), **kw)
     assert start.factorisation is not None
@@ -75,10 +58,10 @@ def test_a_small_move_is_solved_by_chord_steps_alone():
     )
 
 
-def test_a_factorisation_that_does_not_contract_is_replaced():
+def test_a_factorisation_that_does_not_contract_is_replaced(case_a_inner_geometry):
     """From the other side of the clearance the old factorisation is useless: the solve
     factors anew and still reaches the fresh solve's film."""
-    geometry = _geometry()
+    geometry = case_a_inner_geometry
     far = solve_film(geometry, eccentricity=(0.0, 5e-6), **KW)
     e = (1e-6, -5e-6)
     solved = solve_film(geometry, eccentricity=e, initial=far, **KW)
@@ -89,11 +72,11 @@ def test_a_factorisation_that_does_not_contract_is_replaced():
     np.testing.assert_allclose(solved.force, cold.force, rtol=0, atol=1e-8 * scale)
 
 
-def test_patience_gives_up_a_warm_start_whose_cavitation_lies_elsewhere():
+def test_patience_gives_up_a_warm_start_whose_cavitation_lies_elsewhere(case_a_inner_geometry):
     """Newton from the state of the opposite position moves the cavitated zone a few
     cells per damped step; with patience 2 it stops after two such steps (not
     converged), where without patience it goes on to the solution."""
-    geometry = _geometry()
+    geometry = case_a_inner_geometry
     far = solve_film(geometry, eccentricity=(0.0, 6e-6), **KW)
     film = _Film(
         geometry=geometry,
@@ -123,11 +106,11 @@ def test_patience_gives_up_a_warm_start_whose_cavitation_lies_elsewhere():
     np.testing.assert_allclose(warm.force, cold.force, rtol=0, atol=1e-8 * np.abs(cold.force).max())
 
 
-def test_search_stiffness_is_close_and_the_returned_coefficients_exact():
+def test_search_stiffness_is_close_and_the_returned_coefficients_exact(case_a_inner_geometry):
     """The stiffness a search steps with comes from the factorisation in hand (here two
     moves old, so approximate, and no damping); the K and C a load solve returns are
     those of a fresh solve at its equilibrium."""
-    geometry = _geometry()
+    geometry = case_a_inner_geometry
     start = solve_film(geometry, eccentricity=(0.0, -3e-6), **KW)
     step = solve_film(
         geometry, eccentricity=(2e-8, -3.02e-6), initial=start, search_stiffness=True, **KW
@@ -142,8 +125,8 @@ def test_search_stiffness_is_close_and_the_returned_coefficients_exact():
         np.testing.assert_allclose(got, want, rtol=0, atol=1e-7 * np.abs(want).max())
 
 
-def test_kernel_solution_is_the_solve_and_seed_checks_the_grid():
-    geometry = _geometry()
+def test_kernel_solution_is_the_solve_and_seed_checks_the_grid(case_a_inner_geometry):
+    geometry = case_a_inner_geometry
     start = solve_film(geometry, eccentricity=(0.0, -3e-6), **KW)
     kernel = FilmKernel(geometry, viscosity=MU, omega_journal=OMEGA, grid=GRID, tol=1e-10)
     kernel.seed(start)

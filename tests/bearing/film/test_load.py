@@ -18,25 +18,12 @@ R, C_R, MU, OMEGA = 0.003, 7.5e-6, 6.39e-3, 25000.0  # Case A inner film scale, 
 L = 4.3e-3
 
 
-def _geometry():
-    # four axial feed grooves of the ring bore at 3 bar (Case A layout)
-    grooves = tuple(
-        Groove(
-            theta_start=math.radians(c - 10),
-            theta_end=math.radians(c + 10),
-            z_start=0.0,
-            z_end=L,
-            pressure=3e5,
-        )
-        for c in (45, 135, 225, 315)
-    )
-    return FilmGeometry(radius=R, length=L, clearance=C_R, grooves=grooves)
-
-
 @pytest.mark.parametrize("model", [Cavitation.JFO, Cavitation.SWIFT_STIEBER])
 @pytest.mark.parametrize("load", [(0.0, -2.0), (0.0, -30.0), (15.0, -60.0)])
-def test_load_is_balanced_and_consistent_with_the_position_solve(model, load):
-    geometry = _geometry()
+def test_load_is_balanced_and_consistent_with_the_position_solve(
+    model, load, case_a_inner_geometry
+):
+    geometry = case_a_inner_geometry
     grid = FilmGrid(72, 12)
     kwargs = {"viscosity": MU, "omega_journal": OMEGA, "cavitation": model, "grid": grid}
     found = solve_film(geometry, load=load, **kwargs)
@@ -52,24 +39,28 @@ def test_load_is_balanced_and_consistent_with_the_position_solve(model, load):
     assert 0 < found.eccentricity_ratio < 1
 
 
-def test_zero_load_centres_a_symmetric_journal():
+def test_zero_load_centres_a_symmetric_journal(case_a_inner_geometry):
     solution = solve_film(
-        _geometry(), viscosity=MU, omega_journal=OMEGA, load=(0.0, 0.0), grid=FilmGrid(72, 12)
+        case_a_inner_geometry,
+        viscosity=MU,
+        omega_journal=OMEGA,
+        load=(0.0, 0.0),
+        grid=FilmGrid(72, 12),
     )
     # four symmetric grooves: the centred journal carries nothing; "zero" is met
     # to 1e-6 of the force scale P_s R L (load_tol times the floor of the scale)
     assert np.hypot(*solution.eccentricity) < 1e-6 * C_R
 
 
-def test_warm_start_from_a_previous_solution_takes_fewer_steps():
+def test_warm_start_from_a_previous_solution_takes_fewer_steps(case_a_inner_geometry):
     kwargs = {"viscosity": MU, "omega_journal": OMEGA, "grid": FilmGrid(72, 12)}
-    cold = solve_film(_geometry(), load=(0.0, -30.0), **kwargs)
-    warm = solve_film(_geometry(), load=(0.0, -30.3), initial=cold, **kwargs)
+    cold = solve_film(case_a_inner_geometry, load=(0.0, -30.0), **kwargs)
+    warm = solve_film(case_a_inner_geometry, load=(0.0, -30.3), initial=cold, **kwargs)
     assert warm.converged
     assert warm.iterations < cold.iterations
 
 
-def test_a_film_without_wedge_or_supply_cannot_carry_a_load_and_says_so():
+def test_a_film_without_wedge_or_supply_cannot_carry_a_load_and_says_so(case_a_inner_geometry):
     # no rotation, no squeeze, grooves at ambient pressure: p = ambient everywhere,
     # no capacity at any position (a pinned ring's outer film, spec 02). (With the
     # grooves at 3 bar the film would carry load hydrostatically.) The search must
@@ -86,7 +77,7 @@ def test_a_film_without_wedge_or_supply_cannot_carry_a_load_and_says_so():
                 z_end=g.z_end,
                 pressure=0.0,
             )
-            for g in _geometry().grooves
+            for g in case_a_inner_geometry.grooves
         ),
     )
     with pytest.raises(FilmConvergenceError, match="singular") as info:
@@ -103,9 +94,13 @@ def test_a_film_without_wedge_or_supply_cannot_carry_a_load_and_says_so():
     assert not info.value.solution.converged
 
 
-def test_a_hydrostatic_film_carries_load_without_rotation():
+def test_a_hydrostatic_film_carries_load_without_rotation(case_a_inner_geometry):
     solution = solve_film(
-        _geometry(), viscosity=MU, omega_journal=0.0, load=(0.0, -1.0), grid=FilmGrid(24, 4)
+        case_a_inner_geometry,
+        viscosity=MU,
+        omega_journal=0.0,
+        load=(0.0, -1.0),
+        grid=FilmGrid(24, 4),
     )
     # the displaced journal narrows the gap below and restricts the supply there
     assert solution.converged
