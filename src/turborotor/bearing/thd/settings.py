@@ -185,11 +185,13 @@ class THDSettings:
         Threads that solve the bearings' films side by side (their compiled
         kernels release the GIL); 1 (the default) solves them in turn. It changes
         no result, so it is left out of the settings' ``repr`` and of the results'
-        inputs hash. On the 2-core machine of ``benchmarks/thd.py`` two threads
-        were slower than one (a Case A point 0.80 against 0.68 s at best of six,
-        the sweep 7.2 against 5.2 s): each film solve then took about 1.5 times the
-        CPU time, which points to the two factorisations contending for cache and
-        memory bandwidth; other machines may gain.
+        inputs hash. On the shared 2-core machine of ``benchmarks/thd.py`` two
+        threads did not pay: the sweep 7.2-7.5 s against 5.2-6.1 s; a Case A point
+        0.80 against 0.68 s at best of six, and 1.06, 0.90 and 0.90 times one
+        thread's median in three benchmark runs (their best runs slower, 0.56-0.73
+        against 0.58 s). Each film solve took about 1.5 times the CPU time with the
+        two bearings solving at once, which points to the two factorisations
+        contending for cache and memory bandwidth; other machines may gain.
     """
 
     inner_grid: FilmGrid | None = field(default_factory=lambda: FilmGrid(180, 28))
