@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 
+import numba as nb
 import numpy as np
 
 from turborotor.bearing.film.cavitation import Cavitation
@@ -191,15 +192,28 @@ def _compute_edge_ratios(grooves, radius, length, grid, owner):
     return r_theta, r_z
 
 
+@nb.njit(cache=True, error_model="numpy", nogil=True)
 def _face_means(c: np.ndarray, mu: np.ndarray) -> tuple[np.ndarray, ...]:
-    """Clearance (arithmetic) and viscosity (harmonic) means at theta- and z-faces."""
-    c_w = np.roll(c, 1, axis=0)
-    mu_w = np.roll(mu, 1, axis=0)
-    c_thf = 0.5 * (c + c_w)
-    mu_thf = 2.0 * mu * mu_w / (mu + mu_w)
-    c_zf = np.concatenate([c[:, :1], 0.5 * (c[:, 1:] + c[:, :-1]), c[:, -1:]], axis=1)
-    inner = 2.0 * mu[:, 1:] * mu[:, :-1] / (mu[:, 1:] + mu[:, :-1])
-    mu_zf = np.concatenate([mu[:, :1], inner, mu[:, -1:]], axis=1)
+    """Clearance (arithmetic) and viscosity (harmonic) means at theta- and z-faces.
+
+    Theta-face ``j`` lies between cells ``j - 1`` (periodic) and ``j``; the z-faces
+    ``0`` and ``m`` (the film ends) take the end cell's values.
+    """
+    n, m = c.shape
+    c_thf = np.empty((n, m))
+    mu_thf = np.empty((n, m))
+    c_zf = np.empty((n, m + 1))
+    mu_zf = np.empty((n, m + 1))
+    for j in range(n):
+        w = (j - 1) % n
+        for k in range(m):
+            c_thf[j, k] = 0.5 * (c[j, k] + c[w, k])
+            mu_thf[j, k] = 2.0 * mu[j, k] * mu[w, k] / (mu[j, k] + mu[w, k])
+        c_zf[j, 0], mu_zf[j, 0] = c[j, 0], mu[j, 0]
+        for k in range(1, m):
+            c_zf[j, k] = 0.5 * (c[j, k] + c[j, k - 1])
+            mu_zf[j, k] = 2.0 * mu[j, k] * mu[j, k - 1] / (mu[j, k] + mu[j, k - 1])
+        c_zf[j, m], mu_zf[j, m] = c[j, m - 1], mu[j, m - 1]
     return c_thf, c_zf, mu_thf, mu_zf
 
 
