@@ -56,11 +56,10 @@ def _capture() -> list[tuple[tuple, dict]]:
     return calls
 
 
-def _energy_inputs(args, kwargs):
-    """What ``film_energy`` hands to ``solve_film_energy`` (as it builds them)."""
+def _flow(args, kwargs):
+    """The film's flow, as ``film_energy`` builds it."""
     layout, solution, viscosity = args
-    settings = kwargs["settings"]
-    flow = fe.FilmFlow.from_solution(
+    return fe.FilmFlow.from_solution(
         solution,
         layout.template,
         viscosity=viscosity,
@@ -68,6 +67,13 @@ def _energy_inputs(args, kwargs):
         speed_2=kwargs["speed_2"],
         land=layout.land,
     )
+
+
+def _energy_inputs(args, kwargs):
+    """What ``film_energy`` hands to ``solve_film_energy`` (as it builds them)."""
+    layout, solution, viscosity = args
+    settings = kwargs["settings"]
+    flow = _flow(args, kwargs)
     exchange = settings.cavitation_exchange
     if exchange is fe.CavitationExchange.INSULATED and settings.cavitation is Cavitation.JFO:
         flow = replace(flow, fraction=films.exchange_share(solution, settings))
@@ -124,14 +130,7 @@ def _film(args, kwargs, reps: int) -> dict[str, float]:
     sliding = kwargs["speed_1"] - kwargs["speed_2"]
     variants = {
         "energy step (film_energy)": lambda: films.film_energy(*args, **kwargs),
-        "  FilmFlow.from_solution": lambda: fe.FilmFlow.from_solution(
-            solution,
-            layout.template,
-            viscosity=viscosity,
-            speed_1=kwargs["speed_1"],
-            speed_2=kwargs["speed_2"],
-            land=layout.land,
-        ),
+        "  FilmFlow.from_solution": lambda: _flow(args, kwargs),
         "  land_dissipation": lambda: land_dissipation(
             solution, layout.template, layout.land, viscosity, sliding
         ),
