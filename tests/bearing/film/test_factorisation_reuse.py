@@ -139,3 +139,30 @@ def test_kernel_solution_is_the_solve_and_seed_checks_the_grid(case_a_inner_geom
     other = solve_film(geometry, eccentricity=(0.0, -3e-6), **{**KW, "grid": FilmGrid(36, 6)})
     with pytest.raises(ValueError, match="grid"):
         kernel.seed(other)
+
+
+def test_a_solution_on_another_grid_starts_the_solve(case_a_inner_geometry, monkeypatch):
+    """A solution on the grid of half the cells starts a solve on GRID from its state,
+    interpolated linearly, with no solve from scratch (the nested grids of a cold
+    solve are not visited): the same film as a cold solve (both meet ``tol``). A load
+    search starts from the coarse solution's state and position as well (its steps
+    may still solve from scratch where a warm solve stalls)."""
+    geometry = case_a_inner_geometry
+    e = (1.5e-6, -5e-6)
+    coarse = solve_film(geometry, eccentricity=e, **{**KW, "grid": FilmGrid(36, 6)})
+    cold = solve_film(geometry, eccentricity=e, **KW)
+
+    def no_cold_solve(*args):
+        raise AssertionError("solved from scratch")
+
+    with monkeypatch.context() as m:
+        m.setattr(_Film, "cold_solve", no_cold_solve)
+        warm = solve_film(geometry, eccentricity=e, initial=coarse, **KW)
+    assert warm.converged
+    assert cold.converged
+    assert warm.iterations <= cold.iterations
+    scale = np.abs(cold.pressure).max()
+    np.testing.assert_allclose(warm.pressure, cold.pressure, rtol=0, atol=1e-8 * scale)
+    load = (0.0, -0.9)
+    found = solve_film(geometry, load=load, initial=coarse, **KW)
+    np.testing.assert_allclose(found.force, -np.asarray(load), rtol=0, atol=1e-5)

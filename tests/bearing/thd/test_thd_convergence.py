@@ -92,8 +92,11 @@ def test_equivalent_spin_locates_the_ring(case_a_inputs, case_a_sweep):
     outer film spun at 0.01 Omega_S carries the journal load plus the ring's weight share.
 
     The film is solved again from the reported operating clearance and viscosity
-    maps; its force balances the load to the film solver's equilibrium tolerance
-    (1e-6 of the load) plus the effect of storing the maps (exact here).
+    maps; its force balances the load to ten times the equilibrium search's
+    tolerance, ``load_tol`` (1e-6) of its force scale: the load for a search of
+    solve_film, the larger of the load and the casing groove's push (p_g - p_a) 2 R L
+    for a ring near the wall (:mod:`turborotor.bearing.thd.equilibrium`, whose
+    search CB's ring takes): 16.4 N against a load of 0.124 N.
     """
     system, _, conditions = case_a_inputs
     rpm = 150e3
@@ -111,7 +114,12 @@ def test_equivalent_spin_locates_the_ring(case_a_inputs, case_a_sweep):
             grid=b.outer.grid,
         )
         imbalance = np.hypot(*(film.force + np.array([0.0, -b.ring_load])))
-        assert imbalance < 1e-5 * b.ring_load, b.name
+        push = max(g.pressure - geometry.ambient_pressure for g in geometry.grooves)
+        near_wall = film.eccentricity_ratio >= 0.98 * geometry.min_clearance(b.outer.grid) / (
+            geometry.clearance
+        )
+        scale = max(b.ring_load, push * 2 * geometry.radius * geometry.length if near_wall else 0)
+        assert imbalance < 10 * THDSettings().load_tol * scale, b.name
         # the ring at rest carries no such load: the pin does (the groove pushes it)
         assert np.hypot(*sel["ring_support_force"].values) > 0.1 * b.ring_load
 

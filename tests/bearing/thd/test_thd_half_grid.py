@@ -44,7 +44,7 @@ def test_half_grid_settings_apply_to_even_uniform_grids_with_a_ring_grid_of_thei
     assert not half.half_grid_start
     for name, value in HALF_GRID_TOLERANCES.items():
         assert getattr(half, name) == value
-    assert half.ring_theta_cells == 72
+    assert half.ring_theta_cells == 40
     assert half.max_iterations == THDSettings().max_iterations
     for settings in (
         THDSettings(half_grid_start=False),

@@ -96,8 +96,8 @@ def test_ring_theta_cells_are_checked(bad):
 
 
 def test_ring_theta_cells_default_and_accepted():
-    assert THDSettings().ring_theta_cells == 72
-    assert THDSettings().ring_n_theta == 72
+    assert THDSettings().ring_theta_cells == 40
+    assert THDSettings().ring_n_theta == 40
     assert THDSettings(ring_theta_cells=None).ring_n_theta == 180
     assert (
         THDSettings(

@@ -480,7 +480,7 @@ def test_ring_theta_none_keeps_the_old_maps(case_a_inputs, layout, setting):
     rng = np.random.default_rng(8)
     surface = rng.normal(size=(grid.n_theta, grid.n_z))
     default = build_layout(system, conditions, THDSettings(ring_section_cells=None))
-    assert default.ring_grid.n_theta == 72
+    assert default.ring_grid.n_theta == 40
     for film, old, own in zip(_films(same), _films(layout), _films(default), strict=True):
         # the axial maps do not depend on the theta cells
         for name in ("weights", "means", "shares"):

@@ -7,8 +7,10 @@ import os
 
 import numpy as np
 import pytest
+import xarray as xr
 
 from turborotor.bearing.thd import rpm_to_rad_s, thd_sweep
+from turborotor.bearing.thd.sweep import _stacked
 
 RPM = np.array([60e3, 120e3, 180e3])
 
@@ -67,3 +69,35 @@ def test_bad_speeds(case_a_inputs, speeds):
     system, oil, conditions = case_a_inputs
     with pytest.raises(ValueError, match="speeds"):
         thd_sweep(system, oil, conditions, speeds)
+
+
+def test_speeds_are_joined_as_xarray_joins_them(case_a_sweep):
+    """The sweep joins its speeds' Datasets with numpy (sweep._stacked); the result is
+    identical to xr.concat's (every variable along speed, the rest the first's)."""
+    parts = [case_a_sweep.isel(speed=[i]) for i in (0, 5, 14)]
+    expected = xr.concat(
+        parts,
+        dim="speed",
+        data_vars="all",
+        coords="minimal",
+        compat="override",
+        join="override",
+        combine_attrs="override",
+    )
+    xr.testing.assert_identical(_stacked(parts), expected)
+    # a variable without the speed dim: xr.concat itself, which stacks it along speed
+    odd = [p.assign(extra=("bearing", [1.0, 2.0])) for p in parts]
+    joined = _stacked(odd)
+    assert joined["extra"].dims == ("speed", "bearing")
+    xr.testing.assert_identical(
+        joined,
+        xr.concat(
+            odd,
+            dim="speed",
+            data_vars="all",
+            coords="minimal",
+            compat="override",
+            join="override",
+            combine_attrs="override",
+        ),
+    )

@@ -559,8 +559,9 @@ def solve_film(
     coefficients : bool
         Also compute the linearised stiffness and damping at the solution.
     initial : FilmSolution, optional
-        A previous solution on the same grid to warm-start from (its state, and for
-        a load its eccentricity).
+        A previous solution to warm-start from (its state, interpolated linearly if
+        it is on another grid, and for a load its eccentricity). A warm solve that
+        stalls is solved from scratch instead.
     tol : float
         Largest scaled mass-balance residual (relative to the pressure scale).
     max_iter : int
@@ -610,6 +611,9 @@ def solve_film(
         u0 = np.array(initial.state)
         if initial.factorisation is not None:
             adopt_factorisation(film.work, initial.factorisation)
+    elif initial is not None and initial.state is not None:
+        # a solution on other grids (a coarser one's, say): its state interpolated
+        u0 = _regrid(np.asarray(initial.state), initial.grid, grid)
     if eccentricity is not None:
         e = _pair("eccentricity", eccentricity)
         if np.hypot(*e) >= geometry.clearance:

@@ -117,7 +117,7 @@ def _solve(geometry, mu, settings: THDSettings, initial, **kwargs) -> FilmSoluti
     """
     if kwargs.get("load") is not None and initial is not None and initial.grid != kwargs["grid"]:
         # a solution on other grids (the half-grid start's): where it sits starts this one
-        initial = _start_at(geometry, mu, settings, initial.eccentricity, **kwargs)
+        initial = _start_at(geometry, mu, settings, initial.eccentricity, initial, **kwargs)
     if kwargs.get("load") is not None and initial is None:
         initial = _coarse_start(geometry, mu, settings, **kwargs)
     if kwargs.get("load") is not None and initial is None:
@@ -184,12 +184,15 @@ def _coarse_start(geometry, mu, settings: THDSettings, *, grid, **kwargs) -> Fil
         found = _solve(g_coarse, _halved(mu_field), settings, None, grid=coarse, **kwargs)
     except FilmConvergenceError:
         return None
-    return _start_at(geometry, mu, settings, found.eccentricity, grid=grid, **kwargs)
+    return _start_at(geometry, mu, settings, found.eccentricity, found, grid=grid, **kwargs)
 
 
-def _start_at(geometry, mu, settings: THDSettings, e, *, grid, **kwargs) -> FilmSolution | None:
-    """The film solved from scratch at ``e`` pulled inside its positive region (the
-    start of a load search found on other grids), or None if it does not converge."""
+def _start_at(
+    geometry, mu, settings: THDSettings, e, found: FilmSolution, *, grid, **kwargs
+) -> FilmSolution | None:
+    """The film solved at ``e`` pulled inside its positive region, warm from the
+    solution ``found`` there on other grids (the start of a load search found on
+    those), or None if it does not converge."""
     disk = DiskMap(geometry, grid)
     e = disk.position(disk.parameter(np.asarray(e, dtype=float), WARM_PULL))[0]
     speeds = {k: v for k, v in kwargs.items() if k not in ("load", "coefficients")}
@@ -200,6 +203,7 @@ def _start_at(geometry, mu, settings: THDSettings, e, *, grid, **kwargs) -> Film
         tol=settings.film_tol,
         grid=grid,
         eccentricity=e,
+        initial=found,
         **speeds,
     )
     return start if start.converged else None

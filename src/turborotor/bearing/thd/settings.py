@@ -122,13 +122,16 @@ class THDSettings:
         the films' (uniform, periodic, from theta = 0; the maps between the two grids
         share heat by overlap and carry fields linear in theta exactly, see
         :mod:`.layout`; any count, not only a divisor of the films' ``n_theta``).
-        Default 72: 5 deg cells, whose faces hold every edge of Case A's bore grooves
-        (35 and 55 deg + k 90 deg), casing groove (200, 340 deg) and thrust pads
-        (0, 70 deg + k 90 deg); every result within 0.08 % of the films' 180 cells
-        at 45 and 240 krpm, and within 0.23 % with the bore grooves moved by up to
-        4.5 deg (``docs/design/thd.md``). Below 72 the error depends more on where
-        the bore groove edges fall in the ring cells (the bore temperature drops
-        by 3-4 K within 2 deg there) than on the count. ``None``: the films'
+        Default 40: 9 deg cells, whose faces lie 1 deg from every edge of Case A's
+        bore grooves (35 and 55 deg + k 90 deg); every result within 0.16 % of the
+        films' 180 cells at 45 and 240 krpm, at half the factorisation cost of 72
+        cells. The error depends on where the bore groove edges fall in the ring
+        cells (the bore temperature drops by 3-4 K within 2 deg there) more than on
+        the count: with Case A's bore grooves moved by 1.5 to 4.5 deg it reached
+        0.65 % at 40 cells and 0.23 % at 72 (5 deg cells, whose faces hold every
+        edge of Case A's grooves and pads), so a design whose groove edges lie
+        mid-cell at 40 is better served by 72 or a count whose faces meet its edges
+        (``docs/design/thd.md``). ``None``: the films'
         theta cells (:attr:`n_theta`), the maps of the axial direction alone.
     ring_wall_clustering : float
         Radial grading of the ring grid (see :class:`~..ring_conduction.RingGrid`).
@@ -202,7 +205,7 @@ class THDSettings:
     ring_radial_cells: int = 4
     ring_main_body_cells: int = 6
     ring_section_cells: int | None = 16
-    ring_theta_cells: int | None = 72
+    ring_theta_cells: int | None = 40
     ring_wall_clustering: float = 0.5
     thrust_grid: ThrustGrid = field(default_factory=lambda: ThrustGrid(n_r=11, n_theta=51))
     cavitation: Cavitation = Cavitation.JFO

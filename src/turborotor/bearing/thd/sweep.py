@@ -70,16 +70,45 @@ def _save(ds: xr.Dataset, path: Path) -> None:
     os.replace(partial, path)
 
 
+def _stacked(results: list[xr.Dataset]) -> xr.Dataset:
+    """The speeds' Datasets along ``speed``, as ``xr.concat`` with every variable
+    along it, the other coordinates and all attributes the first's: where every
+    variable and coordinate of each has the same dims, its arrays are joined with
+    numpy directly (about a tenth of the time of ``xr.concat``'s alignment)."""
+    first = results[0]
+
+    def dims_of(ds: xr.Dataset) -> dict:
+        return {name: v.dims for name, v in ds.variables.items()}
+
+    shape = dims_of(first)
+    if not all("speed" in v.dims for v in first.data_vars.values()) or any(
+        dims_of(ds) != shape for ds in results[1:]
+    ):
+        return xr.concat(
+            results,
+            dim="speed",
+            data_vars="all",
+            coords="minimal",
+            compat="override",
+            join="override",
+            combine_attrs="override",
+        )
+
+    def joined(name: str) -> xr.Variable:
+        v = first.variables[name]
+        if "speed" not in v.dims:
+            return v
+        axis = v.dims.index("speed")
+        values = np.concatenate([ds.variables[name].values for ds in results], axis)
+        return xr.Variable(v.dims, values, v.attrs, v.encoding)
+
+    data = {name: joined(name) for name in first.data_vars}
+    coords = {name: joined(name) for name in first.coords}
+    return xr.Dataset(data, coords=coords, attrs=dict(first.attrs))
+
+
 def _concat(results: list[xr.Dataset]) -> xr.Dataset:
-    out = xr.concat(
-        results,
-        dim="speed",
-        data_vars="all",
-        coords="minimal",
-        compat="override",
-        join="override",
-        combine_attrs="override",
-    )
+    out = _stacked(results)
     converged = np.asarray(out["converged"].values, dtype=bool)
     out.attrs["converged"] = bool(np.all(converged))
     rpm = np.asarray(out["speed"].values)
