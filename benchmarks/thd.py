@@ -7,14 +7,16 @@ Prints
 - the time of one full operating point at 240 krpm from a cold start (both
   bearings, inner and outer films, thrust pads, ring conduction, coupled to
   convergence, force coefficients and the results Dataset included), the median
-  and the range of a few runs, at the default grids and at the coarse film grids
+  and the best of seven runs (the best is the cost with the least of the other
+  load on this shared machine), at the default grids and at the coarse film grids
   of :data:`COARSE`, and in the same run two baselines at the default grids:
   without the half-grid start (``half_grid_start=False``) and with the bearings'
   films in two threads (``workers=2``), runs of the three interleaved; the first
   solve of the process, which loads the compiled kernels from numba's cache, is
   run beforehand and not counted;
 - the time of the 15-speed sweep, 30 to 240 krpm in steps of 15 krpm (warm
-  starts), and the iterations per speed, at both grids;
+  starts), three runs at the default grids and one at the coarse ones, and the
+  iterations per speed;
 - the time of one ring factorisation (``build_coupling``, once per operating point)
   and one ring solve on the default ring grid and on the films' theta cells
   (``ring_theta_cells = None``), alternated, medians;
@@ -81,9 +83,12 @@ def _grids(settings: THDSettings) -> str:
     return f"films {i.n_theta}x{i.n_z}/{o.n_theta}x{o.n_z}"
 
 
-def time_operating_points(cases: dict[str, THDSettings], repeats: int = 5) -> None:
+def time_operating_points(cases: dict[str, THDSettings], repeats: int = 7) -> None:
     """Cold 240 krpm points of each settings, their runs interleaved (the machine's
-    load changes over a run), medians and ranges, and each median over the first's."""
+    load changes over a run), medians and ranges, and each median over the first's.
+
+    The best run is the cost with the least of the other load this shared machine
+    carries (which only ever adds time); the median includes that load."""
     system, oil, conditions = case_a()
     for settings in cases.values():  # loads the compiled kernels
         solve_thd(system, oil, conditions, rpm_to_rad_s(200e3), settings=settings)
@@ -99,18 +104,23 @@ def time_operating_points(cases: dict[str, THDSettings], repeats: int = 5) -> No
     for label, t in times.items():
         median = statistics.median(t)
         print(
-            f"one operating point, 240 krpm, cold start, {label}: median {median:.3f} s "
-            f"(range {min(t):.3f}-{max(t):.3f} s over {repeats}, {median / first:.2f} x the "
-            f"first); {status[label]}"
+            f"one operating point, 240 krpm, cold start, {label}: median {median:.3f} s, "
+            f"best {min(t):.3f} s (worst {max(t):.3f} s, {repeats} runs; median "
+            f"{median / first:.2f} x the first's); {status[label]}"
         )
 
 
-def time_sweep(settings: THDSettings) -> None:
+def time_sweep(settings: THDSettings, repeats: int = 1) -> None:
     system, oil, conditions = case_a()
-    start = time.perf_counter()
-    ds = thd_sweep(system, oil, conditions, rpm_to_rad_s(CASE_A_SPEEDS_RPM), settings=settings)
-    elapsed = time.perf_counter() - start
-    print(f"15-speed sweep 30-240 krpm, {_grids(settings)}: {elapsed:.2f} s; {ds.attrs['status']}")
+    elapsed = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        speeds = rpm_to_rad_s(CASE_A_SPEEDS_RPM)
+        ds = thd_sweep(system, oil, conditions, speeds, settings=settings)
+        elapsed.append(time.perf_counter() - start)
+    runs = ", ".join(f"{t:.2f}" for t in elapsed)
+    summary = f"{runs} s" if repeats == 1 else f"{runs} s (median {statistics.median(elapsed):.2f})"
+    print(f"15-speed sweep 30-240 krpm, {_grids(settings)}: {summary}; {ds.attrs['status']}")
     print("  iterations per speed:", " ".join(str(int(k)) for k in ds["iterations"].values))
     half = ds["half_grid_iterations"].values
     print("  before them on the half film grids:", " ".join(str(int(k)) for k in half))
@@ -190,8 +200,8 @@ def main() -> None:
         }
     )
     time_operating_points({_grids(COARSE): COARSE})
-    for settings in (default, COARSE):
-        time_sweep(settings)
+    time_sweep(default, repeats=3)
+    time_sweep(COARSE)
     time_ring()
     if not args.no_grid:
         grid_study()

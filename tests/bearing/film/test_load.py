@@ -13,6 +13,7 @@ from turborotor.bearing.film import (
     Groove,
     solve_film,
 )
+from turborotor.bearing.film.solve import force_scale
 
 R, C_R, MU, OMEGA = 0.003, 7.5e-6, 6.39e-3, 25000.0  # Case A inner film scale, 240 krpm
 L = 4.3e-3
@@ -28,8 +29,12 @@ def test_load_is_balanced_and_consistent_with_the_position_solve(
     kwargs = {"viscosity": MU, "omega_journal": OMEGA, "cavitation": model, "grid": grid}
     found = solve_film(geometry, load=load, **kwargs)
     assert found.converged
-    # the search stops at 1e-8 of the load (load_tol)
-    assert np.allclose(found.force, -np.array(load), rtol=0, atol=1e-8 * np.hypot(*load))
+    # the search stops at 1e-8 (load_tol) of its force scale: the larger of the load
+    # and the grooves' push (p_g - p_a) 2 R L (5.2 N here)
+    scale = force_scale(geometry, load, 0.0)
+    push = (3e5 - geometry.ambient_pressure) * 2 * geometry.radius * geometry.length
+    assert scale == pytest.approx(max(np.hypot(*load), push), rel=1e-12)
+    assert np.allclose(found.force, -np.array(load), rtol=0, atol=1e-8 * scale)
     # the same eccentricity solved directly gives the same film: both solves stop at
     # the residual tolerance (1e-10 of the row conductance; chord steps stop just
     # below it rather than at round-off), so the forces agree to that order of the
@@ -127,7 +132,9 @@ def test_equilibrium_when_the_supply_groove_outweighs_the_load(load):
         geometry, viscosity=4.3e-3, omega_journal=251.3, load=(0.0, -load), grid=FilmGrid(72, 8)
     )
     assert solution.converged
-    assert np.allclose(solution.force, [0.0, load], rtol=0, atol=1e-8 * load)
+    # balanced to load_tol (1e-8) of the search's force scale, the groove's push here
+    push = (3e5 - geometry.ambient_pressure) * 2 * geometry.radius * length
+    assert np.allclose(solution.force, [0.0, load], rtol=0, atol=1e-8 * max(load, push))
     # above the centre, against the groove (a force-map scan puts it at eps 0.9-0.95)
     assert solution.eccentricity[1] > 0
     assert 0.85 < solution.eccentricity_ratio < 0.97

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from turborotor.bearing.film import FilmGeometry, solve_film
+from turborotor.bearing.film.solve import force_scale
 from turborotor.bearing.thd import (
     CASE_A_SPEEDS_RPM,
     THDSettings,
@@ -93,10 +94,9 @@ def test_equivalent_spin_locates_the_ring(case_a_inputs, case_a_sweep):
 
     The film is solved again from the reported operating clearance and viscosity
     maps; its force balances the load to ten times the equilibrium search's
-    tolerance, ``load_tol`` (1e-6) of its force scale: the load for a search of
-    solve_film, the larger of the load and the casing groove's push (p_g - p_a) 2 R L
-    for a ring near the wall (:mod:`turborotor.bearing.thd.equilibrium`, whose
-    search CB's ring takes): 16.4 N against a load of 0.124 N.
+    tolerance, ``load_tol`` (1e-6) of its force scale: the larger of the load and
+    the casing groove's push (p_g - p_a) 2 R L (``force_scale``), 22.9 N against a
+    load of 1.01 N (TB) and 16.4 N against 0.124 N (CB).
     """
     system, _, conditions = case_a_inputs
     rpm = 150e3
@@ -114,11 +114,7 @@ def test_equivalent_spin_locates_the_ring(case_a_inputs, case_a_sweep):
             grid=b.outer.grid,
         )
         imbalance = np.hypot(*(film.force + np.array([0.0, -b.ring_load])))
-        push = max(g.pressure - geometry.ambient_pressure for g in geometry.grooves)
-        near_wall = film.eccentricity_ratio >= 0.98 * geometry.min_clearance(b.outer.grid) / (
-            geometry.clearance
-        )
-        scale = max(b.ring_load, push * 2 * geometry.radius * geometry.length if near_wall else 0)
+        scale = force_scale(geometry, (0.0, -b.ring_load), 0.0)
         assert imbalance < 10 * THDSettings().load_tol * scale, b.name
         # the ring at rest carries no such load: the pin does (the groove pushes it)
         assert np.hypot(*sel["ring_support_force"].values) > 0.1 * b.ring_load

@@ -41,7 +41,7 @@ from turborotor.bearing.film.reynolds import (
     make_work,
 )
 from turborotor.bearing.film.solution import FilmSolution
-from turborotor.bearing.film.surface import surface_fields
+from turborotor.bearing.film.surface import film_flows, surface_fields
 
 __all__ = ["FilmConvergenceError", "solve_film"]
 
@@ -236,16 +236,8 @@ def _attitude(e: np.ndarray, load: np.ndarray, rotation: float) -> float:
 
 def _flows(film: _Film) -> tuple[np.ndarray, np.ndarray, float]:
     """Side flows, groove flows and squeeze storage from the face flows of the state."""
-    prob, work = film.problem, film.work
-    r_dth = prob.radius * prob.d_theta
-    q_t, q_z = work.q_theta, work.q_z
-    width = prob.dz[None, :]  # axial cell lengths
-    outflow = (np.roll(q_t, -1, axis=0) - q_t) * width + (q_z[:, 1:] - q_z[:, :-1]) * r_dth
-    side = np.array([-q_z[:, 0].sum(), q_z[:, -1].sum()]) * r_dth
-    grooves = np.array([outflow[film.owner == i].sum() for i in range(len(film.geometry.grooves))])
-    film_cells = film.owner < 0
-    storage = float(np.sum((work.theta * work.hdot * width)[film_cells])) * r_dth
-    return side, grooves, storage
+    side, grooves, storage = film_flows(film.problem, film.work, len(film.geometry.grooves))
+    return side, grooves, float(storage)
 
 
 def _assemble(film: _Film, e, v, u, run: _Run, steps: int, coefficients: bool) -> FilmSolution:
@@ -416,6 +408,26 @@ def solve_state(
     return u, _assemble(film, e, v, u, run, steps, coefficients)
 
 
+def force_scale(geometry: FilmGeometry, load, p_scale: float) -> float:
+    r"""The force an equilibrium search measures its imbalance against, N.
+
+    .. math:: F_s = \max\left(|W|,\; (p_g - p_a)\,2 R L,\; 10^{-6} P_s R L\right),
+
+    :math:`p_g - p_a` the largest groove pressure above ambient and :math:`P_s` the
+    film's pressure scale. The film force is a difference of pressure integrals:
+    grooves at supply pressure push on the journal with forces of order
+    :math:`(p_g - p_a) 2 R L` (Case A: 8-23 N against loads of 0.05-1 N), and a
+    balance to ``load_tol`` of a load far below that would ask for a precision of
+    the force beyond the film solver's residual; a zero load without grooves is
+    met to a millionth of :math:`P_s R L`.
+    """
+    supply = max((g.pressure - geometry.ambient_pressure for g in geometry.grooves), default=0.0)
+    area = 2.0 * geometry.radius * geometry.length
+    return max(
+        float(np.hypot(*load)), supply * area, 1e-6 * p_scale * geometry.radius * geometry.length
+    )
+
+
 def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
     r"""Newton search for the eccentricity where the film force balances ``load``.
 
@@ -438,9 +450,7 @@ def _equilibrium(film: _Film, load, v, e0, u, load_tol: float, max_steps: int):
     message)``; ``message`` is empty on success.
     """
     c_min = film.geometry.min_clearance(film.grid)
-    # a zero load is met to a millionth of the film's force scale P_s R L
-    geo = film.geometry
-    scale = max(float(np.hypot(*load)), 1e-6 * film.problem.p_scale * geo.radius * geo.length)
+    scale = force_scale(film.geometry, load, film.problem.p_scale)
     e = e0.copy()
     u, run, steps = _solve_at(film, e, v, u, jacobian=True, reuse=True)
     stiffness, exact = run.K.copy(), False  # exact: the stiffness of the present state
@@ -567,7 +577,9 @@ def solve_film(
     max_iter : int
         Newton steps of the film equations per solve.
     load_tol : float
-        Relative force imbalance at which the equilibrium search stops.
+        Force imbalance at which the equilibrium search stops, relative to the
+        larger of the load and the supply grooves' push :math:`(p_g - p_a) 2 R L`
+        (:func:`force_scale`).
     max_load_steps : int
         Newton steps of the equilibrium search.
     search_stiffness : bool

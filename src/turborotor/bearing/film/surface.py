@@ -139,3 +139,33 @@ def film_loads(prob, work):
         fx -= sx * prob.cos_c[j]
         fy -= sx * prob.sin_c[j]
     return fx * r_dth, fy * r_dth, tj * r_dth * prob.radius, tb * r_dth * prob.radius
+
+
+@nb.njit(cache=True, error_model="numpy", nogil=True)
+def film_flows(prob, work, n_grooves):
+    """Side flows, groove flows and squeeze storage of the state's face flows.
+
+    The side flows leave through the ends z = 0 and z = L (positive out, m^3/s);
+    each groove supplies the net outflow of its cells (the face flows out of them
+    less those in); the storage is the squeeze term of the film cells,
+    :math:`\\sum \\vartheta\\, \\partial h / \\partial t\\, R\\,\\Delta\\theta\\,\\Delta z`.
+    Returns ``(side (2,), grooves (n_grooves,), storage)``.
+    """
+    n, m = work.p.shape
+    r_dth = prob.radius * prob.d_theta
+    q_t, q_z = work.q_theta, work.q_z
+    side = np.zeros(2)
+    grooves = np.zeros(n_grooves)
+    storage = 0.0
+    for j in range(n):
+        jp = (j + 1) % n
+        side[0] -= q_z[j, 0] * r_dth
+        side[1] += q_z[j, m] * r_dth
+        for k in range(m):
+            owner = prob.groove[j, k]
+            if owner >= 0:
+                out = (q_t[jp, k] - q_t[j, k]) * prob.dz[k] + (q_z[j, k + 1] - q_z[j, k]) * r_dth
+                grooves[owner] += out
+            else:
+                storage += work.theta[j, k] * work.hdot[j, k] * prob.dz[k] * r_dth
+    return side, grooves, storage

@@ -15,17 +15,12 @@ region where the film is positive:
 centre to the wall in that direction (:class:`DiskMap`). Every q is a position
 with a positive film, so no trial step reaches the wall. The residual is the
 force imbalance :math:`(F(e) + W) / F_s` and its Jacobian the film stiffness times
-:math:`de/dq`, with the force scale
-
-.. math:: F_s = \max\left(|W|,\; (p_g - p_a)\,2 R L\right),
-
-:math:`p_g - p_a` the largest groove pressure above ambient: a film's force is a
-difference of pressure integrals of that order (the Case A casing groove pushes
-the ring with ~15 N against a load of 0.1-1 N), so measured against |W| alone a
-balance of ``load_tol`` would ask for a precision of the force below the film
-solver's. A warm start (the previous iterate's position) is refined by Newton
-steps with backtracking; a cold one, or a Newton search that stalls, by Powell's
-dogleg method (MINPACK ``hybr``).
+:math:`de/dq`, with the force scale :math:`F_s` of solve_film's own search
+(:func:`~turborotor.bearing.film.solve.force_scale`): the larger of the load and
+the supply grooves' push :math:`(p_g - p_a)\,2 R L` (the Case A casing groove
+pushes the ring with 16-23 N against a load of 0.1-1 N). A warm start (the
+previous iterate's position) is refined by Newton steps with backtracking; a cold
+one, or a Newton search that stalls, by Powell's dogleg method (MINPACK ``hybr``).
 """
 
 from __future__ import annotations
@@ -38,6 +33,7 @@ import numpy as np
 import scipy.optimize as so
 
 from turborotor.bearing.film import FilmConvergenceError, FilmKernel, FilmSolution
+from turborotor.bearing.film.solve import force_scale
 
 __all__ = ["DiskMap", "find_equilibrium"]
 
@@ -103,9 +99,6 @@ class _Search:
     def __init__(self, geometry, mu, settings, load, grid, speeds, start) -> None:
         self.map = DiskMap(geometry, grid)
         self.w = np.asarray(load, dtype=float)
-        supply = max((g.pressure - geometry.ambient_pressure for g in geometry.grooves), default=0)
-        pushed = supply * 2.0 * geometry.radius * geometry.length
-        self.scale = max(float(np.hypot(*self.w)), pushed, 1e-12)
         self.tol = settings.load_tol
         self.kernel = FilmKernel(
             geometry,
@@ -116,6 +109,7 @@ class _Search:
             max_iter=200,
             **speeds,
         )
+        self.scale = force_scale(geometry, self.w, self.kernel.problem.p_scale)
         self.restart(start)
 
     def restart(self, start: FilmSolution) -> None:
