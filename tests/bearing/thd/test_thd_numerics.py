@@ -229,3 +229,17 @@ def test_cold_point_where_the_ring_search_used_to_stall(case_a_inputs):
     system, oil, conditions = case_a_inputs
     ds = solve_thd(system, oil, conditions, rpm_to_rad_s(120e3))
     assert ds.attrs["converged"], ds.attrs["status"]
+
+
+def test_cold_point_where_the_near_wall_search_stopped_short(case_a_inputs):
+    # With the ring on the films' theta cells and the film temperatures relaxed by
+    # 0.8, the second iterate at 45 krpm searched TB's equivalent-spin ring from a cold
+    # start on the fine grids: eight secant steps ended at 1.9e-6 of the force scale
+    # (tolerance 1e-6, about 5x per step), twice, and the dogleg then stopped at
+    # 1.1e-6 by a criterion of twice the tolerance, so the point was reported as not
+    # converged. Twelve steps, and the dogleg stopped by the criterion the search is
+    # judged by, finish it.
+    system, oil, conditions = case_a_inputs
+    settings = THDSettings(ring_theta_cells=None, relaxation=0.8)
+    ds = solve_thd(system, oil, conditions, rpm_to_rad_s(45e3), settings=settings)
+    assert ds.attrs["converged"], ds.attrs["status"]

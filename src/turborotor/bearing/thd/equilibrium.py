@@ -38,7 +38,9 @@ from turborotor.bearing.film.solve import force_scale
 __all__ = ["DiskMap", "find_equilibrium"]
 
 _MARGIN = 1.0 - 1e-6
-_NEWTON_STEPS = 8
+#: accepted Newton steps of one search: near the wall the secant-updated steps
+#: converge about 5x per step (Case A's ring at 45 krpm: 0.38 -> 2e-6 of F_s in 8)
+_NEWTON_STEPS = 12
 #: largest share of the reach at which a search starts from a given position
 WARM_PULL = 0.999
 
@@ -175,7 +177,7 @@ class _Search:
     def dogleg(self, q: np.ndarray, factor: float) -> FilmSolution:
         def residual(x):
             miss, jac, sol = self.evaluate(x, "exact")
-            if self.met(0.5 * miss, sol):
+            if self.met(miss, sol):  # the criterion the search is judged by
                 raise _DoneError
             return miss, jac
 
