@@ -3,12 +3,12 @@
 The measure is the relative change of each result when one grid is refined (the
 film grids from 180 x 28 / 180 x 26 to 252 x 44 / 252 x 42, the ring from 4 to 8
 radial cells, the bearing sections from 16 to 24 axial ring cells, the main body
-from 6 to 12 axial cells, the ring from 72 theta cells to the films' 180, the thrust
+from 6 to 12 axial cells, the ring from 40 theta cells to the films' 180, the thrust
 pad from 11 x 51 to 21 x 101 nodes), and the departure of the default from the
 solution on far finer film grids (252 x 68 / 252 x 34, the ring on their 252 theta
 cells); temperatures are compared as rises above the supply
 temperature. The issue asks for results converged to 1 %; the measured figures
-are in ``docs/design/thd.md`` (largest 0.7 %).
+are in ``docs/design/thd.md`` (largest 0.8 %).
 """
 
 from __future__ import annotations

@@ -14,9 +14,10 @@ settings' grids start from that state:
   as they are (the ring grid is the same: it is the settings' own, independent of
   the film grids, which is why a ring on the films' theta cells or sections takes
   no half-grid start);
-- each film's position: the first fine load search starts where the half grid's
-  film sits (:func:`~.films._solve`); the outer film of a pinned ring is solved at
-  rest at the position the search finds, as always.
+- each film's solution: the first fine solve of every film starts from the half
+  grid's state, interpolated, and a load search from its position
+  (:func:`~.films._solve`); the outer film of a pinned ring is solved at rest at the
+  position the search finds, as always.
 
 The discretisation error of the half grids (of the order of that of Case A's
 108 x 12 / 108 x 10 films: 5 % in K of the outer film, 1-2 K in the film
