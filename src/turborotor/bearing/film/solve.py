@@ -43,7 +43,7 @@ from turborotor.bearing.film.reynolds import (
 from turborotor.bearing.film.solution import FilmSolution
 from turborotor.bearing.film.surface import film_flows, surface_fields
 
-__all__ = ["FilmConvergenceError", "solve_film"]
+__all__ = ["FilmConvergenceError", "force_scale", "solve_film"]
 
 # the coarsest level of the nested start has at least this many cells around
 _COARSEST = 24
@@ -416,7 +416,7 @@ def force_scale(geometry: FilmGeometry, load, p_scale: float) -> float:
     :math:`p_g - p_a` the largest groove pressure above ambient and :math:`P_s` the
     film's pressure scale. The film force is a difference of pressure integrals:
     grooves at supply pressure push on the journal with forces of order
-    :math:`(p_g - p_a) 2 R L` (Case A: 8-23 N against loads of 0.05-1 N), and a
+    :math:`(p_g - p_a) 2 R L` (Case A: 5-23 N against loads of 0.05-1 N), and a
     balance to ``load_tol`` of a load far below that would ask for a precision of
     the force beyond the film solver's residual; a zero load without grooves is
     met to a millionth of :math:`P_s R L`.
