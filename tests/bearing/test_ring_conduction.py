@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 import xarray as xr
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.special import iv, ivp
 
@@ -289,6 +289,7 @@ def _random_bc(rng, shape):
     n_z=st.integers(1, 12),
     seed=st.integers(0, 2**32 - 1),
 )
+@example(n_r=1, n_theta=1, n_z=1, seed=338459)  # one cell, flows that cancel (below)
 def test_heat_flows_balance_to_round_off(n_r, n_theta, n_z, seed):
     rng = np.random.default_rng(seed)
     z_edges = np.cumsum(np.r_[0.0, rng.uniform(0.1e-3, 2e-3, n_z)])
@@ -307,8 +308,13 @@ def test_heat_flows_balance_to_round_off(n_r, n_theta, n_z, seed):
     # (cond(A) <= ~1e3 for these grids, so ~2e-13); their sum is then wrong by at most that
     # times the gross heat flow. 1e-12 leaves a margin of 5 (200 random cases give <= 6e-15);
     # a missing or doubled face would be wrong by O(1) of the gross flow.
+    # Where the flows cancel (one cell whose only exchanging face sets its temperature,
+    # say), the gross flow is itself round-off: its floor is that of one face's flow,
+    # a difference of terms G T with G up to the half cell's conductance, of the order
+    # of kappa times the ring's length.
     gross = sum(np.abs(getattr(res, f"{name}_heat")).sum() for name in bcs)
-    tol = 1e-12 * gross
+    t_max = max(float(np.max(t)) for _, t in bcs.values())
+    tol = 1e-12 * max(gross, KAPPA * (z_edges[-1] - z_edges[0]) * t_max)
     assert abs(res.balance_residual) <= tol
     # every axial slab [z_0, z_k] balances through the plane at z_k as well
     for k in range(1, grid.n_z):
