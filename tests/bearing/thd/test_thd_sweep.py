@@ -10,7 +10,7 @@ import pytest
 import xarray as xr
 
 from turborotor.bearing.thd import rpm_to_rad_s, thd_sweep
-from turborotor.bearing.thd.sweep import _stacked
+from turborotor.bearing.thd.sweep import JOIN, _stacked
 
 RPM = np.array([60e3, 120e3, 180e3])
 
@@ -75,29 +75,9 @@ def test_speeds_are_joined_as_xarray_joins_them(case_a_sweep):
     """The sweep joins its speeds' Datasets with numpy (sweep._stacked); the result is
     identical to xr.concat's (every variable along speed, the rest the first's)."""
     parts = [case_a_sweep.isel(speed=[i]) for i in (0, 5, 14)]
-    expected = xr.concat(
-        parts,
-        dim="speed",
-        data_vars="all",
-        coords="minimal",
-        compat="override",
-        join="override",
-        combine_attrs="override",
-    )
-    xr.testing.assert_identical(_stacked(parts), expected)
+    xr.testing.assert_identical(_stacked(parts), xr.concat(parts, **JOIN))
     # a variable without the speed dim: xr.concat itself, which stacks it along speed
     odd = [p.assign(extra=("bearing", [1.0, 2.0])) for p in parts]
     joined = _stacked(odd)
     assert joined["extra"].dims == ("speed", "bearing")
-    xr.testing.assert_identical(
-        joined,
-        xr.concat(
-            odd,
-            dim="speed",
-            data_vars="all",
-            coords="minimal",
-            compat="override",
-            join="override",
-            combine_attrs="override",
-        ),
-    )
+    xr.testing.assert_identical(joined, xr.concat(odd, **JOIN))

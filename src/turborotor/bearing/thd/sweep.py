@@ -70,11 +70,23 @@ def _save(ds: xr.Dataset, path: Path) -> None:
     os.replace(partial, path)
 
 
+#: how the speeds' Datasets join: every variable along speed, the other
+#: coordinates and all attributes the first's
+JOIN = {
+    "dim": "speed",
+    "data_vars": "all",
+    "coords": "minimal",
+    "compat": "override",
+    "join": "override",
+    "combine_attrs": "override",
+}
+
+
 def _stacked(results: list[xr.Dataset]) -> xr.Dataset:
-    """The speeds' Datasets along ``speed``, as ``xr.concat`` with every variable
-    along it, the other coordinates and all attributes the first's: where every
-    variable and coordinate of each has the same dims, its arrays are joined with
-    numpy directly (about a tenth of the time of ``xr.concat``'s alignment)."""
+    """The speeds' Datasets along ``speed``, as ``xr.concat`` with :data:`JOIN`:
+    where every variable and coordinate of each has the same dims, its arrays are
+    joined with numpy directly (about a tenth of the time of ``xr.concat``'s
+    alignment)."""
     first = results[0]
 
     def dims_of(ds: xr.Dataset) -> dict:
@@ -84,15 +96,7 @@ def _stacked(results: list[xr.Dataset]) -> xr.Dataset:
     if not all("speed" in v.dims for v in first.data_vars.values()) or any(
         dims_of(ds) != shape for ds in results[1:]
     ):
-        return xr.concat(
-            results,
-            dim="speed",
-            data_vars="all",
-            coords="minimal",
-            compat="override",
-            join="override",
-            combine_attrs="override",
-        )
+        return xr.concat(results, **JOIN)
 
     def joined(name: str) -> xr.Variable:
         v = first.variables[name]
