@@ -40,8 +40,16 @@ __all__ = ["HALF_GRID_TOLERANCES", "half_grid_settings", "refined_state"]
 
 #: tolerances of the half-grid stage (temperature K, position and heat relative): at
 #: about the size of the half grid's own discretisation error, below which its
-#: iterates would not bring the fine start closer
-HALF_GRID_TOLERANCES = {"temperature_tol": 0.3, "position_tol": 1e-2, "heat_tol": 1e-2}
+#: iterates would not bring the fine start closer; its load searches to 1e-3 of
+#: their force scale, a position error of order 1e-3 of the clearance at most
+#: (Case A, cold 240 krpm point: 218 film solves against 255 at the fine stage's
+#: 1e-6, the same iterations)
+HALF_GRID_TOLERANCES = {
+    "temperature_tol": 0.3,
+    "position_tol": 1e-2,
+    "heat_tol": 1e-2,
+    "load_tol": 1e-3,
+}
 
 #: fewest theta cells of a fine grid that gets a half-grid start
 MIN_THETA_CELLS = 72
