@@ -76,19 +76,30 @@ def check_jacobian():
     return check
 
 
+def _axial_grooves(centres_deg, width_deg: float, length: float, pressure: float):
+    """Grooves ``width_deg`` wide around each centre, over the whole film length."""
+    return tuple(
+        Groove(
+            theta_start=math.radians(c - 0.5 * width_deg),
+            theta_end=math.radians(c + 0.5 * width_deg),
+            z_start=0.0,
+            z_end=length,
+            pressure=pressure,
+        )
+        for c in centres_deg
+    )
+
+
+@pytest.fixture(scope="session")
+def axial_grooves():
+    """``build(centres_deg, width_deg, length, pressure)``: full-length axial grooves."""
+    return _axial_grooves
+
+
 @pytest.fixture
 def case_a_inner_geometry():
     """Case A's inner film (spec page 05): R 3 mm, L 4.3 mm, c 7.5 um, the ring bore's
     four 20 deg axial feed grooves at 3 bar over the whole length."""
     length = 4.3e-3
-    grooves = tuple(
-        Groove(
-            theta_start=math.radians(c - 10),
-            theta_end=math.radians(c + 10),
-            z_start=0.0,
-            z_end=length,
-            pressure=3e5,
-        )
-        for c in (45, 135, 225, 315)
-    )
+    grooves = _axial_grooves((45, 135, 225, 315), 20.0, length, 3e5)
     return FilmGeometry(radius=0.003, length=length, clearance=7.5e-6, grooves=grooves)

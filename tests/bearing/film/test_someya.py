@@ -16,7 +16,6 @@ from turborotor.bearing.film import (
     Cavitation,
     FilmGeometry,
     FilmGrid,
-    Groove,
     line_of_centres_stiffness,
     solve_film,
 )
@@ -32,20 +31,11 @@ GRID = FilmGrid(360, 16)  # 1 deg around, as the reference file asks
 
 
 @pytest.fixture(scope="module")
-def someya():
+def someya(axial_grooves):
     # grooves 10 deg wide at +-90 deg from the load, at ambient pressure; Reynolds
     # (Swift-Stieber) condition. Find the direction of e at |e| = 0.5 c for which the
     # film force lies along -x (the load along +x).
-    grooves = tuple(
-        Groove(
-            theta_start=math.radians(centre - 5),
-            theta_end=math.radians(centre + 5),
-            z_start=0.0,
-            z_end=L,
-            pressure=0.0,
-        )
-        for centre in (90, 270)
-    )
+    grooves = axial_grooves((90, 270), 10.0, L, 0.0)
     geometry = FilmGeometry(radius=R, length=L, clearance=C_R, grooves=grooves)
     last = {}
 
