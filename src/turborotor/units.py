@@ -15,7 +15,23 @@ import math
 import re
 from functools import lru_cache
 
-__all__ = ["UnitError", "parse_quantity", "registry"]
+import numpy as np
+
+__all__ = [
+    "RAD_S_PER_RPM",
+    "UnitError",
+    "parse_quantity",
+    "rad_s_to_hz",
+    "rad_s_to_rpm",
+    "registry",
+    "rpm_to_rad_s",
+]
+
+#: one revolution per minute in rad/s
+RAD_S_PER_RPM = 2.0 * math.pi / 60.0
+
+#: significant digits kept when a speed in rad/s is written back in rpm
+_RPM_DIGITS = 12
 
 _ROTATIONAL = re.compile(r"rad|rev|rpm|rps|deg|cycle|turn")
 _NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
@@ -62,6 +78,42 @@ def registry():
     ureg.define("krpm = 1000 * revolution / minute")
     ureg.define("um_ = micrometer")
     return ureg
+
+
+def _like(values: np.ndarray, template):
+    """``values`` as a float where ``template`` was a scalar, else as an array."""
+    return float(values) if np.ndim(template) == 0 else values
+
+
+def rpm_to_rad_s(rpm):
+    """Shaft speed in rad/s of ``rpm`` (float or array) revolutions per minute."""
+    return _like(np.asarray(rpm, dtype=float) * RAD_S_PER_RPM, rpm)
+
+
+def rad_s_to_rpm(speed):
+    """Shaft speed in rpm of ``speed`` rad/s (float or array), as a model file wrote it.
+
+    The quotient is rounded to 12 significant digits (through its decimal form), which
+    undoes the rounding of the rpm -> rad/s conversion: a file's ``"30 krpm"`` comes
+    back as exactly ``30000.0``, not 29999.999999999996, so that
+    ``ds.sel(speed=30000)`` finds it. Twelve digits lie far below any speed's meaning
+    and above the round trip's noise in the 16th.
+
+    Examples
+    --------
+    >>> rad_s_to_rpm(rpm_to_rad_s(30000.0))
+    30000.0
+    >>> rad_s_to_rpm(rpm_to_rad_s(1234.56789))
+    1234.56789
+    """
+    rpm = np.asarray(speed, dtype=float) / RAD_S_PER_RPM
+    rounded = np.array([float(f"{v:.{_RPM_DIGITS}g}") for v in rpm.ravel()]).reshape(rpm.shape)
+    return _like(rounded, speed)
+
+
+def rad_s_to_hz(speed):
+    """Rotation frequency in Hz (revolutions per second) of ``speed`` rad/s."""
+    return _like(np.asarray(speed, dtype=float) / (2.0 * math.pi), speed)
 
 
 def parse_quantity(text: str | float | int, dimension: str) -> float:
