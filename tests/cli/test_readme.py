@@ -19,8 +19,10 @@ def test_readme_python_example_runs(tmp_path, monkeypatch, capsys):
     campbell = open_dataset(tmp_path / "out" / "campbell.nc")
     assert campbell["natural_frequency"].dims == ("speed", "mode")
     assert (tmp_path / "out" / "unbalance.png").exists()
-    first_line = capsys.readouterr().out.split("]")[0]
-    printed = np.array(first_line.strip(" [\n").split(), dtype=float)
+    printed_text = capsys.readouterr().out
+    assert printed_text.split()[0] == "thd"  # the rotor analyses ran on the computed films
+    first_array = re.search(r"\[([^\]]*)\]", printed_text).group(1)
+    printed = np.array(first_array.split(), dtype=float)
     assert printed.size == 4
     assert np.all(np.diff(printed) > 0)  # ascending free-free frequencies, Hz
     thd = open_dataset(tmp_path / "out" / "thd.nc")

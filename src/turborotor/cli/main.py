@@ -8,9 +8,8 @@ traceback.
 
 from __future__ import annotations
 
-import math
 import sys
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 
 import click
@@ -24,35 +23,26 @@ __all__ = ["main"]
 EXIT_BAD_INPUT = 2
 
 
-def _progress(label: str) -> Callable[[int], Iterator[int]]:
-    """A tqdm bar on stderr over the chunks of a sweep (silent when not a terminal)."""
+class _Bars:
+    """tqdm bars on stderr, one per stage, shown from a stage's start (silent when
+    stderr is not a terminal): the :class:`~turborotor.pipeline.Progress` of the CLI."""
 
-    def bar(n: int) -> Iterator[int]:
+    def __init__(self) -> None:
+        self.bars: dict = {}
+
+    def __call__(self, stage, done: int, total: int, note: str = "") -> None:
         from tqdm import tqdm
 
-        return iter(tqdm(range(n), desc=label, unit="chunk", file=sys.stderr, disable=None))
-
-    return bar
-
-
-class _SpeedBar:
-    """A tqdm bar on stderr advanced once per finished speed (``callable(i, n, speed)``)."""
-
-    def __init__(self, label: str) -> None:
-        self.label = label
-        self.bar = None
-
-    def __call__(self, index: int, total: int, speed: float) -> None:
-        from tqdm import tqdm
-
-        if self.bar is None:
-            self.bar = tqdm(
-                total=total, desc=self.label, unit="speed", file=sys.stderr, disable=None
-            )
-        self.bar.set_postfix_str(f"{speed * 30 / math.pi / 1e3:.0f} krpm")
-        self.bar.update(1)
-        if index + 1 >= total:
-            self.bar.close()
+        bar = self.bars.get(stage)
+        if bar is None:
+            unit = "speed" if stage.value == "thd" else "chunk"
+            bar = tqdm(total=total, desc=stage.value, unit=unit, file=sys.stderr, disable=None)
+            self.bars[stage] = bar
+        if note:
+            bar.set_postfix_str(note)
+        bar.update(done - bar.n)
+        if done >= total:
+            bar.close()
 
 
 def _load(path: str) -> Turbocharger:
@@ -61,13 +51,6 @@ def _load(path: str) -> Turbocharger:
     except ModelFileError as exc:
         click.echo(f"error: {exc}", err=True)
         sys.exit(EXIT_BAD_INPUT)
-
-
-def _report(job) -> None:
-    for line in job.lines:
-        click.echo(line)
-    for path in job.files:
-        click.echo(f"  wrote {path}")
 
 
 def _guarded(run: Callable[[], object]) -> object:
@@ -79,6 +62,51 @@ def _guarded(run: Callable[[], object]) -> object:
         sys.exit(EXIT_BAD_INPUT)
 
 
+#: result files named otherwise than their stage
+_FILES = {"free_free": "modes"}
+
+_CHANGES = {
+    "thd": "  the analyses below use the computed film coefficients",
+    "calibration": "  the analyses below use the calibrated rotor",
+}
+
+
+def _run_stages(
+    model: Turbocharger, out: Path, analyses: list[str] | None, thd: Path | None = None
+) -> None:
+    """Run the pipeline's stages, and save, draw and print each as it finishes."""
+    from turborotor.cli.figures import figures
+    from turborotor.cli.summaries import summary
+    from turborotor.io import open_dataset, save_dataset
+    from turborotor.pipeline import stages
+
+    out.mkdir(parents=True, exist_ok=True)
+    thd_result = None if thd is None else open_dataset(thd)
+    results = stages(
+        model,
+        analyses,
+        store=out / "thd_parts",
+        thd_result=thd_result,
+        progress=_Bars(),
+    )
+    last = None if analyses is None else analyses[-1]
+    while True:
+        result = _guarded(lambda: next(results, None))
+        if result is None:
+            return
+        stem = _FILES.get(result.stage.value, result.stage.value)
+        files = [save_dataset(result.dataset, out / f"{stem}.nc", model)]
+        for name, figure in figures(result).items():
+            figure.savefig(out / f"{name}.png")
+            files.append(out / f"{name}.png")
+        for line in summary(result):
+            click.echo(line)
+        for path in files:
+            click.echo(f"  wrote {path}")
+        if result.stage.value in _CHANGES and result.stage.value != last:
+            click.echo(_CHANGES[result.stage.value])
+
+
 model_argument = click.argument("model", type=click.Path(dir_okay=False))
 thd_option = click.option(
     "--thd",
@@ -87,15 +115,6 @@ thd_option = click.option(
     default=None,
     help="A thd.nc from `turborotor thd`: use its computed film coefficients.",
 )
-
-
-def _with_thd(model: Turbocharger, thd: Path | None) -> Turbocharger:
-    if thd is None:
-        return model
-    from turborotor.cli.thd_jobs import with_thd_coefficients
-    from turborotor.io import open_dataset
-
-    return _guarded(lambda: with_thd_coefficients(model, open_dataset(thd)))
 
 
 out_option = click.option(
@@ -123,9 +142,7 @@ def main() -> None:
 @out_option
 def modes(model: str, out: Path) -> None:
     """Free-free modes of the bare rotor: DIR/modes.nc, model.png, modes.png."""
-    from turborotor.cli.jobs import run_free_free
-
-    _report(_guarded(lambda: run_free_free(_load(model), out)))
+    _run_stages(_load(model), out, ["free_free"])
 
 
 @main.command()
@@ -134,10 +151,7 @@ def modes(model: str, out: Path) -> None:
 @thd_option
 def campbell(model: str, out: Path, thd: Path | None) -> None:
     """Damped natural frequencies versus speed: DIR/campbell.nc, campbell.png, mode_shapes.png."""
-    from turborotor.cli.jobs import run_campbell
-
-    loaded = _with_thd(_load(model), thd)
-    _report(_guarded(lambda: run_campbell(loaded, out, _progress("campbell"))))
+    _run_stages(_load(model), out, ["campbell"], thd)
 
 
 @main.command()
@@ -146,10 +160,7 @@ def campbell(model: str, out: Path, thd: Path | None) -> None:
 @thd_option
 def unbalance(model: str, out: Path, thd: Path | None) -> None:
     """Imbalance response versus speed: DIR/unbalance.nc, unbalance.png, deflected_shapes.png."""
-    from turborotor.cli.jobs import run_unbalance
-
-    loaded = _with_thd(_load(model), thd)
-    _report(_guarded(lambda: run_unbalance(loaded, out, _progress("unbalance"))))
+    _run_stages(_load(model), out, ["unbalance"], thd)
 
 
 @main.command()
@@ -161,9 +172,7 @@ def thd(model: str, out: Path) -> None:
     Each finished speed is written to DIR/thd_parts/ at once; run again, the sweep
     resumes from what is there.
     """
-    from turborotor.cli.thd_jobs import run_thd
-
-    _report(_guarded(lambda: run_thd(_load(model), out, _SpeedBar("thd"))))
+    _run_stages(_load(model), out, ["thd"])
 
 
 @main.command()
@@ -171,9 +180,7 @@ def thd(model: str, out: Path) -> None:
 @out_option
 def calibrate(model: str, out: Path) -> None:
     """Tune the rotor to measured free-free frequencies: DIR/calibration.nc."""
-    from turborotor.cli.jobs import run_calibration
-
-    _report(_guarded(lambda: run_calibration(_load(model), out)))
+    _run_stages(_load(model), out, ["calibration"])
 
 
 @main.command()
@@ -188,31 +195,9 @@ def run(model: str, out: Path) -> None:
     calibration (whose tuned rotor the later analyses use), Campbell diagram,
     imbalance response and balance quality.
     """
-    from turborotor.cli import jobs
-    from turborotor.cli.thd_jobs import run_thd
-
     loaded = _load(model)
-    steps = {
-        "calibration": jobs.run_calibration,
-        "campbell": lambda m, o: jobs.run_campbell(m, o, _progress("campbell")),
-        "unbalance": lambda m, o: jobs.run_unbalance(m, o, _progress("unbalance")),
-        "balance": jobs.run_balance,
-    }
     click.echo(f"model {loaded.name!r} from {model}")
-    _report(_guarded(lambda: jobs.run_free_free(loaded, out)))
-    if loaded.bearing is not None:
-        job = _guarded(lambda current=loaded: run_thd(current, out, _SpeedBar("thd")))
-        _report(job)
-        loaded = job.model
-        click.echo("  the analyses below use the computed film coefficients")
-    for name in loaded.analysis.requested:
-        if name not in steps:
-            continue
-        job = _guarded(lambda name=name, current=loaded: steps[name](current, out))
-        _report(job)
-        if job.model is not None:
-            loaded = job.model
-            click.echo("  the analyses below use the calibrated rotor")
+    _run_stages(loaded, out, None)
 
 
 if __name__ == "__main__":

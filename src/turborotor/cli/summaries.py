@@ -1,0 +1,187 @@
+"""The console tables of each stage's result, read from its Dataset.
+
+:func:`summary` gives the lines the command line prints after a stage; nothing
+here computes what the Dataset does not hold.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+import xarray as xr
+
+from turborotor.pipeline import Stage, StageResult
+from turborotor.units import rad_s_to_rpm
+
+__all__ = ["summary"]
+
+_WHIRL = {1: "forward", -1: "backward", 0: "planar"}
+
+
+def _krpm(speed_rad_s) -> np.ndarray:
+    return np.asarray(rad_s_to_rpm(np.asarray(speed_rad_s, dtype=float))) / 1e3
+
+
+def _free_free(result: StageResult) -> list[str]:
+    ds = result.dataset
+    lines = [
+        f"free-free modes of {ds.attrs['body']} ({ds.attrs['body_mass'] * 1e3:.1f} g, "
+        f"{ds.attrs['n_elements']} elements)",
+        f"  {'mode':>4}  {'frequency, Hz':>14}",
+    ]
+    for mode, frequency in enumerate(ds["freefree_frequency"].values, start=1):
+        lines.append(f"  {mode:>4}  {frequency:>14,.1f}")
+    return lines
+
+
+def _calibration(result: StageResult) -> list[str]:
+    ds = result.dataset
+    verdict = "converged" if ds.attrs["converged"] else "NOT converged"
+    lines = [f"calibration of {ds.attrs['body']}: {verdict}", f"  {ds.attrs['message']}"]
+    for label, value in zip(ds["parameter"].values, ds["value"].values, strict=True):
+        lines.append(f"  {label:<32} {value:8.4f}")
+    lines.append(f"  {'mode':>4}  {'measured, Hz':>13}  {'computed, Hz':>13}  {'error, %':>9}")
+    for k in range(ds.sizes["mode"]):
+        row = ds.isel(mode=k)
+        lines.append(
+            f"  {int(row['mode']):>4}  {float(row['target_frequency']):>13,.1f}  "
+            f"{float(row['computed_frequency']):>13,.1f}  "
+            f"{100 * float(row['relative_error']):>9.3f}"
+        )
+    return lines
+
+
+def _coverage(result: StageResult, speeds: np.ndarray) -> list[str]:
+    out = []
+    for conn in result.model.system.connections:
+        table = conn.coefficients
+        if not (table.covers(float(speeds[0])) and table.covers(float(speeds[-1]))):
+            low, high = _krpm(table.speeds[[0, -1]])
+            out.append(
+                f"  note: {conn.name!r} coefficients are tabulated from {low:g} to {high:g} "
+                "krpm; outside, the end values are held"
+            )
+    return out
+
+
+def _campbell(result: StageResult) -> list[str]:
+    """The modes at the first and the last speed, each with its own whirl and shape.
+
+    Modes are ordered by frequency at each speed (not tracked across speeds), so a
+    row per mode index would mix modes where Campbell curves cross: each speed is
+    listed on its own instead.
+    """
+    ds = result.dataset
+    lines = [
+        f"damped modes at {ds.sizes['speed']} speeds "
+        f"({ds.attrs.get('unstable_modes', 0)} unstable points; status: "
+        f"{ds.attrs.get('status', '?')})"
+    ]
+    picks = [0] if ds.sizes["speed"] == 1 else [0, ds.sizes["speed"] - 1]
+    for s in picks:
+        at = ds.isel(speed=s)
+        lines.append(
+            f"  at {_krpm(at['speed_rad_s'].values):,.0f} krpm: "
+            f"{'f, Hz':>9}  {'zeta':>8}  {'whirl':>8}  shape"
+        )
+        for mode in range(ds.sizes["mode"]):
+            f = float(at["natural_frequency"].isel(mode=mode))
+            if not np.isfinite(f):
+                continue
+            zeta = float(at["damping_ratio"].isel(mode=mode))
+            whirl = _WHIRL.get(int(at["whirl"].isel(mode=mode)), "")
+            flag = "  UNSTABLE" if zeta < 0 else ""
+            lines.append(
+                f"    {mode + 1:>4} {f:>13,.0f}  {zeta:>8.4f}  {whirl:>8}  "
+                f"{at['shape'].isel(mode=mode).values}{flag}"
+            )
+    return lines + _coverage(result, result.model.analysis.campbell.speeds)
+
+
+def _node(ds: xr.Dataset, body: str, station: int) -> int:
+    hits = np.flatnonzero((ds["body"].values == body) & (ds["station"].values == station))
+    return int(hits[0])
+
+
+def _unbalance(result: StageResult) -> list[str]:
+    ds = result.dataset
+    settings = result.model.analysis.unbalance
+    lines = [
+        f"imbalance response at {ds.sizes['speed']} speeds "
+        f"(total imbalance {ds.attrs.get('imbalance_total', 0) * 1e6:.4g} g*mm)",
+        f"  {'station':<18} {'max x, um':>10} {'max y, um':>10} {'at, krpm':>9}",
+    ]
+    krpm = _krpm(ds["speed_rad_s"].values)
+    for ref in settings.output_stations:
+        amp = ds["amplitude"].isel(node=_node(ds, ref.body, ref.station)).values
+        s = int(np.argmax(amp.max(axis=1)))
+        lines.append(
+            f"  {ref.body + ' ' + str(ref.station):<18} {amp[:, 0].max() * 1e6:>10.3f} "
+            f"{amp[:, 1].max() * 1e6:>10.3f} {krpm[s]:>9.1f}"
+        )
+    if "within_allowed" in ds.attrs:
+        body, station = ds.attrs["allowed_station"].split(":")
+        peak, limit = ds.attrs["max_amplitude_at_allowed_station"], ds.attrs["allowed_amplitude"]
+        verdict = "within" if ds.attrs["within_allowed"] else "EXCEEDS"
+        lines.append(
+            f"  {body} {station}: max {peak * 1e6:.2f} um 0-pk {verdict} "
+            f"the allowed {limit * 1e6:.1f} um"
+        )
+    return lines + _coverage(result, settings.speeds)
+
+
+def _balance(result: StageResult) -> list[str]:
+    ds = result.dataset
+    e_lim, u_lim = float(ds["e_lim"]), float(ds["U_lim"])
+    return [
+        f"balance quality G{ds.attrs['grade_mm_s']:g} at "
+        f"{_krpm(ds.attrs['speed_rad_s']):g} krpm, m = {ds.attrs['rotor_mass_kg'] * 1e3:.1f} g",
+        f"  e_lim = {e_lim * 1e6:.3f} um, U_lim = {u_lim * 1e6:.4f} g*mm, "
+        f"adjusted {float(ds['U_lim_adjusted']) * 1e6:.4f} g*mm",
+        f"  the model's imbalances total {float(ds['model_imbalance']) * 1e6:.4f} g*mm",
+    ]
+
+
+def _thd(result: StageResult) -> list[str]:
+    ds = result.dataset
+    lines = [
+        f"bearing THD at {ds.sizes['speed']} speeds: {ds.attrs.get('status', '?')}",
+        f"  {'krpm':>6} {'bearing':>7} {'T_i mean':>8} {'T_i max':>8} {'c_i, um':>8} "
+        f"{'mu_i, cP':>8} {'P_i, W':>7} {'P_th, W':>7} {'Q_i, l/min':>10} {'C_MIN, um':>9} ok",
+    ]
+    columns = [
+        ("inner_temperature_mean", 1.0, 8, 1),
+        ("inner_temperature_max", 1.0, 8, 1),
+        ("inner_clearance", 1e6, 8, 3),
+        ("inner_viscosity", 1e3, 8, 3),
+        ("drag_power_inner", 1.0, 7, 1),
+        ("drag_power_thrust", 1.0, 7, 1),
+        ("flow_inner", 6e4, 10, 4),
+        ("thrust_c_min", 1e6, 9, 2),
+    ]
+    converged = np.asarray(ds["converged"].values, dtype=bool)
+    for s, speed in enumerate(_krpm(ds["speed_rad_s"].values)):
+        for b, name in enumerate(ds["bearing"].values):
+            cells = []
+            for var, scale, width, digits in columns:
+                value = float(ds[var].isel(speed=s, bearing=b)) * scale if var in ds else np.nan
+                cells.append(f"{value:>{width}.{digits}f}")
+            ok = "yes" if converged[s] else "NO"
+            lines.append(f"  {speed:>6.0f} {name:>7} {' '.join(cells)} {ok}")
+    return lines
+
+
+_SUMMARIES: dict[Stage, Callable[[StageResult], list[str]]] = {
+    Stage.FREE_FREE: _free_free,
+    Stage.THD: _thd,
+    Stage.CALIBRATION: _calibration,
+    Stage.CAMPBELL: _campbell,
+    Stage.UNBALANCE: _unbalance,
+    Stage.BALANCE: _balance,
+}
+
+
+def summary(result: StageResult) -> list[str]:
+    """The lines printed after one finished stage."""
+    return _SUMMARIES[result.stage](result)
