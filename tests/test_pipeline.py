@@ -53,7 +53,7 @@ def test_unknown_analysis_is_refused_by_name():
 
 def test_a_missing_analysis_section_names_the_section():
     text = SIMPLE.read_text().split("[analysis.campbell]")[0]
-    with pytest.raises(ModelFileError, match="analysis.campbell"):
+    with pytest.raises(ModelFileError, match=r"analysis\.campbell"):
         run(parse_model(text, path="cut.toml"), ["campbell"])
 
 
@@ -61,7 +61,7 @@ def test_progress_is_told_at_the_start_and_at_the_end_of_each_stage():
     calls = []
     run(load_model(SIMPLE), ["campbell"], progress=lambda *a: calls.append(a))
     assert calls[0][:2] == (Stage.CAMPBELL, 0)
-    stage, done, total, *_ = calls[-1]
+    _, done, total, *_ = calls[-1]
     assert done == total > 1
     assert [c[1] for c in calls] == list(range(total + 1))
 

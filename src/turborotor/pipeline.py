@@ -45,6 +45,7 @@ __all__ = [
     "Progress",
     "Stage",
     "StageResult",
+    "check_thd_result",
     "coefficient_provenance",
     "run",
     "stages",
@@ -139,6 +140,31 @@ def with_thd_coefficients(
     except ValueError as exc:
         raise ModelFileError(_source_path(model), "films", str(exc)) from None
     return dataclasses.replace(model, system=system)
+
+
+def check_thd_result(model: Turbocharger, thd: xr.Dataset) -> None:
+    """Refuse a THD result that was not computed from this model's bearing inputs.
+
+    The result's ``inputs_hash`` is the fingerprint of the bearing system, oil,
+    operating conditions and settings it was solved for; a model with a
+    ``[bearing]`` section must give the same. (A model without one cannot be
+    checked; its film names are still matched by :func:`with_thd_coefficients`.)
+    """
+    from turborotor.bearing.thd import THDSettings
+    from turborotor.bearing.thd.results import inputs_fingerprint
+
+    b = model.bearing
+    if b is None:
+        return
+    expected = inputs_fingerprint(b.system, b.lubricant, b.conditions, b.settings or THDSettings())
+    found = thd.attrs.get("inputs_hash")
+    if found != expected:
+        raise ModelFileError(
+            _source_path(model),
+            "bearing",
+            f"the THD result was computed from other bearing inputs (fingerprint {found!r}; "
+            f"this model's is {expected!r}): run `turborotor thd` on this model",
+        )
 
 
 def _chunked(
@@ -353,6 +379,7 @@ def stages(
     progress = progress or _silent
     films_from = thd_result
     if thd_result is not None:
+        check_thd_result(model, thd_result)
         model = with_thd_coefficients(model, thd_result, allow_unconverged=allow_unconverged)
     for stage in _stage_names(analyses, model):
         if stage is Stage.THD:

@@ -98,3 +98,31 @@ def test_thd_without_bearing_section_exits_2(tmp_path):
     result = CliRunner().invoke(main, ["thd", str(model), "--out", str(tmp_path)])
     assert result.exit_code == 2
     assert "no [bearing] section" in result.output
+
+
+def test_placeholder_tables_are_named_and_a_foreign_thd_result_is_refused(
+    two_speed_model, tmp_path
+):
+    runner = CliRunner()
+    result = runner.invoke(main, ["thd", str(two_speed_model), "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    placeholder = runner.invoke(
+        main, ["campbell", str(two_speed_model), "--out", str(tmp_path / "p")]
+    )
+    assert placeholder.exit_code == 0, placeholder.output
+    assert "use the model file's film coefficient tables" in placeholder.output
+    assert open_dataset(tmp_path / "p" / "campbell.nc").attrs["coefficient_source"] == "model_file"
+    # the same bearing with another supply temperature: the THD result is not its own
+    other = tmp_path / "other.toml"
+    text = two_speed_model.read_text()
+    assert 'supply_temperature = "120 degC"' in text
+    other.write_text(
+        text.replace('supply_temperature = "120 degC"', 'supply_temperature = "90 degC"')
+    )
+    refused = runner.invoke(
+        main,
+        ["campbell", str(other), "--out", str(tmp_path / "o"), "--thd", str(tmp_path / "thd.nc")],
+    )
+    assert refused.exit_code == 2
+    assert "computed from other bearing inputs" in refused.output
+    assert "Traceback" not in refused.output

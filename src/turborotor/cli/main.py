@@ -53,13 +53,43 @@ def _load(path: str) -> Turbocharger:
         sys.exit(EXIT_BAD_INPUT)
 
 
+def _refuse(message: str) -> None:
+    click.echo(f"error: {message}", err=True)
+    sys.exit(EXIT_BAD_INPUT)
+
+
 def _guarded(run: Callable[[], object]) -> object:
     """Run a job; a model that lacks what the command needs exits 2 with its message."""
     try:
         return run()
     except ModelFileError as exc:
-        click.echo(f"error: {exc}", err=True)
-        sys.exit(EXIT_BAD_INPUT)
+        _refuse(str(exc))
+
+
+def _writable(out: Path) -> None:
+    """Create ``out`` or refuse, in one line, a folder that cannot be written."""
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / ".turborotor-write-test"
+        probe.touch()
+        probe.unlink()
+    except OSError as exc:
+        _refuse(f"--out {out}: cannot write results there ({exc.strerror or exc})")
+
+
+def _thd_result(path: Path | None):
+    """The THD result of ``--thd``, or a one-line refusal of a file that is not one."""
+    if path is None:
+        return None
+    from turborotor.io import open_dataset
+
+    try:
+        ds = open_dataset(path)
+    except (OSError, ValueError) as exc:
+        _refuse(f"--thd {path}: not a netCDF result file ({type(exc).__name__})")
+    if ds.attrs.get("analysis") != "thd" and "K_inner" not in ds:
+        _refuse(f"--thd {path}: not a THD result (thd.nc of `turborotor thd`)")
+    return ds
 
 
 #: result files named otherwise than their stage
@@ -72,21 +102,26 @@ _CHANGES = {
 
 
 def _run_stages(
-    model: Turbocharger, out: Path, analyses: list[str] | None, thd: Path | None = None
+    model: Turbocharger,
+    out: Path,
+    analyses: list[str] | None,
+    thd: Path | None = None,
+    *,
+    allow_unconverged: bool = False,
 ) -> None:
     """Run the pipeline's stages, and save, draw and print each as it finishes."""
     from turborotor.cli.figures import figures
     from turborotor.cli.summaries import summary
-    from turborotor.io import open_dataset, save_dataset
+    from turborotor.io import save_dataset
     from turborotor.pipeline import stages
 
-    out.mkdir(parents=True, exist_ok=True)
-    thd_result = None if thd is None else open_dataset(thd)
+    _writable(out)
     results = stages(
         model,
         analyses,
         store=out / "thd_parts",
-        thd_result=thd_result,
+        thd_result=_thd_result(thd),
+        allow_unconverged=allow_unconverged,
         progress=_Bars(),
     )
     last = None if analyses is None else analyses[-1]
@@ -108,6 +143,12 @@ def _run_stages(
 
 
 model_argument = click.argument("model", type=click.Path(dir_okay=False))
+unconverged_option = click.option(
+    "--allow-unconverged",
+    "allow_unconverged",
+    is_flag=True,
+    help="Let the rotor analyses use the last iterates of THD speeds that did not converge.",
+)
 thd_option = click.option(
     "--thd",
     "thd",
@@ -149,18 +190,20 @@ def modes(model: str, out: Path) -> None:
 @model_argument
 @out_option
 @thd_option
-def campbell(model: str, out: Path, thd: Path | None) -> None:
+@unconverged_option
+def campbell(model: str, out: Path, thd: Path | None, allow_unconverged: bool) -> None:
     """Damped natural frequencies versus speed: DIR/campbell.nc, campbell.png, mode_shapes.png."""
-    _run_stages(_load(model), out, ["campbell"], thd)
+    _run_stages(_load(model), out, ["campbell"], thd, allow_unconverged=allow_unconverged)
 
 
 @main.command()
 @model_argument
 @out_option
 @thd_option
-def unbalance(model: str, out: Path, thd: Path | None) -> None:
+@unconverged_option
+def unbalance(model: str, out: Path, thd: Path | None, allow_unconverged: bool) -> None:
     """Imbalance response versus speed: DIR/unbalance.nc, unbalance.png, deflected_shapes.png."""
-    _run_stages(_load(model), out, ["unbalance"], thd)
+    _run_stages(_load(model), out, ["unbalance"], thd, allow_unconverged=allow_unconverged)
 
 
 @main.command()
@@ -186,7 +229,8 @@ def calibrate(model: str, out: Path) -> None:
 @main.command()
 @model_argument
 @out_option
-def run(model: str, out: Path) -> None:
+@unconverged_option
+def run(model: str, out: Path, allow_unconverged: bool) -> None:
     """Every analysis the model file asks for, in order.
 
     Free-free modes always; the bearing THD analysis where the file has a
@@ -197,7 +241,7 @@ def run(model: str, out: Path) -> None:
     """
     loaded = _load(model)
     click.echo(f"model {loaded.name!r} from {model}")
-    _run_stages(loaded, out, None)
+    _run_stages(loaded, out, None, allow_unconverged=allow_unconverged)
 
 
 if __name__ == "__main__":

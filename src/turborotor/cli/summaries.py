@@ -65,6 +65,17 @@ def _coverage(result: StageResult, speeds: np.ndarray) -> list[str]:
     return out
 
 
+def _films_note(result: StageResult) -> list[str]:
+    """A warning where a model that can compute its film coefficients used the file's."""
+    source = result.dataset.attrs.get("coefficient_source")
+    if source != "model_file" or result.model.bearing is None:
+        return []
+    return [
+        "  warning: these results use the model file's film coefficient tables, not the "
+        "bearing THD's; `turborotor run` computes them, or pass --thd DIR/thd.nc"
+    ]
+
+
 def _campbell(result: StageResult) -> list[str]:
     """The modes at the first and the last speed, each with its own whirl and shape.
 
@@ -73,10 +84,15 @@ def _campbell(result: StageResult) -> list[str]:
     listed on its own instead.
     """
     ds = result.dataset
+    unstable = int(ds.attrs.get("unstable_modes", 0))
+    verdict = (
+        "every mode stable at every speed"
+        if unstable == 0
+        else f"{unstable} (speed, mode) points UNSTABLE"
+    )
     lines = [
-        f"damped modes at {ds.sizes['speed']} speeds "
-        f"({ds.attrs.get('unstable_modes', 0)} unstable points; status: "
-        f"{ds.attrs.get('status', '?')})"
+        f"damped modes at {ds.sizes['speed']} speeds: {verdict} "
+        f"(eigenvalue solver: {ds.attrs.get('status', '?')})"
     ]
     picks = [0] if ds.sizes["speed"] == 1 else [0, ds.sizes["speed"] - 1]
     for s in picks:
@@ -91,12 +107,13 @@ def _campbell(result: StageResult) -> list[str]:
                 continue
             zeta = float(at["damping_ratio"].isel(mode=mode))
             whirl = _WHIRL.get(int(at["whirl"].isel(mode=mode)), "")
-            flag = "  UNSTABLE" if zeta < 0 else ""
+            # the dataset's criterion, so that console, figures and files agree
+            flag = "" if bool(at["stable"].isel(mode=mode)) else "  UNSTABLE"
             lines.append(
                 f"    {mode + 1:>4} {f:>13,.0f}  {zeta:>8.4f}  {whirl:>8}  "
                 f"{at['shape'].isel(mode=mode).values}{flag}"
             )
-    return lines + _coverage(result, result.model.analysis.campbell.speeds)
+    return lines + _coverage(result, result.model.analysis.campbell.speeds) + _films_note(result)
 
 
 def _node(ds: xr.Dataset, body: str, station: int) -> int:
@@ -128,7 +145,7 @@ def _unbalance(result: StageResult) -> list[str]:
             f"  {body} {station}: max {peak * 1e6:.2f} um 0-pk {verdict} "
             f"the allowed {limit * 1e6:.1f} um"
         )
-    return lines + _coverage(result, settings.speeds)
+    return lines + _coverage(result, settings.speeds) + _films_note(result)
 
 
 def _balance(result: StageResult) -> list[str]:
