@@ -87,7 +87,8 @@ def test_sag_of_a_simply_supported_shaft_under_its_weight():
         8 * kappa * shear_modulus * area
     )
     assert -q[4 * 10 + 1] == pytest.approx(expected, rel=1e-3)
-    assert q[4 * 0 + 1] == 0.0 and q[4 * 20 + 1] == 0.0
+    assert q[4 * 0 + 1] == 0.0
+    assert q[4 * 20 + 1] == 0.0
     np.testing.assert_array_equal(q[0::4], 0.0)  # nothing moves sideways
     # the consistent load of a unit y translation is the body's weight
     mats = body_matrices(body)
@@ -118,8 +119,10 @@ def test_case_b_estimate_places_journals_rings_and_loads():
     for label in ("TB", "CB"):
         journal, ring = est.journal_position[label], est.ring_position[label]
         # rotation x -> y with gravity along -y: both films sit below and to +x
-        assert journal[1] < ring[1] < 0 and ring[0] > 0
-        assert 0 < est.journal_eccentricity[label] < 1 and 0 < est.ring_eccentricity[label] < 1
+        assert journal[1] < ring[1] < 0
+        assert ring[0] > 0
+        assert 0 < est.journal_eccentricity[label] < 1
+        assert 0 < est.ring_eccentricity[label] < 1
     # the journals' displacement is the vector sum there (the sag is zero at supports)
     q = est.displacement.reshape(-1, 4)
     np.testing.assert_allclose(q[37, :2], est.journal_position["TB"], rtol=1e-12)
