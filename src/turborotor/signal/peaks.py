@@ -18,14 +18,19 @@ The rules, applied in this order to the Hann amplitude spectrum ``A_k`` of
    estimated (:func:`~turborotor.signal.spectrum.estimate_tones`); an estimate that
    ends within one bin of a larger one is dropped and the rest refitted.
 5. **Floors.** A tone is kept when its *estimated* amplitude is at least
-   ``rel_floor`` times the largest estimated amplitude (default 0.01, i.e. -40 dB,
-   which is above the noise of a converged transient and far below any SSV that
-   matters) and above ``abs_floor`` (units of the signal, default 0). The floors
-   act on estimated amplitudes, so a tone's standing does not depend on where it
-   falls between bins; to let no tone that passes rule 5 be missed at rule 3,
-   candidates are pre-screened at ``|W(1/2)| rel_floor`` of the largest bin (the
-   worst scalloping). A relative floor alone ranks even pure noise: set
-   ``abs_floor`` where a signal may carry no vibration at all.
+   ``rel_floor`` times the reference ``A_ref`` (default 0.01, i.e. -40 dB, which is
+   above the noise of a converged transient and far below any SSV that matters),
+   above ``abs_floor`` (units of the signal, default 0) and above ``1e-12`` of the
+   segment's largest absolute value (the samples' 64-bit rounding, ~1e-16 of their
+   magnitude and ~1e-14 after the transform, is never a tone). ``A_ref`` is the
+   largest of the estimated amplitudes and of the spectrum at any bin, so that the
+   skirt of a large component outside the band (0 Hz drift, a tone on bin 1) is not
+   ranked against itself. The floors act on estimated amplitudes, so a tone's
+   standing does not depend on where it falls between bins; to let no tone that
+   passes rule 5 be missed at rule 3, candidates are pre-screened at
+   ``|W(1/2)| rel_floor`` of the largest bin (the worst scalloping). A relative
+   floor alone ranks even pure noise: set ``abs_floor`` where a segment may carry
+   no vibration at all.
 
 The classification of the kept tones into 1X, SSV and supersynchronous components
 (the fields ``tol_1x_bins``, ``max_ssv``, ``max_super``) is
@@ -47,6 +52,9 @@ from turborotor.signal.spectrum import (
 )
 
 __all__ = ["PeakRules", "Tones", "find_tones"]
+
+#: amplitudes below this fraction of the segment's largest |sample| are rounding
+_ROUNDING = 1e-12
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -135,7 +143,7 @@ def _candidates(A: np.ndarray, rules: PeakRules, window: Window) -> np.ndarray:
     if k.size == 0:
         return k
     screen = abs(window_response(window, 2 * (n_bins - 1), 0.5)) * rules.rel_floor
-    k = k[A[k] >= screen * A[k].max()]
+    k = k[A[k] >= screen * A.max()]
     kept: list[int] = []
     for kk in k[np.argsort(-A[k], kind="stable")]:
         if all(abs(kk - q) >= rules.min_separation for q in kept):
@@ -190,12 +198,15 @@ def find_tones(
     if not np.all(np.isfinite(x)):
         raise ValueError("the segment holds non-finite values")
     df = fs / x.size
-    bins = _candidates(amplitude_spectrum(x, fs, window=window), rules, window)
+    A = amplitude_spectrum(x, fs, window=window)
+    bins = _candidates(A, rules, window)
     freqs, Z = estimate_tones(x, fs, bins, window=window, n_iter=rules.n_iter)
     freqs, Z = _distinct(x, fs, freqs, Z, window)
     amp = np.abs(Z)
     if amp.size:
-        keep = (amp >= rules.rel_floor * amp.max()) & (amp > rules.abs_floor)
+        a_ref = max(amp.max(), A.max())
+        floor = max(rules.abs_floor, _ROUNDING * np.abs(x).max())
+        keep = (amp >= rules.rel_floor * a_ref) & (amp > floor)
         freqs, Z, amp = freqs[keep], Z[keep], amp[keep]
     order = np.argsort(freqs)
     return Tones(

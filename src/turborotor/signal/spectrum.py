@@ -54,6 +54,7 @@ References
 from __future__ import annotations
 
 import enum
+from functools import lru_cache
 
 import numpy as np
 import scipy.signal
@@ -79,14 +80,19 @@ class Window(enum.Enum):
 
 
 def window_samples(window: Window, n: int) -> np.ndarray:
-    """The ``n`` window weights ``w_n``, shape (n,)."""
+    """The ``n`` window weights ``w_n``, shape (n,), read-only."""
     if n < 8:
         raise ValueError(f"a spectrum needs at least 8 samples, got {n}")
-    if window is Window.HANN:
-        return scipy.signal.get_window("hann", n, fftbins=True)
-    if window is Window.RECTANGULAR:
-        return np.ones(n)
-    raise ValueError(f"unknown window {window!r}")
+    if not isinstance(window, Window):
+        raise ValueError(f"unknown window {window!r}")
+    return _window(window, int(n))
+
+
+@lru_cache(maxsize=16)
+def _window(window: Window, n: int) -> np.ndarray:
+    w = scipy.signal.get_window("hann", n, fftbins=True) if window is Window.HANN else np.ones(n)
+    w.flags.writeable = False
+    return w
 
 
 def frequencies(n: int, fs: float) -> np.ndarray:
@@ -205,11 +211,15 @@ def fit_sinusoids(
     lead = x.shape[:-1]
     if freqs.size == 0:
         return np.zeros((*lead, 0), dtype=complex)
-    sw = np.sqrt(window_samples(window, n))
+    if not np.all((freqs > 0.0) & (freqs < 0.5 * fs)):
+        raise ValueError(f"fitted frequencies must lie in (0, {0.5 * fs}) Hz, got {freqs}")
+    w = window_samples(window, n)
     arg = 2.0 * np.pi * np.outer(np.arange(n) / fs, freqs)
     basis = np.concatenate([np.ones((n, 1)), np.cos(arg), -np.sin(arg)], axis=1)
-    rhs = x.reshape(-1, n).T
-    coef, *_ = np.linalg.lstsq(basis * sw[:, None], rhs * sw[:, None], rcond=None)
+    # normal equations: the basis is near-orthogonal for tones a bin or more apart
+    # (Gram condition number ~10), and a (2J+1)^2 solve is far cheaper than a QR
+    wb = basis * w[:, None]
+    coef = np.linalg.solve(wb.T @ basis, wb.T @ x.reshape(-1, n).T)
     J = freqs.size
     Z = coef[1 : 1 + J] + 1j * coef[1 + J :]
     return Z.T.reshape(*lead, J)
@@ -223,10 +233,10 @@ def _tone_signal(n: int, fs: float, freqs: np.ndarray, Z: np.ndarray) -> np.ndar
 
 def _offset_near(Zk: np.ndarray, k: int, window: Window) -> tuple[int, float]:
     """Peak bin among ``k - 1 .. k + 1`` of ``|Zk|`` and the tone's offset from it."""
-    k_top = Zk.size - 2
-    k = int(np.clip(k, 1, k_top))
+    k_top = Zk.size - 3
+    k = int(np.clip(k, 2, k_top))
     k = k - 1 + int(np.argmax(np.abs(Zk[k - 1 : k + 2])))
-    k = int(np.clip(k, 1, k_top))
+    k = int(np.clip(k, 2, k_top))
     return k, float(interpolate_offset(Zk[k - 1], Zk[k], Zk[k + 1], window))
 
 
@@ -247,7 +257,7 @@ def estimate_tones(
     fs : float
         Sample rate, Hz.
     bins : ndarray of int, shape (J,)
-        Peak bins of :func:`amplitude_spectrum`, in [1, n // 2 - 1], at least
+        Peak bins of :func:`amplitude_spectrum`, in [2, n // 2 - 2], at least
         2 bins apart (two tones closer than the main lobe are not resolved).
     window : Window
     n_iter : int
