@@ -13,8 +13,11 @@ of its samples' times. :func:`sliding_windows` returns the windows in the layout
 a stepped run-up (a ``speed`` dim, local ``time`` from 0), so that the spectra,
 components and total motion of the stepped run-up apply to it unchanged;
 :func:`spectrogram` is the waterfall of those windows. A window's spectrum smears
-1X over the speed change within it, ``Delta Omega / 2 pi`` Hz: choose ``L`` so
-that this stays within a bin or two.
+1X over the speed change within it, ``Delta Omega / 2 pi`` Hz, and a tone whose
+frequency sweeps at the rate ``r`` (Hz/s) reads low, by the factor
+``|sum_n w_n e^{i pi r tau_n^2}| / sum_n w_n`` (``tau_n`` from the window's centre;
+0.92 for Hann over a sweep of 3.4 bins): choose ``L`` so that the sweep
+``r L^2 / f_s^2`` stays within a bin or two.
 """
 
 from __future__ import annotations
