@@ -11,19 +11,6 @@ from turborotor.units import rad_s_to_rpm
 #: samples per retained segment, as the source keeps (2,048 of 5,000 steps)
 N = 2048
 
-#: shaft frequency (Hz) and samples per revolution: 500-4000 Hz, 8-25 samples per rev.
-#: 8 and 16 put 1X on a bin (k = 256, 128); 2048/100.5 puts it half-way between bins
-#: (the worst scalloping); the others fall at arbitrary offsets.
-SPEED_CASES = [
-    (500.0, 25.0),
-    (750.0, 2048.0 / 100.5),
-    (1000.0, 16.0),
-    (1500.0, 20.0),
-    (2000.0, 12.0),
-    (3000.0, 10.0),
-    (4000.0, 8.0),
-]
-
 #: (order, amplitude m, phase rad): 1X, SSV at 0.45X and 0.23X, supersynchronous 2X
 TONES = [(1.0, 10e-6, 0.3), (0.45, 6e-6, 1.1), (0.23, 3e-6, -2.0), (2.0, 2e-6, -1.0)]
 
@@ -80,7 +67,6 @@ def transient_dataset(shaft_hz, fs, shapes, *, n=N, noise=0.0, seed=0):
 def synth():
     return SimpleNamespace(
         N=N,
-        SPEED_CASES=SPEED_CASES,
         TONES=TONES,
         NOISE=NOISE,
         tone_signal=tone_signal,

@@ -138,3 +138,15 @@ def test_orbit_and_node_selection(synth):
     assert int(select_node(ds, body="rotor", station=1)["node"]) == 1
     with pytest.raises(ValueError, match="0 nodes"):
         select_node(ds, body="rotor", station=9)
+
+
+def test_failed_history_gives_nan_motion(synth):
+    # a NaN sample (failed integration) makes that history's motion NaN, not the
+    # maximum of the samples that remain
+    one_x = np.array([[3e-6, -3e-6j], [1e-6, -1e-6j]])
+    ds = synth.transient_dataset(np.array([1000.0, 2000.0]), 16_000.0, {1.0: one_x})
+    ds["displacement"][1, 5, 0, 1] = np.nan
+    out = total_motion(ds)
+    assert np.isnan(out["total_motion"].values[1, 0, 1])
+    assert np.isnan(out["orbit_radius"].values[1, 0])
+    assert np.isfinite(out["total_motion"].values[0]).all()

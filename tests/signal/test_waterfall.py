@@ -7,8 +7,10 @@ import xarray as xr
 from turborotor.signal import (
     components,
     order_lines,
+    rub_detection,
     sliding_windows,
     spectrogram,
+    total_motion,
     waterfall,
     window_starts,
 )
@@ -115,3 +117,25 @@ def test_sliding_windows_feed_the_stepped_analyses():
     seen = amp * abs(np.sum(hann * np.exp(1j * np.pi * rate * tau**2))) / hann.sum()
     assert 0.9 * amp < seen < 0.95 * amp
     np.testing.assert_allclose(comp["amp_1x"].values, seen, rtol=0.01)
+
+
+def test_spectra_file_layout(synth, tmp_path):
+    # the pieces of the transient's spectra.nc share their coordinates: they merge
+    # into one Dataset with dims speed, frequency, node, direction and the per-speed
+    # summaries, and it reopens from netCDF (h5netcdf) unchanged
+    shaft = np.array([1000.0, 2000.0])
+    one_x = np.array([[4e-6, -4e-6j], [1e-6, -1e-6j]])
+    ssv = np.array([[1e-6, -1e-6j], [0.5e-6, -0.5e-6j]])
+    ds = synth.transient_dataset(shaft, 25_000.0, {1.0: one_x, 0.4: ssv}, noise=1e-9)
+    eps = xr.DataArray(
+        np.full((2, 3, 8), 0.5), dims=("speed", "film", "time"), coords={"speed": ds["speed"]}
+    )
+    film = rub_detection(xr.DataArray([10e-6, 10e-6, 40e-6], dims="film"), eccentricity=eps)
+    out = xr.merge([waterfall(ds), components(ds), total_motion(ds), film], combine_attrs="drop")
+    assert {"speed", "frequency", "node", "direction"} <= set(out["amplitude"].dims)
+    for name in ("total_motion", "amp_1x", "amp_ssv", "freq_ssv", "min_film"):
+        assert "speed" in out[name].dims
+    path = tmp_path / "spectra.nc"
+    out.to_netcdf(path, engine="h5netcdf")
+    with xr.open_dataset(path, engine="h5netcdf") as back:
+        xr.testing.assert_identical(back.load(), out)

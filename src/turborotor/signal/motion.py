@@ -104,12 +104,14 @@ def total_motion(transient: xr.Dataset, *, variable: str = "displacement") -> xr
     -------
     xarray.Dataset
         ``total_motion`` (dims of ``variable`` less ``time``) and ``orbit_radius``
-        (less ``time`` and ``direction``), units of ``variable``.
+        (less ``time`` and ``direction``), units of ``variable``; NaN where the
+        history holds a NaN (a failed computation).
     """
     da = transient[variable]
     units = da.attrs.get("units", "m")
-    dev = da - da.mean("time")
-    radius = np.hypot(dev.sel(direction="x"), dev.sel(direction="y")).max("time")
+    # skipna=False: a failed integration's NaN stays a NaN, never a partial maximum
+    dev = da - da.mean("time", skipna=False)
+    radius = np.hypot(dev.sel(direction="x"), dev.sel(direction="y")).max("time", skipna=False)
     return xr.Dataset(
         {
             "total_motion": abs(dev)
@@ -170,7 +172,8 @@ def deflected_shape(
     -------
     xarray.Dataset
         ``shape`` (complex), ``amplitude`` and ``phase`` (deg) on (speed, node,
-        direction), ``frequency`` on speed.
+        direction), ``shape_frequency`` on speed. A NaN frequency or a non-finite
+        history at a speed gives a NaN shape there.
     """
     dims = ("speed", "node", "direction")
     da = transient[variable]
@@ -195,7 +198,7 @@ def deflected_shape(
         "shape": (dims, Z, {"units": units, "long_name": "complex 0-pk amplitude"}),
         "amplitude": (dims, np.abs(Z), {"units": units, "long_name": "0-pk amplitude"}),
         "phase": (dims, np.degrees(np.angle(Z)), {"units": "deg"}),
-        "frequency": (("speed",), freq, {"units": "Hz"}),
+        "shape_frequency": (("speed",), freq, {"units": "Hz", "long_name": "frequency"}),
     }
     attrs = {
         "analysis": "deflected_shape",

@@ -25,9 +25,9 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from turborotor.signal._dataset import coords_on, sample_rate, shaft_hz, time_last
+from turborotor.signal._dataset import coords_on, sample_rate, time_last
 from turborotor.signal.spectrum import Window, amplitude_spectrum, frequencies
-from turborotor.units import rad_s_to_rpm
+from turborotor.units import rad_s_to_hz, rad_s_to_rpm
 
 __all__ = [
     "ORDERS",
@@ -64,7 +64,7 @@ def window_starts(n_total: int, length: int, overlap: float) -> np.ndarray:
 
 def order_lines(speed_rad_s: np.ndarray, orders=ORDERS) -> xr.DataArray:
     """Frequencies (Hz) of ``orders`` of the shaft speed, dims (speed, order)."""
-    f = np.asarray(shaft_hz(xr.Dataset(coords={"speed_rad_s": ("speed", speed_rad_s)})))
+    f = np.atleast_1d(rad_s_to_hz(np.asarray(speed_rad_s, dtype=float)))
     return xr.DataArray(
         np.outer(f, orders),
         dims=("speed", "order"),
@@ -155,11 +155,8 @@ def sliding_windows(
         "window_time": ("speed", t[take].mean(axis=1), {"units": "s"}),
         "time": ("time", np.arange(length) / fs, {"units": "s"}),
     }
-    attrs = {
-        **runup[variable].attrs,
-    }
     return xr.Dataset(
-        {variable: (("speed", "node", "direction", "time"), segs, attrs)},
+        {variable: (("speed", "node", "direction", "time"), segs, dict(runup[variable].attrs))},
         coords=coords,
         attrs={
             "analysis": "sliding_windows",
