@@ -286,9 +286,13 @@ def estimate_tones(
     for _ in range(n_iter):
         tones = _tone_signal(n, fs, freqs, Z)
         total = tones.sum(axis=0)
+        new = freqs.copy()
         for j in range(bins.size):
             Zj = complex_spectrum(x - total + tones[j], fs, window=window)
             k_j, d_j = _offset_near(Zj, round(freqs[j] / df), window)
-            freqs[j] = (k_j + d_j) * df
+            new[j] = (k_j + d_j) * df
+        if new.size > 1 and np.min(np.diff(np.sort(new))) < df:
+            break  # two estimates ran together: keep the last resolvable set
+        freqs = new
         Z = fit_sinusoids(x, fs, freqs, window=window)
     return freqs, Z
