@@ -20,6 +20,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from turborotor.rotor import AssembledModel
+from turborotor.rotor.reduction import ReducedModel
 
 __all__ = ["SpeedOperators", "first_peak", "node_coords", "speed_coords"]
 
@@ -58,26 +59,29 @@ class SpeedOperators:
 
     Parameters
     ----------
-    model : AssembledModel
+    model : AssembledModel or ReducedModel
+        (a reduced model's dense matrices are stored in the same sparse form)
     """
 
-    def __init__(self, model: AssembledModel) -> None:
+    def __init__(self, model: AssembledModel | ReducedModel) -> None:
         n = model.n_dof
         pat = model.pattern
+        M, K, G = (sp.csr_matrix(mat) for mat in (model.M, model.K, model.G))
         ones = sp.csr_matrix((np.ones(pat.rows.size), (pat.rows, pat.cols)), shape=(n, n))
-        union = (abs(model.M) + abs(model.K) + abs(model.G) + ones).tocsc()
+        union = (abs(M) + abs(K) + abs(G) + ones).tocsc()
         union.sort_indices()
         self.n = n
         self.indices = union.indices.copy()
         self.indptr = union.indptr.copy()
         cols = np.repeat(np.arange(n), np.diff(self.indptr))
+        self._cols = cols
         self._keys = cols.astype(np.int64) * n + self.indices
-        self.M = self._align(model.M)
-        self.K = self._align(model.K)
-        self.G = self._align(model.G)
+        self.M = self._align(M)
+        self.K = self._align(K)
+        self.G = self._align(G)
         self._conn_pos = self._positions(pat.rows, pat.cols)
         self._pattern = pat
-        self._M_csr = model.M.tocsr()
+        self._M_csr = M
 
     def _positions(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         keys = cols.astype(np.int64) * self.n + rows
@@ -104,6 +108,12 @@ class SpeedOperators:
     def csc(self, data: np.ndarray) -> sp.csc_matrix:
         """A CSC matrix of the union pattern holding ``data``."""
         return sp.csc_matrix((data, self.indices, self.indptr), shape=(self.n, self.n))
+
+    def dense(self, data: np.ndarray) -> np.ndarray:
+        """A dense (n, n) array holding ``data`` of the union pattern."""
+        out = np.zeros((self.n, self.n), dtype=data.dtype)
+        out[self.indices, self._cols] = data
+        return out
 
     def mass_matvec(self, x: np.ndarray) -> np.ndarray:
         """``M @ x``."""

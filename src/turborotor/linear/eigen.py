@@ -54,6 +54,7 @@ References
 from __future__ import annotations
 
 import enum
+import warnings
 
 import numpy as np
 import scipy.linalg as sla
@@ -64,6 +65,7 @@ from threadpoolctl import threadpool_limits
 from turborotor.linear._operators import SpeedOperators, first_peak, node_coords, speed_coords
 from turborotor.linear.classify import ModeClassifier, whirl_direction
 from turborotor.rotor import DIRECTIONS, AssembledModel
+from turborotor.rotor.reduction import ReducedModel, Reduction, expand_shapes, reduce_model
 
 __all__ = ["DENSE_MAX_DOF", "EigenMethod", "campbell", "damped_modes"]
 
@@ -114,17 +116,18 @@ def _factor(ops: SpeedOperators, Kt: np.ndarray, Ct: np.ndarray):
     return lu, sigma, ops.csc(Ct + sigma * ops.M)
 
 
-def _velocity_scale(lu, ops: SpeedOperators) -> float:
+def _velocity_scale(solve, ops: SpeedOperators) -> float:
     """``s ~ ||Z^-1 M||^(1/2) ~ 1 / omega_1``, from a few power iterations.
 
-    The state ``[q, s q']`` balances the blocks of T, so that ``||T|| ~ 1 / |lambda_1|``
-    (its spectral radius) instead of 1; the eigensolvers' round-off scales with
-    ``||T||``, so the low modes gain the digits that the unit block would cost.
+    ``solve(b)`` is ``Z^-1 b``. The state ``[q, s q']`` balances the blocks of T, so
+    that ``||T|| ~ 1 / |lambda_1|`` (its spectral radius) instead of 1; the
+    eigensolvers' round-off scales with ``||T||``, so the low modes gain the digits
+    that the unit block would cost.
     """
     v = np.full(ops.n, 1.0 / np.sqrt(ops.n))
     norm = 0.0
     for _ in range(6):
-        w = lu.solve(ops.mass_matvec(v))
+        w = solve(ops.mass_matvec(v))
         norm = float(np.linalg.norm(w))
         if norm == 0.0:
             return 1.0
@@ -132,15 +135,39 @@ def _velocity_scale(lu, ops: SpeedOperators) -> float:
     return float(np.sqrt(norm))
 
 
+def _dense_factor(K: np.ndarray, C: np.ndarray, M: np.ndarray):
+    """Dense LU of ``Z = K_t + sigma C_t + sigma^2 M``, sigma, and ``C_t + sigma M``.
+
+    The dense counterpart of :func:`_factor` (same shift rule): for a small model
+    LAPACK on dense arrays costs less than the sparse LU and its bookkeeping.
+    """
+    with warnings.catch_warnings():
+        # an exactly singular K (a free body) warns; the pivot test below handles it
+        warnings.simplefilter("ignore", sla.LinAlgWarning)
+        lu = sla.lu_factor(K, check_finite=False)
+    pivots = np.abs(np.diag(lu[0]))
+    if pivots.min() > 1e-12 * pivots.max():
+        return lu, 0.0, C
+    diag_K, diag_M = np.abs(np.diag(K)), np.abs(np.diag(M))
+    scale = np.sqrt(np.median(diag_K[diag_K > 0]) / np.median(diag_M[diag_M > 0]))
+    sigma = -1e-3 * scale
+    lu = sla.lu_factor(K + sigma * C + sigma**2 * M, check_finite=False)
+    return lu, sigma, C + sigma * M
+
+
 def _dense_eigs(ops: SpeedOperators, Kt: np.ndarray, Ct: np.ndarray):
-    """All eigenvalues of the (scaled) inverted operator, by LAPACK."""
+    """All eigenvalues of the (scaled) inverted operator, by LAPACK on dense arrays."""
     n = ops.n
-    lu, sigma, C_shift = _factor(ops, Kt, Ct)
-    s = _velocity_scale(lu, ops)
-    ZC = lu.solve(C_shift.toarray())
-    ZM = lu.solve(ops.csc(ops.M).toarray())
+    M = ops.dense(ops.M)
+    lu, sigma, C_shift = _dense_factor(ops.dense(Kt), ops.dense(Ct), M)
+
+    def solve(b: np.ndarray) -> np.ndarray:
+        return sla.lu_solve(lu, b, check_finite=False)
+
+    s = _velocity_scale(solve, ops)
+    ZC, ZM = np.split(solve(np.hstack([C_shift, M])), 2, axis=1)
     T = np.block([[-ZC, -ZM / s], [s * (np.eye(n) - sigma * ZC), -sigma * ZM]])
-    mu, V = sla.eig(T)
+    mu, V = sla.eig(T, check_finite=False, overwrite_a=True)
     keep = np.abs(mu) > 0.0
     return sigma + 1.0 / mu[keep], V[:n, keep], sigma, np.inf
 
@@ -154,7 +181,7 @@ def _sparse_eigs(ops: SpeedOperators, Kt: np.ndarray, Ct: np.ndarray, k: int, v0
     """
     n = ops.n
     lu, sigma, C_shift = _factor(ops, Kt, Ct)
-    s = _velocity_scale(lu, ops)
+    s = _velocity_scale(lu.solve, ops)
 
     def matvec(r: np.ndarray) -> np.ndarray:
         r = np.ravel(r)
@@ -181,32 +208,34 @@ def _sparse_eigs(ops: SpeedOperators, Kt: np.ndarray, Ct: np.ndarray, k: int, v0
     return sigma + 1.0 / mu[keep], V[:n, keep], sigma, radius, v_next
 
 
-def _select(lam: np.ndarray, V: np.ndarray, n_modes: int, sigma: float):
+def _select(lam: np.ndarray, V: np.ndarray, n_modes: int, sigma: float, limit: float):
     """The n_modes underdamped roots of lowest Im(lambda) > 0, sorted.
 
     With a shift, rigid-body roots (lambda = 0, a double root per rigid motion)
     come back as ``sigma + 1/mu`` with ``mu ~ -1/sigma``: a cancellation that
     leaves round-off up to ~1e-5 |sigma| (measured 3e-6 |sigma|); roots below
     1e-4 |sigma|, i.e. 1e-7 of a typical element frequency, are those and are
-    dropped.
+    dropped. So are roots beyond ``limit`` (rad/s) from the shift: a reduced model's
+    roots above its lowest omitted mode are not roots of the full model.
     """
     under = (lam.imag > _REAL_TOL * np.abs(lam)) & (np.abs(lam) > 1e-4 * abs(sigma))
+    under &= np.abs(lam - sigma) < limit
     lam, V = lam[under], V[:, under]
     order = np.argsort(lam.imag)[:n_modes]
     return lam[order], V[:, order]
 
 
-def _modes_at(ops, Kt, Ct, n_modes: int, method: EigenMethod, v0: np.ndarray):
+def _modes_at(ops, Kt, Ct, n_modes: int, method: EigenMethod, v0: np.ndarray, limit: float):
     """Selected roots and shapes at one speed, the shift, search radius and next v0."""
     if method is EigenMethod.DENSE:
         lam, V, sigma, radius = _dense_eigs(ops, Kt, Ct)
-        return (*_select(lam, V, n_modes, sigma), sigma, radius, v0)
+        return (*_select(lam, V, n_modes, sigma, limit), sigma, min(radius, limit), v0)
     k = min(2 * n_modes + 8, 2 * ops.n - 2)
     while True:
         lam, V, sigma, radius, v_next = _sparse_eigs(ops, Kt, Ct, k, v0)
-        lam_s, V_s = _select(lam, V, n_modes, sigma)
+        lam_s, V_s = _select(lam, V, n_modes, sigma, limit)
         if lam_s.size >= n_modes or k >= 2 * ops.n - 2:
-            return lam_s, V_s, sigma, radius, v_next
+            return lam_s, V_s, sigma, min(radius, limit), v_next
         k = min(2 * k, 2 * ops.n - 2)
 
 
@@ -223,7 +252,7 @@ def _normalise(V: np.ndarray) -> np.ndarray:
 
 
 def damped_modes(
-    model: AssembledModel,
+    model: AssembledModel | ReducedModel,
     speeds: np.ndarray | float,
     n_modes: int = 12,
     *,
@@ -233,7 +262,8 @@ def damped_modes(
 
     Parameters
     ----------
-    model : AssembledModel
+    model : AssembledModel or ReducedModel
+        A reduced model gives its mode shapes expanded to every node.
     speeds : array_like
         Shaft speeds, rad/s.
     n_modes : int
@@ -271,6 +301,8 @@ def damped_modes(
     n_found = np.zeros(n_s, dtype=int)
     shifts = np.zeros(n_s)
     radii = np.zeros(n_s)
+    # a reduced model holds up to its lowest omitted mode
+    limit = model.frequency_limit if isinstance(model, ReducedModel) else np.inf
     # a fixed first start vector makes the sweep reproducible run to run
     v0 = np.random.default_rng(0).standard_normal(2 * ops.n)
     # The per-speed kernels are small: threaded BLAS only adds synchronisation, and on
@@ -279,27 +311,38 @@ def damped_modes(
         for s, omega in enumerate(speeds):
             Kt = ops.K + ops.aligned(Kcoef[s])
             Ct = ops.aligned(Ccoef[s]) + omega * ops.G
-            lam, V, shifts[s], radii[s], v0 = _modes_at(ops, Kt, Ct, n_modes, method, v0)
+            lam, V, shifts[s], radii[s], v0 = _modes_at(ops, Kt, Ct, n_modes, method, v0, limit)
             m = lam.size
             n_found[s] = m
             if m == 0:
                 continue
-            Q = _normalise(V)
-            lam_all[s, :m], shapes[s, :m] = lam, Q
-            whirl[s, :m] = whirl_direction(Q)
-            labels[s, :m] = classifier.shapes(Q.reshape(m, -1), whirl[s, :m])
+            lam_all[s, :m], shapes[s, :m] = lam, _normalise(expand_shapes(model, V))
+        # labels of all speeds at once (each mode's label depends on its shape alone)
+        found = np.arange(n_modes)[None, :] < n_found[:, None]
+        if np.any(found):
+            Q = shapes[found]
+            whirl[found] = whirl_direction(Q)
+            labels[found] = classifier.shapes(Q.reshape(Q.shape[0], -1), whirl[found])
     result = (lam_all, shapes, whirl, labels, n_found, radii)
     return _dataset(model, speeds, result, method, shifts)
 
 
 def campbell(
-    model: AssembledModel,
+    model: AssembledModel | ReducedModel,
     speeds: np.ndarray | float,
     n_modes: int = 12,
     *,
     method: EigenMethod = EigenMethod.AUTO,
+    reduction: Reduction | None = None,
 ) -> xr.Dataset:
-    """The Campbell diagram: :func:`damped_modes` over ``speeds`` (same Dataset)."""
+    """The Campbell diagram: :func:`damped_modes` over ``speeds`` (same Dataset).
+
+    With ``reduction`` the model is first reduced
+    (:func:`~turborotor.rotor.reduction.reduce_model`); the Dataset keeps the
+    layout of the full model's, mode shapes on every node.
+    """
+    if reduction is not None:
+        model = reduce_model(model, reduction)
     return damped_modes(model, speeds, n_modes, method=method)
 
 
@@ -338,5 +381,13 @@ def _dataset(model, speeds, result, method, shifts) -> xr.Dataset:
         "mode_tracking": "modes sorted by damped natural frequency at each speed",
         "theory": model.theory.value,
         "shear_coefficient": model.shear.value,
+        "model": _model_label(model),
     }
     return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def _model_label(model: AssembledModel | ReducedModel) -> str:
+    if isinstance(model, ReducedModel):
+        modes = ", ".join(f"{b} {k}" for b, k in model.n_modes.items())
+        return f"{model.method} reduction: {model.n_dof} coordinates (modal: {modes})"
+    return f"full: {model.n_dof} DOFs"

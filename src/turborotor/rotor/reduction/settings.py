@@ -1,0 +1,60 @@
+"""How to reduce a model, as an input: :class:`Reduction` and :func:`reduce_model`."""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+from turborotor.model import StationRef
+from turborotor.rotor.assembly import AssembledModel
+from turborotor.rotor.reduction.craig_bampton import DEFAULT_MODES, craig_bampton
+from turborotor.rotor.reduction.reduced_model import ReducedModel
+
+__all__ = ["Reduction", "ReductionMethod", "reduce_model"]
+
+
+class ReductionMethod(enum.Enum):
+    """Reduction of each body."""
+
+    CRAIG_BAMPTON = "craig_bampton"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class Reduction:
+    """A reduction to apply before an analysis.
+
+    Parameters
+    ----------
+    method : ReductionMethod
+    n_modes : int or mapping
+        Fixed-interface modes kept per body and bending plane (one number for
+        every body, or by body name).
+    output_stations : tuple of StationRef
+        Stations kept physical besides those of the connections.
+    """
+
+    method: ReductionMethod = ReductionMethod.CRAIG_BAMPTON
+    n_modes: int | Mapping[str, int] = DEFAULT_MODES
+    output_stations: tuple[StationRef, ...] = field(default=())
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.method, ReductionMethod):
+            raise TypeError(f"method must be a ReductionMethod, got {self.method!r}")
+        object.__setattr__(self, "output_stations", tuple(self.output_stations))
+        if isinstance(self.n_modes, Mapping):
+            object.__setattr__(self, "n_modes", dict(self.n_modes))
+            values = list(self.n_modes.values())
+        else:
+            values = [self.n_modes]
+        if any(isinstance(k, bool) or not isinstance(k, int) or k < 0 for k in values):
+            raise ValueError(f"n_modes must be integers >= 0, got {self.n_modes!r}")
+
+
+def reduce_model(model: AssembledModel, reduction: Reduction) -> ReducedModel:
+    """``model`` reduced as ``reduction`` says."""
+    if isinstance(model, ReducedModel):
+        raise TypeError("the model is already reduced; pass the AssembledModel")
+    if not isinstance(reduction, Reduction):
+        raise TypeError(f"reduction must be a Reduction, got {reduction!r}")
+    return craig_bampton(model, reduction.n_modes, output_stations=reduction.output_stations)
