@@ -37,6 +37,7 @@ References
 from __future__ import annotations
 
 from collections.abc import Mapping
+from types import MappingProxyType
 
 import numpy as np
 import scipy.linalg as sla
@@ -50,11 +51,13 @@ from turborotor.rotor.reduction.reduced_model import ReducedModel
 
 __all__ = ["DEFAULT_MODES", "craig_bampton", "fixed_interface_modes"]
 
-#: fixed-interface modes kept per body and bending plane by default; on Case B
-#: (rotor clamped at its film and output stations, ring at its film stations) the
-#: damped frequencies below 8 kHz (twice the top speed) then agree with the full
-#: model's to better than 1e-4 from 30 to 240 krpm (docs/design/reduction.md)
-DEFAULT_MODES = 4
+#: fixed-interface modes kept per bending plane by default, for the rotor and for
+#: any other body (the ring). On Case B (boundary: the film stations) the damped
+#: natural frequencies below 8 kHz (twice the top speed) at 30, 120 and 240 krpm
+#: then agree with the full model's within 1.6e-4; 6 rotor modes give 4.6e-3 and
+#: 2 ring modes 6.7e-4 (tests/rotor/test_reduction.py)
+DEFAULT_MODES = MappingProxyType({"rotor": 8, "ring": 4})
+
 
 #: the x-z and y-z planes count as uncoupled when M and K couple them by less
 #: than this share of their largest entry (exactly zero for beams and disks)
@@ -141,23 +144,30 @@ def _body_transformation(M: np.ndarray, K: np.ndarray, boundary: np.ndarray, n_m
     return T, float(np.sqrt(omega2_next))
 
 
-def _modes_per_body(n_modes: int | Mapping[str, int], bodies: tuple[str, ...]) -> dict[str, int]:
-    if isinstance(n_modes, Mapping):
+def _modes_per_body(
+    n_modes: int | Mapping[str, int] | None, model: AssembledModel
+) -> dict[str, int]:
+    bodies = model.dof_map.bodies
+    rotor = model.system.rotor.name
+    default = {b: DEFAULT_MODES["rotor" if b == rotor else "ring"] for b in bodies}
+    if n_modes is None:
+        out = default
+    elif isinstance(n_modes, Mapping):
         unknown = set(n_modes) - set(bodies)
         if unknown:
             raise ValueError(f"n_modes names unknown bodies {sorted(unknown)} (known: {bodies})")
-        out = {b: n_modes.get(b, DEFAULT_MODES) for b in bodies}
+        out = {b: n_modes.get(b, default[b]) for b in bodies}
     else:
         out = dict.fromkeys(bodies, n_modes)
     for body, k in out.items():
-        if not isinstance(k, int | np.integer) or k < 0:
+        if isinstance(k, bool) or not isinstance(k, int | np.integer) or k < 0:
             raise ValueError(f"n_modes of body {body!r} must be an integer >= 0, got {k!r}")
     return {b: int(k) for b, k in out.items()}
 
 
 def craig_bampton(
     model: AssembledModel,
-    n_modes: int | Mapping[str, int] = DEFAULT_MODES,
+    n_modes: int | Mapping[str, int] | None = None,
     *,
     output_stations: tuple[StationRef, ...] = (),
 ) -> ReducedModel:
@@ -166,9 +176,10 @@ def craig_bampton(
     Parameters
     ----------
     model : AssembledModel
-    n_modes : int or mapping
+    n_modes : int, mapping or None
         Fixed-interface modes kept per bending plane, for every body or by body
-        name (bodies not named keep :data:`DEFAULT_MODES`).
+        name; None, and bodies not named, take :data:`DEFAULT_MODES` (by role:
+        the rotor, or another body).
     output_stations : tuple of StationRef
         Stations to keep physical besides those of the connections.
 
@@ -177,7 +188,7 @@ def craig_bampton(
     ReducedModel
     """
     dm = model.dof_map
-    per_body = _modes_per_body(n_modes, dm.bodies)
+    per_body = _modes_per_body(n_modes, model)
     stations = boundary_stations(model.system, output_stations)
     blocks, physical, index, coords, kept, limits = [], [], {}, {}, {}, {}
     offset = 0

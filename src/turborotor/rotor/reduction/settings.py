@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 
 from turborotor.model import StationRef
 from turborotor.rotor.assembly import AssembledModel
-from turborotor.rotor.reduction.craig_bampton import DEFAULT_MODES, craig_bampton
+from turborotor.rotor.reduction.craig_bampton import craig_bampton
 from turborotor.rotor.reduction.reduced_model import ReducedModel
 
 __all__ = ["Reduction", "ReductionMethod", "reduce_model"]
@@ -27,15 +27,16 @@ class Reduction:
     Parameters
     ----------
     method : ReductionMethod
-    n_modes : int or mapping
+    n_modes : int, mapping or None
         Fixed-interface modes kept per body and bending plane (one number for
-        every body, or by body name).
+        every body, or by body name); None: the defaults of
+        :data:`~turborotor.rotor.reduction.craig_bampton.DEFAULT_MODES`.
     output_stations : tuple of StationRef
         Stations kept physical besides those of the connections.
     """
 
     method: ReductionMethod = ReductionMethod.CRAIG_BAMPTON
-    n_modes: int | Mapping[str, int] = DEFAULT_MODES
+    n_modes: int | Mapping[str, int] | None = None
     output_stations: tuple[StationRef, ...] = field(default=())
 
     def __post_init__(self) -> None:
@@ -46,7 +47,7 @@ class Reduction:
             object.__setattr__(self, "n_modes", dict(self.n_modes))
             values = list(self.n_modes.values())
         else:
-            values = [self.n_modes]
+            values = [] if self.n_modes is None else [self.n_modes]
         if any(isinstance(k, bool) or not isinstance(k, int) or k < 0 for k in values):
             raise ValueError(f"n_modes must be integers >= 0, got {self.n_modes!r}")
 
