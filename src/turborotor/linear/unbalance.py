@@ -35,6 +35,7 @@ import xarray as xr
 from turborotor.linear._operators import SpeedOperators, node_coords, speed_coords
 from turborotor.model import Imbalance
 from turborotor.rotor import AssembledModel
+from turborotor.rotor.reduction import ReducedModel, expand_shapes, reduce_forces
 
 __all__ = ["imbalance_forces", "unbalance_response"]
 
@@ -56,7 +57,7 @@ def imbalance_forces(model: AssembledModel, imbalances: tuple[Imbalance, ...]) -
 
 
 def unbalance_response(
-    model: AssembledModel,
+    model: AssembledModel | ReducedModel,
     speeds: np.ndarray | float,
     *,
     imbalances: tuple[Imbalance, ...] | None = None,
@@ -65,7 +66,8 @@ def unbalance_response(
 
     Parameters
     ----------
-    model : AssembledModel
+    model : AssembledModel or ReducedModel
+        (a reduced model's response is expanded to every node)
     speeds : array_like
         Shaft speeds, rad/s.
     imbalances : tuple of Imbalance, optional
@@ -86,7 +88,7 @@ def unbalance_response(
     imbs = model.system.imbalances if imbalances is None else tuple(imbalances)
     ops = SpeedOperators(model)
     Kcoef, Ccoef = ops.coefficients(speeds)
-    F1 = imbalance_forces(model, imbs)
+    F1 = reduce_forces(model, imbalance_forces(model, imbs))
     n_nodes = model.dof_map.n_nodes
     Q = np.zeros((speeds.size, n_nodes, 4), dtype=complex)
     if np.any(F1):
@@ -95,7 +97,8 @@ def unbalance_response(
                 continue  # no imbalance force at rest
             Z = ops.K - omega**2 * ops.M + ops.aligned(Kcoef[s])
             Z = Z + 1j * omega * (ops.aligned(Ccoef[s]) + omega * ops.G)
-            Q[s] = spla.splu(ops.csc(Z)).solve(omega**2 * F1).reshape(n_nodes, 4)
+            q = spla.splu(ops.csc(Z)).solve(omega**2 * F1)
+            Q[s] = expand_shapes(model, q).reshape(n_nodes, 4)
     coords = {**speed_coords(speeds), **node_coords(model)}
     coords["direction"] = ("direction", ["x", "y"])
     coords["angle"] = ("angle", ["theta_x", "theta_y"])

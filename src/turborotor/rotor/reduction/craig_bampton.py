@@ -42,6 +42,7 @@ from types import MappingProxyType
 import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
+from threadpoolctl import threadpool_limits
 
 from turborotor.model import StationRef
 from turborotor.rotor.assembly import AssembledModel
@@ -202,7 +203,9 @@ def craig_bampton(
         M_b = model.M[sl, sl].toarray()
         K_b = model.K[sl, sl].toarray()
         boundary = (4 * np.asarray(stations[body])[:, None] + np.arange(4)).ravel()
-        T_b, limits[body] = _body_transformation(M_b, K_b, boundary, per_body[body])
+        # small dense blocks: threaded BLAS would only wait for busy cores
+        with threadpool_limits(limits=1, user_api="blas"):
+            T_b, limits[body] = _body_transformation(M_b, K_b, boundary, per_body[body])
         for k, dof in enumerate(boundary):
             index[(body, int(dof // 4), DIRECTIONS[dof % 4])] = offset + k
             physical.append((sl.start + int(dof), offset + k))
