@@ -21,6 +21,8 @@ module             contents
                    time integration
 ``reference``      readable NumPy/SciPy version of the scheme, for the tests
 ``closed_form``    short-bearing (Ocvirk) and long-bearing (Sommerfeld) formulas
+``short_bearing``  compiled transient short-bearing (pi-film) force with squeeze,
+                   its analytic Jacobian and the friction torques
 =================  ==============================================================
 
 The design and its validation are in ``docs/design/film-solver.md``.
@@ -38,6 +40,7 @@ from turborotor.bearing.film.force import film_force, with_speeds
 from turborotor.bearing.film.geometry import FilmGeometry, Groove
 from turborotor.bearing.film.grid import FilmGrid
 from turborotor.bearing.film.kernel import FilmKernel
+from turborotor.bearing.film.short_bearing import short_bearing_batch, short_bearing_loads
 from turborotor.bearing.film.solution import FilmSolution
 from turborotor.bearing.film.solve import FilmConvergenceError, solve_film
 
@@ -53,8 +56,10 @@ __all__ = [
     "line_of_centres_stiffness",
     "long_bearing_force",
     "short_bearing_attitude",
+    "short_bearing_batch",
     "short_bearing_force",
     "short_bearing_load",
+    "short_bearing_loads",
     "solve_film",
     "with_speeds",
 ]
