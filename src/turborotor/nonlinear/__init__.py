@@ -1,0 +1,1 @@
+"""Nonlinear transient of the rotor-ring system on fluid films."""

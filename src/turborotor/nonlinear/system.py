@@ -1,0 +1,230 @@
+r"""The transient system: a (reduced) linear rotor-ring model plus a map of nonlinear films.
+
+.. math::
+
+    M \ddot q + \Big(C + \Omega G + \sum_k \omega_k G_k\Big) \dot q + K q
+    = f_0 + \Omega^2 \operatorname{Re}\!\left(u\, e^{i \Omega t}\right)
+    + \sum_f D_f^T F_f(D_f q + d_f,\; D_f \dot q,\; \omega_{j,f}, \omega_{b,f}),
+
+    J_k \dot\omega_k = \sum_f \left(T_{j,f}\,[\,j_f = k\,] + T_{b,f}\,[\,b_f = k\,]\right),
+
+with ``q`` the generalised coordinates (physical DOFs, or modal / Craig-Bampton
+ones), ``Omega`` the shaft speed, ``omega_k`` the spin speeds of the full
+floating rings (first order: their inertia ``J_k`` driven by the film torques),
+``u`` the complex imbalance per unit ``Omega^2`` (a force ``m e Omega^2`` at phase
+``phi`` is ``u_x = m e e^{i phi}``, ``u_y = -i m e e^{i phi}`` on its station, as in
+:func:`~turborotor.linear.unbalance.imbalance_forces`). Each film ``f`` acts
+between an inner member and an outer member: ``D_f`` (2 x n) is the difference
+of the rows of the station map that pick the physical ``x, y`` of the inner
+member and of the outer one (the casing is ground: no rows), so
+``D_f q + d_f`` is the inner member's centre relative to the outer member's and
+``D_f^T F_f`` applies the film force to the first and its reaction to the second.
+Each surface of a film turns at ``ratio * Omega`` plus, if it belongs to a spin
+state ``k``, ``omega_k``.
+
+The state is ``y = [q, q', omega_1..omega_r]``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import NamedTuple
+
+import numpy as np
+
+from turborotor.nonlinear.films import FilmTier
+
+__all__ = ["FilmElement", "SystemArrays", "TransientSystem"]
+
+
+def _matrix(name: str, a, shape: tuple[int, ...]) -> np.ndarray:
+    arr = np.ascontiguousarray(np.asarray(a, dtype=float))
+    if arr.shape != shape:
+        raise ValueError(f"{name} must have shape {shape}, got {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite")
+    return arr
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class FilmElement:
+    """One nonlinear film between an inner member and an outer member.
+
+    Attributes
+    ----------
+    inner_map : ndarray, shape (2, n)
+        Rows of the station map giving the inner member's ``x, y`` from ``q``.
+    outer_map : ndarray, shape (2, n), optional
+        Same for the outer member; ``None`` for the casing (ground).
+    radius, length, clearance : float
+        Film radius, length and (operating) radial clearance, m.
+    viscosity : float
+        Effective viscosity at the operating point, Pa s.
+    tier : FilmTier
+    inner_speed_ratio, outer_speed_ratio : float
+        Surface speeds as a fraction of the shaft speed (1 for a journal, 0 for the
+        casing or a pinned ring; a prescribed ring speed ratio otherwise).
+    inner_spin, outer_spin : int
+        Index of the ring spin state the surface belongs to, or -1 for none.
+    offset : tuple of float
+        ``d_f``, inner centre relative to outer at ``q = 0``, m.
+    """
+
+    inner_map: np.ndarray = field(repr=False)
+    outer_map: np.ndarray | None = field(default=None, repr=False)
+    radius: float
+    length: float
+    clearance: float
+    viscosity: float
+    tier: FilmTier = FilmTier.SHORT_BEARING
+    inner_speed_ratio: float = 1.0
+    outer_speed_ratio: float = 0.0
+    inner_spin: int = -1
+    outer_spin: int = -1
+    offset: tuple[float, float] = (0.0, 0.0)
+
+    def __post_init__(self) -> None:
+        for name in ("radius", "length", "clearance", "viscosity"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and value > 0):
+                raise ValueError(f"film {name} must be positive and finite, got {value!r}")
+        if not isinstance(self.tier, FilmTier):
+            raise TypeError(f"film tier must be a FilmTier, got {self.tier!r}")
+        if self.inner_spin >= 0 and self.inner_spin == self.outer_spin:
+            raise ValueError("the two surfaces of a film cannot belong to the same spin state")
+
+    def difference_map(self, n: int) -> np.ndarray:
+        """``D_f``, shape (2, n)."""
+        d = _matrix("inner_map", self.inner_map, (2, n)).copy()
+        if self.outer_map is not None:
+            d -= _matrix("outer_map", self.outer_map, (2, n))
+        return d
+
+
+class SystemArrays(NamedTuple):
+    """The compiled form of a :class:`TransientSystem` (arrays and scalars only).
+
+    ``n`` coordinates, ``r`` spin states, ``m`` films; products with ``M^-1``
+    precomputed so that a derivative is a few dense mat-vecs.
+    """
+
+    n: int
+    n_spin: int
+    speed: float
+    a_k: np.ndarray  # (n, n) M^-1 K
+    a_c: np.ndarray  # (n, n) M^-1 (C + Omega G)
+    a_g: np.ndarray  # (r, n, n) M^-1 G_k
+    b_static: np.ndarray  # (n,) M^-1 f_0
+    b_cos: np.ndarray  # (n,) Omega^2 M^-1 Re(u)
+    b_sin: np.ndarray  # (n,) -Omega^2 M^-1 Im(u)
+    film_tier: np.ndarray  # (m,) int64
+    film_params: np.ndarray  # (m, 4) mu, R, L, c
+    film_map: np.ndarray  # (m, 2, n) D_f
+    film_gain: np.ndarray  # (m, n, 2) M^-1 D_f^T
+    film_offset: np.ndarray  # (m, 2)
+    film_ratio: np.ndarray  # (m, 2) surface speed ratios (inner, outer)
+    film_spin: np.ndarray  # (m, 2) int64 spin state of each surface, -1 none
+    spin_inertia: np.ndarray  # (r,)
+    film_out: np.ndarray  # (m, 4) scratch: last loads
+    film_jac: np.ndarray  # (m, 4, 6) scratch: last Jacobians
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class TransientSystem:
+    """Linear (reduced) model plus nonlinear films at one shaft speed.
+
+    Attributes
+    ----------
+    M, C, K, G : ndarray, shape (n, n)
+        Inertia, damping, stiffness and gyroscopic matrices in ``q`` (``G`` per unit
+        shaft speed).
+    speed : float
+        Shaft speed ``Omega``, rad/s.
+    static_force : ndarray, shape (n,)
+        ``f_0`` (gravity, static loads), N.
+    imbalance : ndarray of complex, shape (n,)
+        ``u``, kg m (force per unit ``Omega^2``).
+    films : tuple of FilmElement
+    ring_gyroscopic : tuple of ndarray, shape (n, n)
+        ``G_k`` per unit spin speed of each spin state.
+    spin_inertia : tuple of float
+        Polar inertia ``J_k`` of each spin state, kg m^2.
+    """
+
+    M: np.ndarray = field(repr=False)
+    C: np.ndarray = field(repr=False)
+    K: np.ndarray = field(repr=False)
+    G: np.ndarray = field(repr=False)
+    speed: float
+    static_force: np.ndarray | None = field(default=None, repr=False)
+    imbalance: np.ndarray | None = field(default=None, repr=False)
+    films: tuple[FilmElement, ...] = ()
+    ring_gyroscopic: tuple[np.ndarray, ...] = field(default=(), repr=False)
+    spin_inertia: tuple[float, ...] = ()
+
+    def __post_init__(self) -> None:
+        n = self.n
+        for name in ("M", "C", "K", "G"):
+            _matrix(name, getattr(self, name), (n, n))
+        if not np.isfinite(self.speed):
+            raise ValueError(f"speed must be finite, got {self.speed!r}")
+        if len(self.ring_gyroscopic) != len(self.spin_inertia):
+            raise ValueError("give one ring_gyroscopic matrix per spin_inertia")
+        if any(not (np.isfinite(j) and j > 0) for j in self.spin_inertia):
+            raise ValueError("spin_inertia must be positive")
+        for k, film in enumerate(self.films):
+            film.difference_map(n)
+            for spin in (film.inner_spin, film.outer_spin):
+                if not -1 <= spin < len(self.spin_inertia):
+                    raise ValueError(f"film {k}: spin state {spin} does not exist")
+        if np.linalg.cond(np.asarray(self.M, dtype=float)) > 1e14:
+            raise ValueError("M is singular (or nearly): every coordinate needs inertia")
+
+    @property
+    def n(self) -> int:
+        """Number of generalised coordinates."""
+        return int(np.shape(self.M)[0])
+
+    @property
+    def n_state(self) -> int:
+        """Length of the state ``[q, q', omega_k]``."""
+        return 2 * self.n + len(self.spin_inertia)
+
+    def arrays(self) -> SystemArrays:
+        """The compiled form (fresh scratch buffers: one per thread)."""
+        n, films = self.n, self.films
+        m_inv = np.linalg.inv(np.asarray(self.M, dtype=float))
+        f0 = np.zeros(n) if self.static_force is None else _matrix("f", self.static_force, (n,))
+        u = np.zeros(n, complex) if self.imbalance is None else np.asarray(self.imbalance, complex)
+        if u.shape != (n,):
+            raise ValueError(f"imbalance must have shape ({n},), got {u.shape}")
+        maps = np.array([f.difference_map(n) for f in films]).reshape(len(films), 2, n)
+        ring_g = [_matrix("ring_gyroscopic", g, (n, n)) for g in self.ring_gyroscopic]
+        w2 = self.speed**2
+        return SystemArrays(
+            n=n,
+            n_spin=len(self.spin_inertia),
+            speed=float(self.speed),
+            a_k=m_inv @ self.K,
+            a_c=m_inv @ (np.asarray(self.C) + self.speed * np.asarray(self.G)),
+            a_g=np.array([m_inv @ g for g in ring_g]).reshape(len(ring_g), n, n),
+            b_static=m_inv @ f0,
+            b_cos=w2 * (m_inv @ u.real),
+            b_sin=-w2 * (m_inv @ u.imag),
+            film_tier=np.array([f.tier.value for f in films], dtype=np.int64),
+            film_params=np.array(
+                [[f.viscosity, f.radius, f.length, f.clearance] for f in films]
+            ).reshape(len(films), 4),
+            film_map=maps,
+            film_gain=np.ascontiguousarray(np.einsum("ij,fkj->fik", m_inv, maps)),
+            film_offset=np.array([f.offset for f in films], dtype=float).reshape(len(films), 2),
+            film_ratio=np.array(
+                [[f.inner_speed_ratio, f.outer_speed_ratio] for f in films], dtype=float
+            ).reshape(len(films), 2),
+            film_spin=np.array(
+                [[f.inner_spin, f.outer_spin] for f in films], dtype=np.int64
+            ).reshape(len(films), 2),
+            spin_inertia=np.array(self.spin_inertia, dtype=float),
+            film_out=np.zeros((len(films), 4)),
+            film_jac=np.zeros((len(films), 4, 6)),
+        )
