@@ -9,18 +9,26 @@ module          contents
                 spin states), :class:`FilmElement`, :class:`SystemArrays`
 ``equations``   compiled :func:`derivative` and analytic :func:`jacobian` of the
                 first-order equations of motion
+``equilibrium`` :func:`static_equilibrium` (Newton on the compiled forces) and the
+                linearised :func:`state_matrix`
 ``integrate/``  integrators (Dormand-Prince 5(4), Rosenbrock-W ROS34PW2) and the
                 driver :func:`integrate`
 ==============  ==================================================================
 """
 
 from turborotor.nonlinear.equations import derivative, jacobian
+from turborotor.nonlinear.equilibrium import (
+    EquilibriumError,
+    state_matrix,
+    static_equilibrium,
+)
 from turborotor.nonlinear.films import FilmTier, film_loads
 from turborotor.nonlinear.integrate import STAT_NAMES, Method, integrate
 from turborotor.nonlinear.system import FilmElement, SystemArrays, TransientSystem
 
 __all__ = [
     "STAT_NAMES",
+    "EquilibriumError",
     "FilmElement",
     "FilmTier",
     "Method",
@@ -30,4 +38,6 @@ __all__ = [
     "film_loads",
     "integrate",
     "jacobian",
+    "state_matrix",
+    "static_equilibrium",
 ]
