@@ -1,6 +1,7 @@
 """Builders of the transient tests: rigid rotors on films or on linear supports."""
 
 import numpy as np
+import pytest
 
 from turborotor.nonlinear import FilmElement, TransientSystem
 
@@ -33,7 +34,7 @@ def rigid_rotor(
 FILM = {"radius": 0.02, "length": 0.01, "clearance": 50e-6, "viscosity": 0.01}
 
 
-def rotor_on_short_bearings(speed, *, imbalance=None, **rotor):
+def _rotor_on_short_bearings(speed, *, imbalance=None, **rotor):
     """Rigid rotor on two identical short-bearing films, under its weight."""
     M, G, rows = rigid_rotor(**rotor)
     films = tuple(FilmElement(inner_map=P, **FILM) for P in rows)
@@ -42,3 +43,9 @@ def rotor_on_short_bearings(speed, *, imbalance=None, **rotor):
     return TransientSystem(
         M=M, C=zero, K=zero, G=G, speed=speed, static_force=f0, imbalance=imbalance, films=films
     )
+
+
+@pytest.fixture
+def rotor_on_short_bearings():
+    """``build(speed) -> TransientSystem``: a rigid rotor on two short-bearing films."""
+    return _rotor_on_short_bearings
