@@ -87,13 +87,15 @@ def derivative(t, y, s, out):
             acc -= s.a_k[i, j] * y[j] + s.a_c[i, j] * y[n + j]
         out[n + i] = acc
     for k in range(s.n_spin):
+        out[2 * n + k] = 0.0
+        if not s.g_active[k]:
+            continue
         wk = y[2 * n + k]
         for i in range(n):
             acc = 0.0
             for j in range(n):
                 acc += s.a_g[k, i, j] * y[n + j]
             out[n + i] -= wk * acc
-        out[2 * n + k] = 0.0
     for f in range(s.film_tier.shape[0]):
         fx = s.film_out[f, 0]
         fy = s.film_out[f, 1]
@@ -119,6 +121,8 @@ def jacobian(t, y, s, jz):
             jz[i, j] = -s.a_k[i, j]
             jz[i, n + j] = -s.a_c[i, j]
     for k in range(s.n_spin):
+        if not s.g_active[k]:
+            continue
         wk = y[2 * n + k]
         for i in range(n):
             acc = 0.0

@@ -114,6 +114,7 @@ class SystemArrays(NamedTuple):
     a_k: np.ndarray  # (n, n) M^-1 K
     a_c: np.ndarray  # (n, n) M^-1 (C + Omega G)
     a_g: np.ndarray  # (r, n, n) M^-1 G_k
+    g_active: np.ndarray  # (r,) bool: G_k has a nonzero entry
     b_static: np.ndarray  # (n,) M^-1 f_0
     b_cos: np.ndarray  # (n,) Omega^2 M^-1 Re(u)
     b_sin: np.ndarray  # (n,) -Omega^2 M^-1 Im(u)
@@ -208,6 +209,7 @@ class TransientSystem:
             a_k=m_inv @ self.K,
             a_c=m_inv @ (np.asarray(self.C) + self.speed * np.asarray(self.G)),
             a_g=np.array([m_inv @ g for g in ring_g]).reshape(len(ring_g), n, n),
+            g_active=np.array([bool(np.any(g)) for g in ring_g], dtype=np.bool_),
             b_static=m_inv @ f0,
             b_cos=w2 * (m_inv @ u.real),
             b_sin=-w2 * (m_inv @ u.imag),

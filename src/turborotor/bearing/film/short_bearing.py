@@ -104,71 +104,66 @@ def _anomaly(phi, eps, b):
 
 
 @nb.njit(cache=True, nogil=True)
-def _primitives(nu, eps, p):
-    """Antiderivatives in ``nu`` of the seven film integrands, written into ``p``.
+def _primitives(nu, eps):
+    """Antiderivatives in ``nu`` of the seven film integrands.
 
-    ``p`` = (cc3, sc3, ss3, ccc4, ccs4, css4, sss4) without the powers of
+    Returns (cc3, sc3, ss3, ccc4, ccs4, css4, sss4) without the powers of
     ``1 - eps^2``; ``cc3`` is the primitive of ``cos^2 phi / u^3`` and so on.
     """
     s, c = math.sin(nu), math.cos(nu)
     s2 = math.sin(2.0 * nu)
-    p[0] = 0.5 * nu + 0.25 * s2 + 2.0 * eps * s + eps * eps * nu
-    p[1] = 0.5 * s * s - eps * c
-    p[2] = 0.5 * nu - 0.25 * s2
-    p[3] = s - s**3 / 3.0 + 3.0 * eps * (0.5 * nu + 0.25 * s2) + 3.0 * eps * eps * s + eps**3 * nu
-    p[4] = -((c + eps) ** 3) / 3.0
-    p[5] = s**3 / 3.0 + eps * (0.5 * nu - 0.25 * s2)
-    p[6] = -c + c**3 / 3.0
+    return (
+        0.5 * nu + 0.25 * s2 + 2.0 * eps * s + eps * eps * nu,
+        0.5 * s * s - eps * c,
+        0.5 * nu - 0.25 * s2,
+        s - s**3 / 3.0 + 3.0 * eps * (0.5 * nu + 0.25 * s2) + 3.0 * eps * eps * s + eps**3 * nu,
+        -((c + eps) ** 3) / 3.0,
+        s**3 / 3.0 + eps * (0.5 * nu - 0.25 * s2),
+        -c + c**3 / 3.0,
+    )
 
 
 @nb.njit(cache=True, nogil=True)
-def _tensors(eps, phi1, t2, t3):
+def _tensors(eps, phi1):
     """Film tensors over ``phi`` in ``[phi1, phi1 + pi]`` in the line-of-centres frame.
 
-    ``t2`` (2, 2) gets ``int n n / u^3``, ``t3`` (2, 2, 2) ``int n n n / u^4`` with
-    ``u = 1 - eps cos(phi)`` (divide by ``c^3`` and ``c^4`` for ``h``).
+    Returns ``t2 = (cc, sc, ss)``, the entries of ``int n n / u^3``
+    (``t2[i + j]`` is entry ``(i, j)``), and ``t3 = (ccc, ccs, css, sss)``, those of
+    ``int n n n / u^4`` (``t3[i + j + k]``), with ``u = 1 - eps cos(phi)`` (divide by
+    ``c^3`` and ``c^4`` for ``h``).
     """
     q = 1.0 - eps * eps
     b = eps / (1.0 + math.sqrt(q))
-    nu1 = _anomaly(phi1, eps, b)
-    nu2 = _anomaly(phi1 + math.pi, eps, b)
-    lo = np.empty(7)
-    hi = np.empty(7)
-    _primitives(nu1, eps, lo)
-    _primitives(nu2, eps, hi)
+    lo = _primitives(_anomaly(phi1, eps, b), eps)
+    hi = _primitives(_anomaly(phi1 + math.pi, eps, b), eps)
     sq = math.sqrt(q)
-    cc = (hi[0] - lo[0]) / (q * q * sq)
-    sc = (hi[1] - lo[1]) / (q * q)
-    ss = (hi[2] - lo[2]) / (q * sq)
-    t2[0, 0] = cc
-    t2[0, 1] = sc
-    t2[1, 0] = sc
-    t2[1, 1] = ss
-    ccc = (hi[3] - lo[3]) / (q * q * q * sq)
-    ccs = (hi[4] - lo[4]) / (q * q * q)
-    css = (hi[5] - lo[5]) / (q * q * sq)
-    sss = (hi[6] - lo[6]) / (q * q)
-    t3[0, 0, 0] = ccc
-    t3[0, 0, 1] = ccs
-    t3[0, 1, 0] = ccs
-    t3[1, 0, 0] = ccs
-    t3[0, 1, 1] = css
-    t3[1, 0, 1] = css
-    t3[1, 1, 0] = css
-    t3[1, 1, 1] = sss
+    t2 = (
+        (hi[0] - lo[0]) / (q * q * sq),
+        (hi[1] - lo[1]) / (q * q),
+        (hi[2] - lo[2]) / (q * sq),
+    )
+    t3 = (
+        (hi[3] - lo[3]) / (q * q * q * sq),
+        (hi[4] - lo[4]) / (q * q * q),
+        (hi[5] - lo[5]) / (q * q * sq),
+        (hi[6] - lo[6]) / (q * q),
+    )
+    return t2, t3
 
 
 @nb.njit(cache=True, nogil=True)
-def _rotate(cp, sp, a):
-    """``R a R^T`` of a 2 x 2 matrix in place, ``R`` the rotation by ``psi``."""
-    a00 = cp * a[0, 0] - sp * a[1, 0]
-    a01 = cp * a[0, 1] - sp * a[1, 1]
-    a10 = sp * a[0, 0] + cp * a[1, 0]
-    a11 = sp * a[0, 1] + cp * a[1, 1]
-    a[0, 0] = a00 * cp - a01 * sp
-    a[0, 1] = a00 * sp + a01 * cp
-    a[1, 0] = a10 * cp - a11 * sp
-    a[1, 1] = a10 * sp + a11 * cp
+def _rotate(cp, sp, a00, a01, a10, a11):
+    """``R a R^T`` of a 2 x 2 matrix, ``R`` the rotation by ``psi``."""
+    b00 = cp * a00 - sp * a10
+    b01 = cp * a01 - sp * a11
+    b10 = sp * a00 + cp * a10
+    b11 = sp * a01 + cp * a11
+    return (
+        b00 * cp - b01 * sp,
+        b00 * sp + b01 * cp,
+        b10 * cp - b11 * sp,
+        b10 * sp + b11 * cp,
+    )
 
 
 @nb.njit(cache=True, nogil=True)
@@ -219,12 +214,10 @@ def short_bearing_loads(
     r0 = cp * sig0 + sp * sig1
     r1 = -sp * sig0 + cp * sig1
     phi1 = math.atan2(r1, r0) + 0.5 * math.pi
-    t2 = np.empty((2, 2))
-    t3 = np.empty((2, 2, 2))
-    _tensors(eps, phi1, t2, t3)
+    t2, t3 = _tensors(eps, phi1)
     scale = mu * radius * length**3 / clearance**3
-    f0 = scale * (t2[0, 0] * r0 + t2[0, 1] * r1)
-    f1 = scale * (t2[1, 0] * r0 + t2[1, 1] * r1)
+    f0 = scale * (t2[0] * r0 + t2[1] * r1)
+    f1 = scale * (t2[1] * r0 + t2[2] * r1)
     fx = cp * f0 - sp * f1
     fy = sp * f0 + cp * f1
     q = 1.0 - eps * eps
@@ -246,28 +239,23 @@ def _force_jacobian(cp, sp, r0, r1, omega, scale, clearance, t2, t3, ex, ey, jac
     """Rows 0-1 of ``jac`` from the local tensors ``t2``, ``t3`` (line-of-centres frame).
 
     ``scale = mu R L^3 / c^3``: ``mu R L^3 T_2 = scale t2`` and
-    ``mu R L^3 T_3 = (scale / c) t3``.
+    ``mu R L^3 T_3 = (scale / c) t3``; ``(omega / 2) T2 J_r + 3 T3 . sigma`` with
+    ``J_r = [[0, -1], [1, 0]]``.
     """
-    de = np.empty((2, 2))
-    dv = np.empty((2, 2))
+    w2 = 0.5 * omega
+    k3 = 3.0 / clearance
+    de00 = scale * (w2 * t2[1] + k3 * (t3[0] * r0 + t3[1] * r1))
+    de01 = scale * (-w2 * t2[0] + k3 * (t3[1] * r0 + t3[2] * r1))
+    de10 = scale * (w2 * t2[2] + k3 * (t3[1] * r0 + t3[2] * r1))
+    de11 = scale * (-w2 * t2[1] + k3 * (t3[2] * r0 + t3[3] * r1))
+    de = _rotate(cp, sp, de00, de01, de10, de11)
+    dv = _rotate(cp, sp, scale * t2[0], scale * t2[1], scale * t2[1], scale * t2[2])
     for i in range(2):
-        # (omega / 2) T2 J_r + 3 T3 . sigma, J_r = [[0, -1], [1, 0]]
-        de[i, 0] = scale * (
-            0.5 * omega * t2[i, 1] + 3.0 / clearance * (t3[i, 0, 0] * r0 + t3[i, 1, 0] * r1)
-        )
-        de[i, 1] = scale * (
-            -0.5 * omega * t2[i, 0] + 3.0 / clearance * (t3[i, 0, 1] * r0 + t3[i, 1, 1] * r1)
-        )
-        dv[i, 0] = scale * t2[i, 0]
-        dv[i, 1] = scale * t2[i, 1]
-    _rotate(cp, sp, de)
-    _rotate(cp, sp, dv)
-    for i in range(2):
-        jac[i, 0] = de[i, 0]
-        jac[i, 1] = de[i, 1]
-        jac[i, 2] = -dv[i, 0]
-        jac[i, 3] = -dv[i, 1]
-        dw = 0.5 * (-dv[i, 0] * ey + dv[i, 1] * ex)
+        jac[i, 0] = de[2 * i]
+        jac[i, 1] = de[2 * i + 1]
+        jac[i, 2] = -dv[2 * i]
+        jac[i, 3] = -dv[2 * i + 1]
+        dw = 0.5 * (-dv[2 * i] * ey + dv[2 * i + 1] * ex)
         jac[i, 4] = dw
         jac[i, 5] = dw
 
