@@ -11,6 +11,8 @@ module          contents
                 first-order equations of motion
 ``equilibrium`` :func:`static_equilibrium` (Newton on the compiled forces) and the
                 linearised :func:`state_matrix`
+``static_estimate``  :func:`static_estimate`: the short-bearing estimate of the static
+                equilibrium of spec page 04, Newton's start
 ``integrate/``  integrators (Dormand-Prince 5(4), Rosenbrock-W ROS34PW2) and the
                 driver :func:`integrate`
 ==============  ==================================================================
@@ -24,6 +26,7 @@ from turborotor.nonlinear.equilibrium import (
 )
 from turborotor.nonlinear.films import FilmTier, film_loads
 from turborotor.nonlinear.integrate import STAT_NAMES, Method, integrate
+from turborotor.nonlinear.static_estimate import ShortFilm, StaticEstimate, static_estimate
 from turborotor.nonlinear.system import FilmElement, SystemArrays, TransientSystem
 
 __all__ = [
@@ -32,6 +35,8 @@ __all__ = [
     "FilmElement",
     "FilmTier",
     "Method",
+    "ShortFilm",
+    "StaticEstimate",
     "SystemArrays",
     "TransientSystem",
     "derivative",
@@ -40,4 +45,5 @@ __all__ = [
     "jacobian",
     "state_matrix",
     "static_equilibrium",
+    "static_estimate",
 ]
