@@ -1,21 +1,21 @@
 """Nonlinear transient of the rotor-ring system on fluid films (spec page 04).
 
-==============  ==================================================================
-module          contents
-==============  ==================================================================
-``films``       :class:`FilmTier` and the compiled film-force dispatcher
-                :func:`film_loads` (tier codes; tier (i) the short bearing)
-``system``      :class:`TransientSystem` (reduced M, C, K, G, loads, films, ring
-                spin states), :class:`FilmElement`, :class:`SystemArrays`
-``equations``   compiled :func:`derivative` and analytic :func:`jacobian` of the
-                first-order equations of motion
-``equilibrium`` :func:`static_equilibrium` (Newton on the compiled forces) and the
-                linearised :func:`state_matrix`
+===================  ===========================================================================
+module               contents
+===================  ===========================================================================
+``films``            :class:`FilmTier` and the compiled film-force dispatcher :func:`film_loads`
+                     (tier codes; tier (i) the short bearing)
+``system``           :class:`TransientSystem` (reduced M, C, K, G, loads, films, ring spin
+                     states), :class:`FilmElement`, :class:`SystemArrays`
+``equations``        compiled :func:`derivative` and analytic :func:`jacobian` of the first-
+                     order equations of motion
 ``static_estimate``  :func:`static_estimate`: the short-bearing estimate of the static
-                equilibrium of spec page 04, Newton's start
-``integrate/``  integrators (Dormand-Prince 5(4), Rosenbrock-W ROS34PW2) and the
-                driver :func:`integrate`
-==============  ==================================================================
+                     equilibrium (spec page 04), Newton's start
+``equilibrium``      :func:`static_equilibrium` (Newton on the compiled forces) and the
+                     linearised :func:`state_matrix`
+``integrate/``       integrators (Dormand-Prince 5(4), Rosenbrock-W ROS34PW2) and the driver
+                     :func:`integrate`
+===================  ===========================================================================
 """
 
 from turborotor.nonlinear.equations import derivative, jacobian
