@@ -2,9 +2,18 @@
 
 import math
 
+import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from turborotor.units import UnitError, parse_quantity
+from turborotor.units import (
+    UnitError,
+    parse_quantity,
+    rad_s_to_hz,
+    rad_s_to_rpm,
+    rpm_to_rad_s,
+)
 
 
 @pytest.mark.parametrize(
@@ -46,3 +55,40 @@ def test_parse_quantity_to_si(text, dimension, expected):
 def test_bad_units_name_the_problem(text, dimension, message):
     with pytest.raises(UnitError, match=message):
         parse_quantity(text, dimension)
+
+
+# -- shaft speeds: rpm <-> rad/s <-> Hz -------------------------------------------
+_RPM_WRITTEN = st.builds(
+    lambda mantissa, exponent: float(f"{mantissa}e{exponent}"),
+    st.integers(min_value=0, max_value=10**12 - 1),
+    st.integers(min_value=-9, max_value=0),
+)
+
+
+@given(_RPM_WRITTEN)
+@settings(max_examples=500, deadline=None)
+def test_rpm_written_with_up_to_12_digits_comes_back_exactly(rpm):
+    # a decimal of at most 12 significant digits is the nearest 12-digit decimal to
+    # the quotient rad/s / RAD_S_PER_RPM, whose error is a few units of the 16th digit
+    assert rad_s_to_rpm(rpm_to_rad_s(rpm)) == rpm
+
+
+@given(st.floats(min_value=1e-6, max_value=1e7))
+@settings(max_examples=500, deadline=None)
+def test_rad_s_to_rpm_rounds_below_the_12th_digit(speed):
+    # rounding to 12 significant digits moves a value by at most half a unit in the
+    # 12th digit, 5e-12 relative; the two products add a few 1e-16
+    assert rpm_to_rad_s(rad_s_to_rpm(speed)) == pytest.approx(speed, rel=5.1e-12, abs=0.0)
+
+
+def test_speed_conversions_keep_scalars_and_arrays():
+    rpm = np.array([[0.0, 30e3], [60.0, 240e3]])
+    speed = rpm_to_rad_s(rpm)
+    assert speed.shape == rpm.shape
+    assert np.array_equal(rad_s_to_rpm(speed), rpm)
+    assert isinstance(rpm_to_rad_s(30e3), float)
+    assert isinstance(rad_s_to_rpm(3e3), float)
+    # a shaft speed of 60 rpm is one revolution per second
+    assert rpm_to_rad_s(60.0) == pytest.approx(2 * math.pi, rel=1e-15)
+    assert rad_s_to_hz(rpm_to_rad_s(60.0)) == pytest.approx(1.0, rel=1e-15)
+    assert np.allclose(rad_s_to_hz(speed), rpm / 60.0, rtol=1e-15, atol=0.0)

@@ -4,6 +4,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
+from turborotor.units import rpm_to_rad_s
+
 DIRECTIONS = ["x", "y", "theta_x", "theta_y"]
 
 
@@ -22,7 +24,7 @@ def node_coords(n_rotor: int = 6, n_ring: int = 3) -> dict:
 def speed_coords(rpm: np.ndarray) -> dict:
     return {
         "speed": ("speed", rpm, {"units": "rpm"}),
-        "speed_rad_s": ("speed", rpm * 2 * np.pi / 60, {"units": "rad/s"}),
+        "speed_rad_s": ("speed", rpm_to_rad_s(rpm), {"units": "rad/s"}),
     }
 
 

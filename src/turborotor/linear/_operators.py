@@ -20,6 +20,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from turborotor.rotor import AssembledModel
+from turborotor.units import rad_s_to_rpm
 
 __all__ = ["SpeedOperators", "first_peak", "node_coords", "speed_coords"]
 
@@ -46,9 +47,13 @@ def node_coords(model: AssembledModel) -> dict[str, tuple]:
 
 
 def speed_coords(speeds: np.ndarray) -> dict[str, tuple]:
-    """Coordinates ``speed`` (rpm) and ``speed_rad_s`` on the dimension ``speed``."""
+    """Coordinates ``speed`` (rpm) and ``speed_rad_s`` on the dimension ``speed``.
+
+    The rpm are those a model file wrote (see :func:`turborotor.units.rad_s_to_rpm`),
+    so that ``ds.sel(speed=30000)`` finds the speed read from ``"30 krpm"``.
+    """
     return {
-        "speed": ("speed", speeds * 60.0 / (2.0 * np.pi), {"units": "rpm"}),
+        "speed": ("speed", rad_s_to_rpm(speeds), {"units": "rpm"}),
         "speed_rad_s": ("speed", speeds, {"units": "rad/s"}),
     }
 

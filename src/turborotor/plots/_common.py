@@ -11,6 +11,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from turborotor.units import rad_s_to_hz, rad_s_to_rpm, rpm_to_rad_s
+
 if TYPE_CHECKING:
     import xarray as xr
     from matplotlib.figure import Figure
@@ -21,6 +23,7 @@ __all__ = [
     "new_figure",
     "orbit_semi_major",
     "snapshot",
+    "speed_hz",
     "speed_krpm",
 ]
 
@@ -38,8 +41,15 @@ def new_figure(width: float = 7.5, height: float = 4.5) -> Figure:
 def speed_krpm(ds: xr.Dataset) -> np.ndarray:
     """The ``speed`` coordinate in krpm (it is stored in rpm, or in rad/s as ``speed_rad_s``)."""
     if "speed_rad_s" in ds.coords:
-        return np.asarray(ds["speed_rad_s"].values) * 60.0 / (2.0 * np.pi) / 1e3
-    return np.asarray(ds["speed"].values) / 1e3
+        return rad_s_to_rpm(np.asarray(ds["speed_rad_s"].values, dtype=float)) / 1e3
+    return np.asarray(ds["speed"].values, dtype=float) / 1e3
+
+
+def speed_hz(ds: xr.Dataset) -> np.ndarray:
+    """The shaft speed in Hz (revolutions per second) along ``speed``: the 1X line."""
+    if "speed_rad_s" in ds.coords:
+        return rad_s_to_hz(np.asarray(ds["speed_rad_s"].values, dtype=float))
+    return rad_s_to_hz(rpm_to_rad_s(np.asarray(ds["speed"].values, dtype=float)))
 
 
 def orbit_semi_major(u: np.ndarray, v: np.ndarray) -> np.ndarray:

@@ -6,7 +6,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from turborotor.plots._common import new_figure, speed_krpm
+from turborotor.plots._common import new_figure, speed_hz, speed_krpm
 
 if TYPE_CHECKING:
     import xarray as xr
@@ -83,7 +83,7 @@ def plot_campbell(ds: xr.Dataset, *, max_frequency: float | None = None) -> Figu
         bottom.plot(krpm, zeta[:, mode], color="0.8", lw=0.8, zorder=1)
     _scatter_by_whirl(top, x, freq, whirl, unstable)
     _scatter_by_whirl(bottom, x, zeta, whirl, unstable)
-    top.plot(krpm, krpm * 1e3 / 60.0, "k--", lw=1.0, label="1X (shaft speed)")
+    top.plot(krpm, speed_hz(ds), "k--", lw=1.0, label="1X (shaft speed)")
     top.set_ylabel("damped natural frequency, Hz")
     if max_frequency is None:
         max_frequency = 1.05 * float(np.nanmax(freq)) if np.any(found) else 1.0

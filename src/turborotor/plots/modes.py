@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from turborotor.plots._common import BODY_COLOURS, label_ends, new_figure, snapshot
+from turborotor.units import rad_s_to_rpm
 
 if TYPE_CHECKING:
     import xarray as xr
@@ -128,7 +129,7 @@ def plot_mode_shapes(
         ax.set_ylabel("deflection (peak = 1)")
     handles, labels = axes.flat[0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside lower center", ncols=len(bodies), fontsize=8)
-    speed_krpm = float(ds["speed_rad_s"].isel(speed=s)) * 60 / (2 * np.pi) / 1e3
+    speed_krpm = rad_s_to_rpm(float(ds["speed_rad_s"].isel(speed=s))) / 1e3
     fig.suptitle(
         f"Mode shapes at {speed_krpm:,.0f} krpm (compressor end left, turbine end right)",
         fontsize=10,

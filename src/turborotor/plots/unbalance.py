@@ -15,6 +15,7 @@ from turborotor.plots._common import (
     orbit_semi_major,
     speed_krpm,
 )
+from turborotor.units import rad_s_to_rpm
 
 if TYPE_CHECKING:
     import xarray as xr
@@ -131,7 +132,7 @@ def plot_deflected_shapes(ds: xr.Dataset, speeds_rad_s: Sequence[float] = ()) ->
             np.asarray(response.sel(direction="x").values),
             np.asarray(response.sel(direction="y").values),
         )
-        krpm = all_speeds[s] * 60 / (2 * np.pi) / 1e3
+        krpm = rad_s_to_rpm(all_speeds[s]) / 1e3
         for b, body in enumerate(bodies):
             on_body = np.asarray(ds["body"].values) == body
             ax.plot(
