@@ -265,3 +265,48 @@ def test_mass_and_centre_of_mass_are_conserved_for_any_stepped_body(segments, di
     R = _rigid_motions(body.positions, 0.0)
     assert R[:, 0] @ M @ R[:, 0] == pytest.approx(body.mass, rel=1e-12)
     assert R[:, 0] @ M @ R[:, 2] / body.mass == pytest.approx(body.center_of_mass, rel=1e-12)
+
+
+@pytest.mark.parametrize("ratio", [0.0, 0.37, 1.0])
+def test_body_blocks_keep_each_body_its_own_gyroscopic_matrix(ratio):
+    # BodyMatrices.G multiplies the body's own spin speed; the ring's spin over the
+    # shaft's enters only the system G (same products: exact to round-off, 1e-15)
+    model = assemble(_system(), ring_speed_ratio=ratio)
+    dm = model.dof_map
+    ring_g = body_matrices(_ring()).G
+    rotor_g = body_matrices(_rotor()).G
+    assert (ring_g != model.body_matrices("ring").G).nnz == 0
+    assert (rotor_g != model.body_matrices("rotor").G).nnz == 0
+    ring, rotor = dm.body_dofs("ring"), dm.body_dofs("rotor")
+    assert abs(model.G[ring, ring] - ratio * ring_g).max() <= 1e-15 * abs(ring_g).max()
+    assert (model.G[rotor, rotor] != rotor_g).nnz == 0
+
+
+class _RingFirst(RotorSystem):
+    """The same system with its bodies listed ring first."""
+
+    @property
+    def bodies(self) -> dict[str, Body]:
+        return {self.ring.name: self.ring, self.rotor.name: self.rotor}
+
+
+@pytest.mark.parametrize("ratio", [0.0, 0.37])
+def test_bodies_listed_in_another_order_assemble_the_same_physics(ratio):
+    base = _system()
+    other = _RingFirst(rotor=base.rotor, ring=base.ring, connections=base.connections)
+    a = assemble(base, ring_speed_ratio=ratio)
+    b = assemble(other, ring_speed_ratio=ratio)
+    assert b.dof_map.bodies == ("ring", "rotor")
+    # the DOF of each (body, station, direction) of a in b's numbering
+    perm = np.array(
+        [
+            b.dof_map.dof(name, station, d)
+            for name, n in zip(a.dof_map.bodies, a.dof_map.n_stations, strict=True)
+            for station in range(n)
+            for d in DIRECTIONS
+        ]
+    )
+    K_ca, C_ca = a.connection_matrices(2000.0)
+    K_cb, C_cb = b.connection_matrices(2000.0)
+    for mat_a, mat_b in ((a.M, b.M), (a.K, b.K), (a.G, b.G), (K_ca, K_cb), (C_ca, C_cb)):
+        assert (mat_a != mat_b[perm][:, perm]).nnz == 0

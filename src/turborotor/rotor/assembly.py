@@ -14,8 +14,11 @@ springs), see :mod:`turborotor.rotor.connections`. The bodies are not coupled
 structurally, so M, K and G are block diagonal by body in the numbering of
 :class:`~turborotor.rotor.dofmap.DofMap`.
 
-The ring of a semi-floating ring bearing does not spin: its G block is zero
-unless ``ring_speed_ratio`` (ring speed over shaft speed) says otherwise.
+Each body's own G (:class:`BodyMatrices`) multiplies its own spin speed. The
+system G multiplies the shaft speed, so each body's block enters it scaled by
+the body's spin speed over the shaft speed: 1 for the rotor, ``ring_speed_ratio``
+for every other body. The ring of a semi-floating ring bearing does not spin, so
+its block of the system G is zero unless ``ring_speed_ratio`` says otherwise.
 """
 
 from __future__ import annotations
@@ -145,11 +148,14 @@ class AssembledModel:
     dof_map : DofMap
     M, K, G : scipy.sparse.csr_matrix, shape (n_dof, n_dof)
         Structural inertia, stiffness and gyroscopic matrices (G per unit shaft
-        speed, rad/s).
+        speed, rad/s: each body's G scaled by its spin speed over the shaft speed).
     theory, shear : BeamTheory, ShearCoefficient
         How the shaft elements were built.
     ring_speed_ratio : float
         Ring spin speed over shaft speed used in G (0 for a semi-floating ring).
+    blocks : dict of str to BodyMatrices
+        Each body's own M, K and G (G per unit of the body's own spin speed).
+    pattern : ConnectionPattern
     """
 
     system: RotorSystem = field(repr=False)
@@ -169,7 +175,7 @@ class AssembledModel:
         return self.dof_map.n_dof
 
     def body_matrices(self, body_name: str) -> BodyMatrices:
-        """M, K and G of one body alone (its own DOF numbering)."""
+        """M, K and G of one body alone (its own DOF numbering; G per its own spin speed)."""
         try:
             return self.blocks[body_name]
         except KeyError:
@@ -204,8 +210,10 @@ def assemble(
     shear : ShearCoefficient
         Shear coefficient formula (Cowper by default, as in Friswell et al.).
     ring_speed_ratio : float
-        Spin speed of the ring as a fraction of the shaft speed; 0 for a
-        semi-floating ring (the default), which does not spin.
+        Spin speed of the ring (every body other than ``system.rotor``) as a
+        fraction of the shaft speed; 0 for a semi-floating ring (the default),
+        which does not spin. It scales the ring's block of the system G only;
+        ``blocks[ring].G`` stays the ring's own.
 
     Returns
     -------
@@ -215,18 +223,11 @@ def assemble(
         raise ValueError(f"ring_speed_ratio must be finite, got {ring_speed_ratio!r}")
     bodies = list(system.bodies.values())
     dof_map = DofMap.from_bodies(bodies)
-    mats: dict[str, BodyMatrices] = {}
-    for k, body in enumerate(bodies):
-        mats[body.name] = body_matrices(body, theory=theory, shear=shear, spinning=True)
-        if k > 0:
-            # a non-rotor body spins at ring_speed_ratio times the shaft speed
-            bm = mats[body.name]
-            mats[body.name] = BodyMatrices(
-                body=body, M=bm.M, K=bm.K, G=(bm.G * ring_speed_ratio).tocsr()
-            )
+    mats = {b.name: body_matrices(b, theory=theory, shear=shear, spinning=True) for b in bodies}
+    spin = {b.name: 1.0 if b.name == system.rotor.name else float(ring_speed_ratio) for b in bodies}
     M = sp.block_diag([m.M for m in mats.values()], format="csr")
     K = sp.block_diag([m.K for m in mats.values()], format="csr")
-    G = sp.block_diag([m.G for m in mats.values()], format="csr")
+    G = sp.block_diag([spin[name] * m.G for name, m in mats.items()], format="csr")
     G.eliminate_zeros()
     return AssembledModel(
         system=system,
