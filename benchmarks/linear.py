@@ -1,8 +1,8 @@
 """Linear rotordynamics benchmark: turborotor against ROSS on the Case B turbocharger.
 
 Builds the model of ``examples/tc_sfrb.toml`` (rotor of 60 elements, ring of 20,
-four films) in turborotor and, element by element, in ROSS (the builders of
-``tests/cross/ross_models.py``), and times in the same run, for both codes:
+four films) in turborotor and, element by element, in ROSS
+(:func:`turborotor.interop.to_ross`), and times in the same run, for both codes:
 
 - import (a fresh interpreter per repetition);
 - model build (turborotor: ``assemble``; ROSS: ``CoAxialRotor`` construction);
@@ -28,7 +28,6 @@ Run ``python benchmarks/linear.py`` from the repository root; see benchmarks/REA
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import json
 import math
 import os
@@ -79,15 +78,6 @@ def _speeds(spec: tuple[float, float, int]):
     import numpy as np
 
     return np.linspace(spec[0], spec[1], spec[2]) * RPM
-
-
-def _ross_models():
-    spec = importlib.util.spec_from_file_location(
-        "ross_models", ROOT / "tests" / "cross" / "ross_models.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 # --- workers (run in subprocesses) ------------------------------------------------------
@@ -142,13 +132,14 @@ def work_ross(reps: int) -> dict[str, float]:
     import warnings
 
     warnings.filterwarnings("ignore")
+    from turborotor.interop import to_ross
     from turborotor.io import load_model
+    from turborotor.model import RotorSystem
 
-    rm = _ross_models()
     system = load_model(MODEL).system
-    rm.ross_rotor(system)  # warm-up: imports ROSS
-    out = {"build": _median_time(lambda _: rm.ross_rotor(system), reps)}
-    fresh = lambda: rm.ross_rotor(system)  # noqa: E731
+    to_ross(system)  # warm-up: imports ROSS
+    out = {"build": _median_time(lambda _: to_ross(system), reps)}
+    fresh = lambda: to_ross(system)  # noqa: E731
     rotor = fresh()
     out["n_dof"] = rotor.ndof
     start = time.perf_counter()
@@ -156,7 +147,7 @@ def work_ross(reps: int) -> dict[str, float]:
     out["damped_first_call"] = time.perf_counter() - start
     # free-free: the dense solver (ROSS's sparse shift-invert is far slower on a free
     # body, whose stiffness matrix is singular); it drops the rigid-body roots itself
-    free = lambda: rm.free_body_rotor(system.rotor)  # noqa: E731
+    free = lambda: to_ross(RotorSystem(rotor=system.rotor))  # noqa: E731
     free().run_modal(0.0, sparse=False)
     out["free_free"] = _median_time(lambda r: r.run_modal(0.0, sparse=False), reps, free)
     # damped modes: num_modes as run_campbell asks for N_MODES frequencies
@@ -175,9 +166,9 @@ def work_ross_unbalance(reps: int) -> dict[str, float]:
     import warnings
 
     warnings.filterwarnings("ignore")
+    from turborotor.interop import to_ross
     from turborotor.io import load_model
 
-    rm = _ross_models()
     system = load_model(MODEL).system
     imbalances = system.imbalances
     args = (
@@ -186,13 +177,13 @@ def work_ross_unbalance(reps: int) -> dict[str, float]:
         [i.phase for i in imbalances],
     )
     speeds = _speeds(UNBALANCE)
-    rm.ross_rotor(system).run_unbalance_response(*args, frequency=speeds[:5])  # warm-up
+    to_ross(system).run_unbalance_response(*args, frequency=speeds[:5])  # warm-up
     before = _rss_mb()
     out = {
         "unbalance": _median_time(
             lambda r: r.run_unbalance_response(*args, frequency=speeds),
             reps,
-            lambda: rm.ross_rotor(system),
+            lambda: to_ross(system),
         )
     }
     out["unbalance_rss_mb"] = _peak_rss_mb() - before

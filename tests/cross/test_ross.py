@@ -1,6 +1,7 @@
 """Cross-checks of turborotor's linear rotordynamics against ROSS on the same models.
 
-Two models are built in both codes, element by element (``ross_models.py``):
+Two models are built in turborotor and carried over to ROSS element by element
+(:func:`turborotor.interop.to_ross`):
 
 - the Case B turbocharger of ``examples/tc_sfrb.toml``: the rotor alone (free-free
   modes) and the whole system, rotor + 20-element ring + inner and outer films
@@ -26,7 +27,6 @@ References
 
 from __future__ import annotations
 
-import importlib.util
 import math
 import warnings
 from pathlib import Path
@@ -36,6 +36,7 @@ import pytest
 
 pytest.importorskip("ross")
 
+from turborotor.interop import ross_node, to_ross
 from turborotor.io import load_model
 from turborotor.linear import (
     EigenMethod,
@@ -55,17 +56,16 @@ from turborotor.model import (
     StationRef,
 )
 from turborotor.rotor import assemble, disk_from_geometry
+from turborotor.units import rpm_to_rad_s
 
 pytestmark = pytest.mark.ross
 
-_spec = importlib.util.spec_from_file_location(
-    "ross_models", Path(__file__).with_name("ross_models.py")
-)
-rm = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(rm)
-
 CASE_B = Path(__file__).resolve().parents[2] / "examples" / "tc_sfrb.toml"
-RPM = math.pi / 30.0
+
+#: ROSS DOFs per node, and the lateral ones in turborotor's order [x, y, theta_x, theta_y]
+#: (ROSS's alpha is the rotation about x, beta about y)
+ROSS_DOF = 6
+ROSS_LATERAL = (0, 1, 3, 4)
 
 #: Tolerances. Both codes discretise the same equations with the same element
 #: (Nelson's Timoshenko beam, Cowper's shear coefficient, consistent mass): the
@@ -82,6 +82,14 @@ ZETA_ATOL = 1e-3
 UNBALANCE_RTOL = 2e-2
 
 
+def lateral_share(rotor, vectors: np.ndarray) -> np.ndarray:
+    """Share of each eigenvector's displacement part in the lateral DOFs of ``rotor``."""
+    ndof = rotor.ndof
+    disp = np.abs(vectors[:ndof]) ** 2
+    lateral = (ROSS_DOF * np.arange(ndof // ROSS_DOF)[:, None] + np.asarray(ROSS_LATERAL)).ravel()
+    return disp[lateral].sum(axis=0) / disp.sum(axis=0)
+
+
 def ross_lateral_modes(rotor, speed: float, n_modes: int, min_hz: float = 1.0):
     """The lowest underdamped lateral modes of a ROSS rotor at ``speed`` (rad/s).
 
@@ -93,7 +101,7 @@ def ross_lateral_modes(rotor, speed: float, n_modes: int, min_hz: float = 1.0):
         warnings.simplefilter("ignore")
         lam, vec = sla.eig(rotor.A(speed=speed))
     # keep one root of each pair, modes in the lateral DOFs, above the rigid modes
-    lateral = rm.lateral_share(rotor, vec) > 0.99
+    lateral = lateral_share(rotor, vec) > 0.99
     keep = lateral & (lam.imag > 2 * math.pi * min_hz)
     lam = lam[keep]
     lam = lam[np.argsort(lam.imag)][:n_modes]
@@ -110,7 +118,7 @@ def case_b():
 
 @pytest.fixture(scope="module")
 def case_b_ross(case_b):
-    return rm.ross_rotor(case_b.system)
+    return to_ross(case_b)
 
 
 @pytest.fixture(scope="module")
@@ -121,7 +129,7 @@ def case_b_model(case_b):
 def test_case_b_free_free_frequencies_agree(case_b) -> None:
     body = case_b.system.rotor
     ours = free_free_modes(body, 4)["freefree_frequency"].values
-    pairs, zeta = ross_lateral_modes(rm.free_body_rotor(body), 0.0, 8, min_hz=10.0)
+    pairs, zeta = ross_lateral_modes(to_ross(RotorSystem(rotor=body)), 0.0, 8, min_hz=10.0)
     # ROSS solves both planes: each free-free frequency comes as a degenerate pair
     # (resolved to ~1e-9 by the non-symmetric solve of the free body's state matrix)
     np.testing.assert_allclose(pairs[0::2], pairs[1::2], rtol=1e-7)
@@ -134,7 +142,7 @@ def test_case_b_free_free_frequencies_agree(case_b) -> None:
 
 @pytest.mark.parametrize("krpm", [60.0, 240.0])
 def test_case_b_damped_modes_agree(case_b_ross, case_b_model, krpm: float) -> None:
-    speed = krpm * 1e3 * RPM
+    speed = rpm_to_rad_s(krpm * 1e3)
     n = 12
     f, zeta = ross_lateral_modes(case_b_ross, speed, n)
     dense = damped_modes(case_b_model, [speed], n, method=EigenMethod.DENSE)
@@ -153,7 +161,7 @@ def test_case_b_damped_modes_agree(case_b_ross, case_b_model, krpm: float) -> No
 
 
 def test_case_b_unbalance_response_agrees(case_b, case_b_ross, case_b_model) -> None:
-    speeds = np.linspace(30e3, 240e3, 8) * RPM
+    speeds = rpm_to_rad_s(np.linspace(30e3, 240e3, 8))
     imbalances = case_b.system.imbalances
     ours = unbalance_response(case_b_model, speeds)["response"].values
     with warnings.catch_warnings():
@@ -164,16 +172,16 @@ def test_case_b_unbalance_response_agrees(case_b, case_b_ross, case_b_model) -> 
             [i.phase for i in imbalances],
             frequency=speeds,
         ).forced_resp
-    n_rotor = case_b.system.rotor.n_stations
     for station in (3, 25, 37, 58):  # compressor nose, CB, TB, turbine nose
         for d in (0, 1):
-            theirs_sd = theirs[rm.ROSS_DOF * station + d]
+            theirs_sd = theirs[ROSS_DOF * ross_node(case_b, "rotor", station) + d]
             # complex amplitudes: both codes use F_x = U e^{i phi}, F_y = -i U e^{i phi}
             err = np.abs(ours[:, station, d] - theirs_sd) / np.abs(theirs_sd)
             assert np.all(err < UNBALANCE_RTOL), (station, d, err.max())
     # the ring follows too (its nodes come after the rotor's in ROSS)
-    ring = rm.ROSS_DOF * (n_rotor + 2)
-    err = np.abs(ours[:, n_rotor + 2, 0] - theirs[ring]) / np.abs(theirs[ring])
+    ring = ROSS_DOF * ross_node(case_b, "ring", 2)
+    node = case_b_model.dof_map.node("ring", 2)
+    err = np.abs(ours[:, node, 0] - theirs[ring]) / np.abs(theirs[ring])
     assert np.all(err < UNBALANCE_RTOL)
 
 
@@ -222,8 +230,8 @@ def test_friswell_rotor_reproduces_the_published_frequencies(rpm: float) -> None
         4000.0: [85.39, 87.80, 251.78, 294.71, 600.18],
     }[rpm]
     system = friswell_system(1e6, 1e6, 0.0, 0.0)
-    ours = damped_modes(assemble(system), [rpm * RPM], 5)["natural_frequency"].values[0]
-    theirs, _ = ross_lateral_modes(rm.ross_rotor(system), rpm * RPM, 5)
+    ours = damped_modes(assemble(system), [rpm_to_rad_s(rpm)], 5)["natural_frequency"].values[0]
+    theirs, _ = ross_lateral_modes(to_ross(system), rpm_to_rad_s(rpm), 5)
     # published to 0.01 rad/s: 1e-4 relative covers the rounding of the table
     np.testing.assert_allclose(2 * math.pi * ours, published, rtol=1e-4)
     np.testing.assert_allclose(2 * math.pi * theirs, published, rtol=1e-4)
@@ -232,25 +240,25 @@ def test_friswell_rotor_reproduces_the_published_frequencies(rpm: float) -> None
 @pytest.mark.parametrize("rpm", [0.0, 2000.0, 6000.0])
 def test_friswell_rotor_on_damped_cross_coupled_bearings(rpm: float) -> None:
     system = friswell_system(1.0e6, 1.5e6, 0.3e6, 300.0)
-    ours = damped_modes(assemble(system), [rpm * RPM], 6)
-    f, zeta = ross_lateral_modes(rm.ross_rotor(system), rpm * RPM, 6)
+    ours = damped_modes(assemble(system), [rpm_to_rad_s(rpm)], 6)
+    f, zeta = ross_lateral_modes(to_ross(system), rpm_to_rad_s(rpm), 6)
     np.testing.assert_allclose(ours["natural_frequency"].values[0], f, rtol=FREQ_RTOL)
     np.testing.assert_allclose(ours["damping_ratio"].values[0], zeta, atol=ZETA_ATOL)
 
 
 def test_friswell_rotor_unbalance_response_agrees() -> None:
     system = friswell_system(1.0e6, 1.5e6, 0.3e6, 300.0)
-    speeds = np.linspace(100.0, 6000.0, 30) * RPM
+    speeds = rpm_to_rad_s(np.linspace(100.0, 6000.0, 30))
     ours = unbalance_response(assemble(system), speeds)["response"].values
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         theirs = (
-            rm.ross_rotor(system)
+            to_ross(system)
             .run_unbalance_response([2, 4], [1e-4, 2e-4], [0.0, math.pi / 2], frequency=speeds)
             .forced_resp
         )
     for station in range(7):
         for d in (0, 1):
-            ref = theirs[rm.ROSS_DOF * station + d]
+            ref = theirs[ROSS_DOF * station + d]
             err = np.abs(ours[:, station, d] - ref) / np.abs(ref)
             assert np.all(err < UNBALANCE_RTOL), (station, d, err.max())
