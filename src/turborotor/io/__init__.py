@@ -7,11 +7,21 @@ module            contents
                   :class:`ModelFileError` (TOML with units -> SI dataclasses)
 ``results``       :func:`save_dataset`, :func:`open_dataset` (netCDF with the
                   model file and program version in the attributes)
+``store``         :class:`DirectoryStore`: a :class:`turborotor.store.Store` of
+                  checksummed ``.npz`` files in a folder
 ================  ============================================================
 """
 
 from turborotor.io._reader import ModelFileError
 from turborotor.io.model_file import load_model, parse_model
 from turborotor.io.results import open_dataset, save_dataset
+from turborotor.io.store import DirectoryStore
 
-__all__ = ["ModelFileError", "load_model", "open_dataset", "parse_model", "save_dataset"]
+__all__ = [
+    "DirectoryStore",
+    "ModelFileError",
+    "load_model",
+    "open_dataset",
+    "parse_model",
+    "save_dataset",
+]

@@ -17,7 +17,8 @@ module               contents
 ``heat_flows``       every heat path, balance and share (:class:`HeatAccount`)
 ``results``          the results Dataset of one operating point
 ``operating_point``  :func:`solve_thd`, :func:`solve_operating_point`
-``sweep``            :func:`thd_sweep` (written per speed, resumable)
+``continuation``     :class:`Continuation`: what a sweep hands to its next speed
+``sweep``            :func:`thd_sweep` (kept per speed in a store, resumable)
 ``coefficients``     :func:`coefficient_tables` for the rotor model
 ===================  ===========================================================
 

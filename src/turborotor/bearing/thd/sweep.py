@@ -1,34 +1,70 @@
-"""Speed sweeps of the THD solution, written as they go and resumable.
+"""Speed sweeps of the THD solution, kept per speed as they finish and resumable.
 
-Each speed is solved from the state of the one before (warm start: temperatures,
-film solutions, thrust land films and the factorised ring operator), its
-temperatures extrapolated linearly through the two speeds before. With a
-``store`` folder every finished speed is written at once to its own netCDF file
-(``thd_<index>_<rpm>rpm.nc``, written to a temporary name and renamed, so that an
-interrupted write leaves no half file); a rerun reads the speeds already there,
-checks that they were made from the same inputs (a fingerprint of system, oil,
-conditions and settings in the file's attributes) and solves only the others,
-warm-starting from the nearest finished speed before them.
+Each speed is solved from the state of the last solved one (warm start:
+temperatures, film solutions, thrust land films, ring speed ratio), its
+temperatures extrapolated linearly through the two solved speeds before
+(:mod:`.continuation`). With a ``store`` (:class:`~turborotor.store.Store`)
+every finished speed is saved at once as its own entry ``thd_<index>_<rpm>rpm``,
+its result with the continuation the next speed starts from; a rerun loads the
+speeds already there and solves only the others. Every speed, resumed or not,
+starts from the continuation stored with the speed before it, so a resumed sweep
+is bitwise the sweep that ran through.
+
+An entry's fingerprint is that of the inputs (system, oil, conditions, settings)
+and of the speeds up to its own (its start depends on them): an entry made from
+other inputs is refused (:class:`~turborotor.store.StaleEntryError`, naming it);
+a damaged one (:class:`~turborotor.store.DamagedEntryError`) is solved again and
+saved over, with a warning naming it.
+
+A speed whose solve fails (:data:`THD_FAILURES`: a clearance that thermal growth
+closes, a film equilibrium not found at the first iterate, ...) is recorded with
+``converged`` 0, its per-speed ``status`` the message and every other variable
+NaN (integers 0), and the sweep goes on from the last good continuation.
 """
 
 from __future__ import annotations
 
-import math
-import os
+import hashlib
+import warnings
 from collections.abc import Callable, Sequence
-from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
+from turborotor.bearing.film import FilmConvergenceError
 from turborotor.bearing.lubricant import Lubricant
-from turborotor.bearing.thd.operating_point import solve_operating_point
+from turborotor.bearing.thd.continuation import (
+    RESTART,
+    Continuation,
+    continuation_of,
+    continuation_variables,
+    continued,
+    restart_arrays,
+)
+from turborotor.bearing.thd.films import RingSpeedError
+from turborotor.bearing.thd.iterate import StepError
+from turborotor.bearing.thd.layout import build_layout
+from turborotor.bearing.thd.operating_point import THDError, solve_operating_point
 from turborotor.bearing.thd.results import inputs_fingerprint
 from turborotor.bearing.thd.settings import THDSettings
-from turborotor.bearing.thd.state import THDState, pack_temperatures, unpack_temperatures
+from turborotor.bearing.thd.thrust_faces import ThrustSolveError
+from turborotor.bearing.thermal_growth import ClearanceClosedError
 from turborotor.model.bearing import BearingSystem, OperatingConditions
+from turborotor.store import DamagedEntryError, Store
+from turborotor.units import rad_s_to_rpm
 
-__all__ = ["thd_sweep"]
+__all__ = ["THD_FAILURES", "part_key", "thd_sweep"]
+
+#: the errors of a THD solve that fail its speed, not the sweep
+THD_FAILURES = (
+    THDError,
+    ClearanceClosedError,
+    FilmConvergenceError,
+    RingSpeedError,
+    ThrustSolveError,
+    StepError,
+)
+_FAILED = "failed: "
 
 
 def _speeds(speeds: Sequence[float] | np.ndarray) -> np.ndarray:
@@ -42,32 +78,15 @@ def _speeds(speeds: Sequence[float] | np.ndarray) -> np.ndarray:
     return values
 
 
-def _path(store: Path, index: int, speed: float) -> Path:
-    rpm = speed * 60.0 / (2.0 * math.pi)
-    return store / f"thd_{index:03d}_{rpm:.0f}rpm.nc"
+def part_key(index: int, speed: float) -> str:
+    """The store key of the ``index``-th speed of a sweep (rad/s): ``thd_000_30000rpm``."""
+    return f"thd_{index:03d}_{rad_s_to_rpm(speed):.0f}rpm"
 
 
-def _load(path: Path, speed: float, fingerprint: str) -> xr.Dataset:
-    from turborotor.io.results import open_dataset
-
-    ds = open_dataset(path)
-    if ds.attrs.get("inputs_hash") != fingerprint:
-        raise ValueError(
-            f"{path} was computed from other inputs (fingerprint {ds.attrs.get('inputs_hash')!r}, "
-            f"these inputs {fingerprint!r}); use another store folder or remove the file"
-        )
-    if not math.isclose(float(ds["speed_rad_s"].values[0]), speed, rel_tol=1e-12):
-        raise ValueError(f"{path} holds another speed than {speed:g} rad/s")
-    ds.attrs["converged"] = bool(ds.attrs.get("converged", 0))
-    return ds
-
-
-def _save(ds: xr.Dataset, path: Path) -> None:
-    from turborotor.io.results import save_dataset
-
-    partial = path.with_name(path.name + ".partial")
-    save_dataset(ds, partial)
-    os.replace(partial, path)
+def _fingerprint(inputs: str, speeds: np.ndarray) -> str:
+    """The fingerprint of a part: the inputs' and the speeds up to its own."""
+    text = inputs + ":" + ",".join(repr(float(w)) for w in speeds)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
 #: how the speeds' Datasets join: every variable along speed, the other
@@ -111,34 +130,107 @@ def _stacked(results: list[xr.Dataset]) -> xr.Dataset:
     return xr.Dataset(data, coords=coords, attrs=dict(first.attrs))
 
 
+def _rpm_list(rpm: np.ndarray) -> str:
+    return ", ".join(f"{x:.0f}" for x in rpm)
+
+
 def _concat(results: list[xr.Dataset]) -> xr.Dataset:
     out = _stacked(results)
     converged = np.asarray(out["converged"].values, dtype=bool)
+    failed = np.char.startswith(np.asarray(out["status"].values, dtype=str), _FAILED)
     out.attrs["converged"] = bool(np.all(converged))
     rpm = np.asarray(out["speed"].values)
-    failed = ", ".join(f"{x:.0f}" for x in rpm[~converged])
-    out.attrs["status"] = (
-        f"all {rpm.size} speeds converged"
-        if not failed
-        else f"{(~converged).sum()} of {rpm.size} speeds did not converge (rpm: {failed}); "
-        f"see the per-speed variable 'converged' and each speed's residuals"
-    )
-    out.attrs["iterations"] = int(np.sum(out["iterations"].values))
-    for name in ("residual_temperature", "residual_position", "residual_heat"):
-        out.attrs[name] = float(np.max(out[name].values))
+    n, bad = rpm.size, ~converged & ~failed
+    if converged.all():
+        out.attrs["status"] = f"all {n} speeds converged"
+    else:
+        lines = []
+        if failed.any():
+            lines.append(f"{failed.sum()} of {n} speeds failed (rpm: {_rpm_list(rpm[failed])})")
+        if bad.any():
+            lines.append(f"{bad.sum()} of {n} speeds did not converge (rpm: {_rpm_list(rpm[bad])})")
+        out.attrs["status"] = (
+            "; ".join(lines) + "; see the per-speed variables 'converged' and 'status'"
+        )
+    if "iterations" in out:
+        out.attrs["iterations"] = int(np.sum(out["iterations"].values))
+        for name in ("residual_temperature", "residual_position", "residual_heat"):
+            values = np.asarray(out[name].values)[~failed]
+            out.attrs[name] = float(np.max(values)) if values.size else float("nan")
     return out
 
 
-def _predicted(history: list[tuple[float, THDState]], speed: float) -> THDState:
-    """The last state with its temperatures extrapolated linearly in speed.
+def _failed_part(speed: float, message: str) -> xr.Dataset:
+    """The part of a speed whose solve failed: its speed, converged 0 and the message."""
+    text = " ".join(message.split())
+    return xr.Dataset(
+        {
+            "converged": (("speed",), np.zeros(1, dtype=np.int8)),
+            "status": (("speed",), [_FAILED + text]),
+        },
+        coords={
+            "speed": ("speed", [round(rad_s_to_rpm(speed), 6)], {"units": "rpm"}),
+            "speed_rad_s": ("speed", [float(speed)], {"units": "rad/s"}),
+        },
+        attrs={"converged": False, "status": _FAILED + text},
+    )
 
-    Temperatures vary smoothly with speed, so the secant through the last two
-    speeds starts the next one closer than the last state alone (positions and
-    film solutions are those of the last state).
-    """
-    (w0, s0), (w1, s1) = history
-    x0, x1 = pack_temperatures(s0), pack_temperatures(s1)
-    return unpack_temperatures(s1, x1 + (x1 - x0) * (speed - w1) / (w1 - w0))
+
+def _blank(template: xr.Dataset, failed: xr.Dataset) -> xr.Dataset:
+    """``template`` (a solved speed's result) with the failed speed's coordinates,
+    converged and status, every other variable NaN (integers 0, booleans False)."""
+
+    def filled(v: xr.Variable) -> xr.Variable:
+        fill = np.nan if v.dtype.kind in "fc" else 0
+        return xr.Variable(v.dims, np.full(v.shape, fill, dtype=v.dtype), v.attrs)
+
+    data = {name: filled(v.variable) for name, v in template.data_vars.items()}
+    for name in ("converged", "status"):
+        data[name] = failed[name].variable
+    coords = dict(template.coords)
+    for name in ("speed", "speed_rad_s"):
+        coords[name] = failed[name].variable.copy()
+        coords[name].attrs = template[name].attrs
+    return xr.Dataset(data, coords=coords, attrs=dict(template.attrs))
+
+
+def _solved(problem, speed: float, before: Continuation | None, carried: dict) -> xr.Dataset:
+    """The part of ``speed``: its result and the arrays of the continuation after it
+    (``carried``, those of ``before``, where it failed)."""
+    system, oil, conditions, settings = problem
+    try:
+        ds, state = solve_operating_point(
+            system,
+            oil,
+            conditions,
+            speed,
+            settings=settings,
+            initial=None if before is None else before.start(speed),
+        )
+    except THD_FAILURES as exc:
+        part = _failed_part(speed, f"{type(exc).__name__}: {exc}")
+        return part.assign(continuation_variables(carried))
+    data = {k: v.variable for k, v in ds.data_vars.items()}
+    data["status"] = xr.Variable(("speed",), [ds.attrs["status"]])
+    data |= continuation_variables(continued(state, speed, before))
+    return xr.Dataset(data, coords=ds.coords, attrs=ds.attrs)
+
+
+def _stored(store: Store | None, key: str, fingerprint: str) -> xr.Dataset | None:
+    """The part ``key`` from the store, or None where it is absent or damaged (warned)."""
+    if store is None or not store.has(key):
+        return None
+    try:
+        return store.load(key, fingerprint)
+    except DamagedEntryError as exc:
+        warnings.warn(f"{exc}; solving that speed again", stacklevel=3)
+        return None
+
+
+def _split(part: xr.Dataset) -> tuple[xr.Dataset, dict]:
+    """The result of a part and the arrays of its continuation."""
+    names = [k for k in part.variables if str(k).startswith(RESTART)]
+    return part.drop_vars(names), restart_arrays(part)
 
 
 def thd_sweep(
@@ -148,10 +240,10 @@ def thd_sweep(
     speeds: Sequence[float] | np.ndarray,
     *,
     settings: THDSettings | None = None,
-    store: str | Path | None = None,
+    store: Store | None = None,
     progress: Callable[[int, int, float], None] | None = None,
 ) -> xr.Dataset:
-    """Solve the THD problem at every speed (rad/s), each warm-started from the previous.
+    """Solve the THD problem at every speed (rad/s), each warm-started from the last solved.
 
     Parameters
     ----------
@@ -160,9 +252,10 @@ def thd_sweep(
     speeds : sequence of float
         Shaft speeds, rad/s, solved in the given order.
     settings : THDSettings, optional
-    store : str or Path, optional
-        Folder in which each finished speed is written (module notes); a rerun
-        resumes from what is there.
+    store : Store, optional
+        Where each finished speed is saved (e.g.
+        :class:`turborotor.io.DirectoryStore`); a rerun resumes from what is there
+        (module notes).
     progress : callable, optional
         Called as ``progress(i, n, speed)`` after each speed, with ``i`` the number of
         speeds finished so far (1 to n) and ``speed`` the one just finished (rad/s).
@@ -171,36 +264,52 @@ def thd_sweep(
     -------
     xarray.Dataset
         The per-speed results concatenated along ``speed`` (rpm; ``speed_rad_s``
-        beside it); ``attrs["converged"]`` is True only if every speed converged.
+        beside it), with a per-speed ``status``; ``attrs["converged"]`` is True only
+        if every speed converged, ``attrs["status"]`` names those that did not.
+
+    Raises
+    ------
+    StaleEntryError
+        If the store holds a speed computed from other inputs.
     """
     settings = THDSettings() if settings is None else settings
     values = _speeds(speeds)
-    fingerprint = inputs_fingerprint(system, oil, conditions, settings)
-    folder = None if store is None else Path(store)
-    if folder is not None:
-        folder.mkdir(parents=True, exist_ok=True)
+    if store is not None and not isinstance(store, Store):
+        raise TypeError(
+            f"store must be a turborotor.store.Store (a folder: "
+            f"turborotor.io.DirectoryStore(path)), got {type(store).__name__}"
+        )
+    inputs = inputs_fingerprint(system, oil, conditions, settings)
+    layout = build_layout(system, conditions, settings)
+    problem = (system, oil, conditions, settings)
     results: list[xr.Dataset] = []
-    start: THDState | xr.Dataset | None = None
-    history: list[tuple[float, THDState]] = []
+    before: Continuation | None = None
+    carried: dict = {}
     for i, speed in enumerate(values):
-        path = None if folder is None else _path(folder, i, speed)
-        if path is not None and path.exists():
-            ds = _load(path, speed, fingerprint)
-            start, history = ds, []
-        else:
-            ds, state = solve_operating_point(
-                system,
-                oil,
-                conditions,
-                speed,
-                settings=settings,
-                initial=_predicted(history, speed) if len(history) == 2 else start,
-            )
-            history = [*history[-1:], (float(speed), state)]
-            start = state
-            if path is not None:
-                _save(ds, path)
-        results.append(ds)
+        key, fingerprint = part_key(i, speed), _fingerprint(inputs, values[: i + 1])
+        part = _stored(store, key, fingerprint)
+        if part is not None:
+            result, flat = _split(part)
+            try:
+                after = continuation_of(flat, layout, settings)
+            except (KeyError, TypeError, ValueError) as exc:
+                text = " ".join(str(exc).split())
+                warnings.warn(
+                    f"store entry {key!r}: unusable continuation ({text}); solving it again",
+                    stacklevel=2,
+                )
+                part = None
+        if part is None:
+            part = _solved(problem, speed, before, carried)
+            if store is not None:
+                store.save(key, part, fingerprint)
+            result, flat = _split(part)
+            after = continuation_of(flat, layout, settings)
+        results.append(result)
+        before, carried = after, flat
         if progress is not None:
             progress(i + 1, values.size, float(speed))
+    template = next((r for r in results if "iterations" in r), None)
+    if template is not None:
+        results = [r if "iterations" in r else _blank(template, r) for r in results]
     return _concat(results)
