@@ -57,7 +57,7 @@ def test_thd_command_writes_the_results_contract(two_speed_model, tmp_path):
         assert ds[name].dims == ("speed", "bearing", "row", "col")
     assert ds["ring_speed_ratio"].dims == ("speed",)
     assert ds.attrs["model_file"] == two_speed_model.read_text()
-    assert len(list((tmp_path / "thd_parts").glob("*.nc"))) == 2  # one file per finished speed
+    assert len(list((tmp_path / "thd_parts").glob("*.npz"))) == 2  # one file per finished speed
     assert (tmp_path / "thd_energy_flow.png").exists()
     assert "bearing THD at 2 speeds" in result.output
 

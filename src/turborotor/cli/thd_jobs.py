@@ -17,7 +17,7 @@ import numpy as np
 import xarray as xr
 
 from turborotor.cli.jobs import JobResult, _save_figure
-from turborotor.io import ModelFileError, save_dataset
+from turborotor.io import DirectoryStore, ModelFileError, save_dataset
 from turborotor.model import Turbocharger, replace_film_coefficients
 
 __all__ = ["run_thd", "with_thd_coefficients"]
@@ -58,7 +58,7 @@ def run_thd(model: Turbocharger, out: Path, progress: SpeedProgress | None = Non
         bearing.conditions,
         bearing.speeds,
         settings=bearing.settings or THDSettings(),
-        store=out / "thd_parts",
+        store=DirectoryStore(out / "thd_parts"),
         progress=progress,
     )
     job = JobResult("thd", ds, [save_dataset(ds, out / "thd.nc", model)])
