@@ -28,6 +28,7 @@ back: the film and thrust energy solutions and the viscosity fields.
 
 from __future__ import annotations
 
+from collections.abc import Hashable, Mapping
 from dataclasses import dataclass, fields
 from typing import Any
 
@@ -112,22 +113,37 @@ def continued(state: THDState, speed: float, before: Continuation | None) -> dic
 
 
 def continuation_variables(flat: dict[str, Any]) -> dict[str, xr.Variable]:
-    """The arrays of :func:`continued` (or of a stored part) as Dataset variables
-    ``restart__<name>``, each axis a dim ``restart_<length>``."""
-    out = {}
+    """The arrays of :func:`continued` as a few Dataset variables, one per dtype:
+    ``restart__float64`` (dim ``restart_float64``) and so on, each the arrays of that
+    dtype raveled end to end, their ``names`` and ``shapes`` in its attributes (a few
+    variables write and read far faster than one per array)."""
+    groups: dict[str, list[tuple[str, np.ndarray]]] = {}
     for name, value in flat.items():
         a = np.asarray(value)
-        out[RESTART + name] = xr.Variable(tuple(f"restart_{n}" for n in a.shape), a)
+        groups.setdefault(a.dtype.name, []).append((name, a))
+    out = {}
+    for kind, items in groups.items():
+        values = np.concatenate([a.ravel() for _, a in items])
+        attrs = {"names": [n for n, _ in items], "shapes": [list(a.shape) for _, a in items]}
+        out[RESTART + kind] = xr.Variable((f"restart_{kind}",), values, attrs)
     return out
 
 
-def restart_arrays(ds: xr.Dataset) -> dict[str, np.ndarray]:
-    """The ``restart__*`` arrays of a stored part, by name without the prefix."""
-    return {
-        str(k)[len(RESTART) :]: np.asarray(v.values)
-        for k, v in ds.variables.items()
-        if str(k).startswith(RESTART)
-    }
+def restart_arrays(variables: Mapping[Hashable, xr.Variable]) -> dict[str, np.ndarray]:
+    """The arrays held by the ``restart__*`` ones of ``variables`` (those of
+    :func:`continuation_variables`, or a stored part's ``variables``), by name."""
+    flat = {}
+    for key, v in variables.items():
+        if not str(key).startswith(RESTART):
+            continue
+        values, pos = np.asarray(v.values), 0
+        for name, shape in zip(v.attrs["names"], v.attrs["shapes"], strict=True):
+            size = int(np.prod(shape, dtype=int))
+            flat[name] = values[pos : pos + size].reshape(shape)
+            pos += size
+        if pos != values.size:
+            raise ValueError(f"{key} holds {values.size} values, its shapes {pos}")
+    return flat
 
 
 def continuation_of(

@@ -194,9 +194,9 @@ def _blank(template: xr.Dataset, failed: xr.Dataset) -> xr.Dataset:
     return xr.Dataset(data, coords=coords, attrs=dict(template.attrs))
 
 
-def _solved(problem, speed: float, before: Continuation | None, carried: dict) -> xr.Dataset:
-    """The part of ``speed``: its result and the arrays of the continuation after it
-    (``carried``, those of ``before``, where it failed)."""
+def _solved(problem, speed: float, before: Continuation | None, carried: dict):
+    """The result of ``speed`` (with its per-speed status) and the arrays of the
+    continuation after it (``carried``, those of ``before``, where it failed)."""
     system, oil, conditions, settings = problem
     try:
         ds, state = solve_operating_point(
@@ -208,12 +208,9 @@ def _solved(problem, speed: float, before: Continuation | None, carried: dict) -
             initial=None if before is None else before.start(speed),
         )
     except THD_FAILURES as exc:
-        part = _failed_part(speed, f"{type(exc).__name__}: {exc}")
-        return part.assign(continuation_variables(carried))
-    data = {k: v.variable for k, v in ds.data_vars.items()}
-    data["status"] = xr.Variable(("speed",), [ds.attrs["status"]])
-    data |= continuation_variables(continued(state, speed, before))
-    return xr.Dataset(data, coords=ds.coords, attrs=ds.attrs)
+        return _failed_part(speed, f"{type(exc).__name__}: {exc}"), carried
+    ds["status"] = xr.Variable(("speed",), [ds.attrs["status"]])
+    return ds, continued(state, speed, before)
 
 
 def _stored(store: Store | None, key: str, fingerprint: str) -> xr.Dataset | None:
@@ -227,10 +224,23 @@ def _stored(store: Store | None, key: str, fingerprint: str) -> xr.Dataset | Non
         return None
 
 
-def _split(part: xr.Dataset) -> tuple[xr.Dataset, dict]:
-    """The result of a part and the arrays of its continuation."""
+def _loaded(store, key: str, fingerprint: str, layout, settings):
+    """(result, restart variables, continuation) of the stored part ``key``, or None
+    where it is absent, damaged or holds no usable continuation (warned)."""
+    part = _stored(store, key, fingerprint)
+    if part is None:
+        return None
     names = [k for k in part.variables if str(k).startswith(RESTART)]
-    return part.drop_vars(names), restart_arrays(part)
+    try:
+        after = continuation_of(restart_arrays(part.variables), layout, settings)
+    except (KeyError, TypeError, ValueError) as exc:
+        text = " ".join(str(exc).split())
+        warnings.warn(
+            f"store entry {key!r} of {store!r}: unusable continuation ({text}); solving it again",
+            stacklevel=3,
+        )
+        return None
+    return part.drop_vars(names), {k: part[k].variable for k in names}, after
 
 
 def thd_sweep(
@@ -284,29 +294,20 @@ def thd_sweep(
     problem = (system, oil, conditions, settings)
     results: list[xr.Dataset] = []
     before: Continuation | None = None
-    carried: dict = {}
+    restart: dict[str, xr.Variable] = {}
     for i, speed in enumerate(values):
         key, fingerprint = part_key(i, speed), _fingerprint(inputs, values[: i + 1])
-        part = _stored(store, key, fingerprint)
-        if part is not None:
-            result, flat = _split(part)
-            try:
-                after = continuation_of(flat, layout, settings)
-            except (KeyError, TypeError, ValueError) as exc:
-                text = " ".join(str(exc).split())
-                warnings.warn(
-                    f"store entry {key!r}: unusable continuation ({text}); solving it again",
-                    stacklevel=2,
-                )
-                part = None
-        if part is None:
-            part = _solved(problem, speed, before, carried)
+        loaded = _loaded(store, key, fingerprint, layout, settings)
+        if loaded is None:
+            result, flat = _solved(problem, speed, before, restart_arrays(restart))
+            restart = continuation_variables(flat)
             if store is not None:
-                store.save(key, part, fingerprint)
-            result, flat = _split(part)
-            after = continuation_of(flat, layout, settings)
+                store.save(key, result.assign(restart), fingerprint)
+            # the start of the next speed from the very arrays stored, as on a resume
+            before = continuation_of(restart_arrays(restart), layout, settings)
+        else:
+            result, restart, before = loaded
         results.append(result)
-        before, carried = after, flat
         if progress is not None:
             progress(i + 1, values.size, float(speed))
     template = next((r for r in results if "iterations" in r), None)
