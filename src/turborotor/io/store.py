@@ -162,7 +162,7 @@ def _one_line(exc: BaseException) -> str:
 
 
 def _parsed(path: Path) -> tuple[xr.Dataset, str, str]:
-    with np.load(path, allow_pickle=False) as npz:
+    with open(path, "rb") as f, np.load(f, allow_pickle=False) as npz:
         header_bytes = npz["header"].tobytes()
         digest = npz["sha256"].tobytes().decode()
         header = json.loads(header_bytes)

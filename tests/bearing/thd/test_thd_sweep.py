@@ -1,8 +1,7 @@
-"""Speed sweeps: written per speed as they finish, resumed from what is on disk."""
+"""Speed sweeps: kept per speed in a store as they finish, resumed bitwise from it."""
 
 from __future__ import annotations
 
-import dataclasses
 import os
 
 import numpy as np
@@ -11,57 +10,58 @@ import xarray as xr
 
 from turborotor.bearing.thd import rpm_to_rad_s, thd_sweep
 from turborotor.bearing.thd.sweep import JOIN, _stacked
+from turborotor.io import DirectoryStore
 
 RPM = np.array([60e3, 120e3, 180e3])
 
 
-def test_store_and_resume(case_a_inputs, tmp_path):
-    """Delete one finished speed: the rerun solves only that one and the result is the same.
+class StopSweepError(Exception):
+    """Raised by a progress callback to stop a sweep."""
 
-    The rerun starts the missing speed from the file of the one before (temperatures,
-    no film solutions), the first run from the state itself: both meet the same
-    fixed point to the iteration tolerance (0.02 K, 1e-4 relative, see
-    test_thd_convergence), asserted as 0.1 K and 1e-3.
-    """
+
+def _stop_after_first(i, n, speed):
+    if i == 1:
+        raise StopSweepError
+
+
+def test_store_and_resume(case_a_inputs, tmp_path):
+    """At the default grids: stopped after the first speed and run again, the sweep
+    solves the two others, keeps one file per speed and gives bitwise the result of
+    a sweep without a store (every start comes from what is stored with the speed
+    before; test_thd_resume.py has the damaged, stale and failed cases)."""
     system, oil, conditions = case_a_inputs
     calls: list[tuple[int, int, float]] = []
     first = thd_sweep(
-        system,
-        oil,
-        conditions,
-        rpm_to_rad_s(RPM),
-        store=tmp_path,
-        progress=lambda i, n, w: calls.append((i, n, w)),
+        system, oil, conditions, rpm_to_rad_s(RPM), progress=lambda *c: calls.append(c)
     )
     assert [c[:2] for c in calls] == [(1, 3), (2, 3), (3, 3)]
     np.testing.assert_allclose([c[2] for c in calls], rpm_to_rad_s(RPM))
-    files = sorted(tmp_path.glob("thd_*.nc"))
-    assert [f.name for f in files] == [
-        "thd_000_60000rpm.nc",
-        "thd_001_120000rpm.nc",
-        "thd_002_180000rpm.nc",
+    store = DirectoryStore(tmp_path)
+    with pytest.raises(StopSweepError):
+        thd_sweep(
+            system, oil, conditions, rpm_to_rad_s(RPM), store=store, progress=_stop_after_first
+        )
+    stamp = os.stat(store.file("thd_000_60000rpm")).st_mtime_ns
+    again = thd_sweep(system, oil, conditions, rpm_to_rad_s(RPM), store=store)
+    assert os.stat(store.file("thd_000_60000rpm")).st_mtime_ns == stamp
+    assert sorted(f.name for f in tmp_path.iterdir()) == [
+        "thd_000_60000rpm.npz",
+        "thd_001_120000rpm.npz",
+        "thd_002_180000rpm.npz",
     ]
-    stamps = {f.name: os.stat(f).st_mtime_ns for f in files}
-    files[1].unlink()
-    again = thd_sweep(system, oil, conditions, rpm_to_rad_s(RPM), store=tmp_path)
-    assert os.stat(files[0]).st_mtime_ns == stamps[files[0].name]
-    assert os.stat(files[2]).st_mtime_ns == stamps[files[2].name]
-    assert files[1].exists()
     assert again.attrs["converged"] is True
     np.testing.assert_array_equal(again["speed"].values, RPM)
-    np.testing.assert_allclose(
-        again["inner_temperature_max"], first["inner_temperature_max"], atol=0.1
-    )
-    np.testing.assert_allclose(again["drag_power_inner"], first["drag_power_inner"], rtol=1e-3)
-    assert not list(tmp_path.glob("*.partial"))
+    xr.testing.assert_identical(again.drop_vars("wall_time"), first.drop_vars("wall_time"))
+    for name in first.data_vars:
+        assert again[name].values.tobytes() == first[name].values.tobytes() or (
+            name == "wall_time"
+        ), name
 
 
-def test_store_of_other_inputs_is_refused(case_a_inputs, tmp_path):
+def test_a_folder_is_not_a_store(case_a_inputs, tmp_path):
     system, oil, conditions = case_a_inputs
-    thd_sweep(system, oil, conditions, rpm_to_rad_s(RPM[:1]), store=tmp_path)
-    hotter = dataclasses.replace(conditions, supply_temperature=110.0)
-    with pytest.raises(ValueError, match="computed from other inputs"):
-        thd_sweep(system, oil, hotter, rpm_to_rad_s(RPM[:1]), store=tmp_path)
+    with pytest.raises(TypeError, match="DirectoryStore"):
+        thd_sweep(system, oil, conditions, rpm_to_rad_s(RPM[:1]), store=tmp_path)
 
 
 @pytest.mark.parametrize("speeds", [[], [100.0, 100.0], [-5.0]])
