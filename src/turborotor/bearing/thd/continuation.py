@@ -28,6 +28,7 @@ back: the film and thrust energy solutions and the viscosity fields.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Hashable, Mapping
 from dataclasses import dataclass, fields
 from typing import Any
@@ -138,7 +139,7 @@ def restart_arrays(variables: Mapping[Hashable, xr.Variable]) -> dict[str, np.nd
             continue
         values, pos = np.asarray(v.values), 0
         for name, shape in zip(v.attrs["names"], v.attrs["shapes"], strict=True):
-            size = int(np.prod(shape, dtype=int))
+            size = math.prod(shape)
             flat[name] = values[pos : pos + size].reshape(shape)
             pos += size
         if pos != values.size:

@@ -136,8 +136,10 @@ def _rpm_list(rpm: np.ndarray) -> str:
 
 def _concat(results: list[xr.Dataset]) -> xr.Dataset:
     out = _stacked(results)
+    status = [str(r.attrs["status"]) for r in results]
+    out["status"] = xr.Variable(("speed",), status, {"description": "how the solve ended"})
     converged = np.asarray(out["converged"].values, dtype=bool)
-    failed = np.char.startswith(np.asarray(out["status"].values, dtype=str), _FAILED)
+    failed = np.array([s.startswith(_FAILED) for s in status])
     out.attrs["converged"] = bool(np.all(converged))
     rpm = np.asarray(out["speed"].values)
     n, bad = rpm.size, ~converged & ~failed
@@ -164,10 +166,7 @@ def _failed_part(speed: float, message: str) -> xr.Dataset:
     """The part of a speed whose solve failed: its speed, converged 0 and the message."""
     text = " ".join(message.split())
     return xr.Dataset(
-        {
-            "converged": (("speed",), np.zeros(1, dtype=np.int8)),
-            "status": (("speed",), [_FAILED + text]),
-        },
+        {"converged": (("speed",), np.zeros(1, dtype=np.int8))},
         coords={
             "speed": ("speed", [round(rad_s_to_rpm(speed), 6)], {"units": "rpm"}),
             "speed_rad_s": ("speed", [float(speed)], {"units": "rad/s"}),
@@ -185,18 +184,17 @@ def _blank(template: xr.Dataset, failed: xr.Dataset) -> xr.Dataset:
         return xr.Variable(v.dims, np.full(v.shape, fill, dtype=v.dtype), v.attrs)
 
     data = {name: filled(v.variable) for name, v in template.data_vars.items()}
-    for name in ("converged", "status"):
-        data[name] = failed[name].variable
+    data["converged"] = failed["converged"].variable
     coords = dict(template.coords)
     for name in ("speed", "speed_rad_s"):
         coords[name] = failed[name].variable.copy()
         coords[name].attrs = template[name].attrs
-    return xr.Dataset(data, coords=coords, attrs=dict(template.attrs))
+    return xr.Dataset(data, coords=coords, attrs={**template.attrs, **failed.attrs})
 
 
 def _solved(problem, speed: float, before: Continuation | None, carried: dict):
-    """The result of ``speed`` (with its per-speed status) and the arrays of the
-    continuation after it (``carried``, those of ``before``, where it failed)."""
+    """The result of ``speed`` and the arrays of the continuation after it
+    (``carried``, those of ``before``, where it failed)."""
     system, oil, conditions, settings = problem
     try:
         ds, state = solve_operating_point(
@@ -209,7 +207,6 @@ def _solved(problem, speed: float, before: Continuation | None, carried: dict):
         )
     except THD_FAILURES as exc:
         return _failed_part(speed, f"{type(exc).__name__}: {exc}"), carried
-    ds["status"] = xr.Variable(("speed",), [ds.attrs["status"]])
     return ds, continued(state, speed, before)
 
 
@@ -232,6 +229,8 @@ def _loaded(store, key: str, fingerprint: str, layout, settings):
         return None
     names = [k for k in part.variables if str(k).startswith(RESTART)]
     try:
+        if "iterations" in part and not names:
+            raise ValueError("a solved speed without the continuation after it")
         after = continuation_of(restart_arrays(part.variables), layout, settings)
     except (KeyError, TypeError, ValueError) as exc:
         text = " ".join(str(exc).split())
