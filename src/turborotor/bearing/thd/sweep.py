@@ -137,7 +137,8 @@ def _rpm_list(rpm: np.ndarray) -> str:
 def _concat(results: list[xr.Dataset]) -> xr.Dataset:
     out = _stacked(results)
     status = [str(r.attrs["status"]) for r in results]
-    out["status"] = xr.Variable(("speed",), status, {"description": "how the solve ended"})
+    text = "how the solve of the speed ended ('failed: ' and the error where it failed)"
+    out["status"] = xr.Variable(("speed",), status, {"units": "1", "description": text})
     converged = np.asarray(out["converged"].values, dtype=bool)
     failed = np.array([s.startswith(_FAILED) for s in status])
     out.attrs["converged"] = bool(np.all(converged))
