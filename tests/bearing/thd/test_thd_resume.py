@@ -246,7 +246,7 @@ def test_failed_speed_is_recorded_and_the_sweep_goes_on(
 @pytest.mark.slow
 def test_case_a_sweep_resumes_bitwise(case_a_inputs, case_a_sweep, tmp_path):
     """Case A's 15 speeds at the default grids, stopped after 8 and run again: bitwise
-    the sweep without a store (about 15 s)."""
+    the sweep without a store (8 s here, with the 15-speed fixture)."""
     from turborotor.bearing.thd import CASE_A_SPEEDS_RPM
 
     system, oil, conditions = case_a_inputs
