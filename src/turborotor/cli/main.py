@@ -60,9 +60,11 @@ def _refuse(message: str) -> None:
 
 def _guarded(run: Callable[[], object]) -> object:
     """Run a job; a model that lacks what the command needs exits 2 with its message."""
+    from turborotor.store import StoreError
+
     try:
         return run()
-    except ModelFileError as exc:
+    except (ModelFileError, StoreError) as exc:
         _refuse(str(exc))
 
 
@@ -112,14 +114,14 @@ def _run_stages(
     """Run the pipeline's stages, and save, draw and print each as it finishes."""
     from turborotor.cli.figures import figures
     from turborotor.cli.summaries import summary
-    from turborotor.io import save_dataset
+    from turborotor.io import DirectoryStore, save_dataset
     from turborotor.pipeline import stages
 
     _writable(out)
     results = stages(
         model,
         analyses,
-        store=out / "thd_parts",
+        store=DirectoryStore(out / "thd_parts"),
         thd_result=_thd_result(thd),
         allow_unconverged=allow_unconverged,
         progress=_Bars(),
