@@ -126,3 +126,18 @@ def test_placeholder_tables_are_named_and_a_foreign_thd_result_is_refused(
     assert refused.exit_code == 2
     assert "computed from other bearing inputs" in refused.output
     assert "Traceback" not in refused.output
+
+
+def test_a_stale_part_is_refused_in_one_line(two_speed_model, tmp_path):
+    runner = CliRunner()
+    assert runner.invoke(main, ["thd", str(two_speed_model), "--out", str(tmp_path)]).exit_code == 0
+    other = tmp_path / "other.toml"
+    text = two_speed_model.read_text()
+    other.write_text(
+        text.replace('supply_temperature = "120 degC"', 'supply_temperature = "90 degC"')
+    )
+    result = runner.invoke(main, ["thd", str(other), "--out", str(tmp_path)])
+    assert result.exit_code == 2
+    assert "thd_parts" in result.output
+    assert "Traceback" not in result.output
+    assert len(result.output.strip().splitlines()) <= 2  # the message, not a stack
