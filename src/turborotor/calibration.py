@@ -43,7 +43,6 @@ References
 from __future__ import annotations
 
 import dataclasses
-import enum
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -52,6 +51,7 @@ import numpy as np
 import xarray as xr
 
 from turborotor.model import Body
+from turborotor.model.analysis import CalibrationParameter, CalibrationQuantity
 
 __all__ = [
     "CalibrationParameter",
@@ -66,58 +66,6 @@ __all__ = [
 #: ``frequencies(body, n_modes) -> ndarray (n_modes,)``: the lowest ``n_modes``
 #: elastic free-free natural frequencies of ``body`` in Hz, ascending.
 FrequencyFunction = Callable[[Body, int], np.ndarray]
-
-
-class CalibrationQuantity(enum.Enum):
-    """What a calibration parameter changes in the elements of its group."""
-
-    #: multiplies outer and inner diameters (relative to the body given)
-    DIAMETER_SCALE = "diameter_scale"
-    #: sets ``stiffness_factor`` (multiplies E and G; mass unchanged)
-    STIFFNESS_FACTOR = "stiffness_factor"
-
-
-@dataclass(frozen=True, slots=True, kw_only=True)
-class CalibrationParameter:
-    """One tunable factor of an element group, with its bounds.
-
-    Parameters
-    ----------
-    group : str
-        The ``group`` label of the elements it acts on.
-    quantity : CalibrationQuantity
-        Diameter scale or stiffness factor.
-    lower, upper : float
-        Bounds of the factor, ``0 < lower < upper``.
-    """
-
-    group: str
-    quantity: CalibrationQuantity
-    lower: float
-    upper: float
-
-    def __post_init__(self) -> None:
-        if not isinstance(self.group, str) or not self.group:
-            raise ValueError(
-                f"calibration parameter group must be a non-empty string, got {self.group!r}"
-            )
-        if not isinstance(self.quantity, CalibrationQuantity):
-            raise ValueError(
-                f"calibration parameter {self.group!r}: quantity must be a CalibrationQuantity, "
-                f"got {self.quantity!r}"
-            )
-        for name in ("lower", "upper"):
-            value = getattr(self, name)
-            if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
-                raise ValueError(
-                    f"calibration parameter {self.group!r}: {name} must be a positive number "
-                    f"(factors are positive), got {value!r}"
-                )
-        if not self.lower < self.upper:
-            raise ValueError(
-                f"calibration parameter {self.group!r}: lower ({self.lower:g}) must be smaller "
-                f"than upper ({self.upper:g})"
-            )
 
 
 def parameter_label(parameter: CalibrationParameter) -> str:

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from turborotor.bearing.convection import (
+from turborotor.model.convection import (
     ConvectionModel,
     LaminarWallCondition,
     TurbulentCorrelation,

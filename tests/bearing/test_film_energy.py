@@ -8,16 +8,16 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from turborotor.bearing.convection import ConvectionModel
 from turborotor.bearing.film_energy import (
-    CavitationExchange,
     EnergyStatus,
     FilmFlow,
     FilmThermalConditions,
     dissipation_function,
     solve_film_energy,
 )
-from turborotor.bearing.lubricant import lubricant
+from turborotor.model.cavitation import CavitationExchange
+from turborotor.model.convection import ConvectionModel
+from turborotor.model.lubricant import lubricant
 
 OIL = lubricant("10W30 THD")
 RHO_CP = OIL.density * OIL.specific_heat
@@ -377,9 +377,9 @@ def test_film_solver_solution_feeds_the_energy_balance(model):
     # supply pressure): the oil the grooves supply is what leaves the sides, the
     # energy balance closes, and the drag power agrees with the film solver's.
     film = pytest.importorskip("turborotor.bearing.film.solve")
-    from turborotor.bearing.film.cavitation import Cavitation
     from turborotor.bearing.film.geometry import FilmGeometry, Groove
-    from turborotor.bearing.film.grid import FilmGrid
+    from turborotor.model.cavitation import Cavitation
+    from turborotor.model.grids import FilmGrid
 
     c, width, mu = 7.5e-6, math.radians(20.0), OIL.viscosity(150.0)
     grooves = tuple(

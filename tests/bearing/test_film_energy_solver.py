@@ -20,13 +20,13 @@ from hypothesis import strategies as st
 from turborotor.bearing import _film_energy_network as network
 from turborotor.bearing import film_energy
 from turborotor.bearing.film_energy import (
-    CavitationExchange,
     EnergyStatus,
     FilmFlow,
     FilmThermalConditions,
     solve_film_energy,
 )
-from turborotor.bearing.lubricant import lubricant
+from turborotor.model.cavitation import CavitationExchange
+from turborotor.model.lubricant import lubricant
 
 OIL = lubricant("10W30 THD")
 RHO_CP = OIL.density * OIL.specific_heat

@@ -8,12 +8,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from turborotor.bearing.lubricant import (
+from turborotor.bearing.film.viscosity import cross_viscosity
+from turborotor.model.lubricant import (
     DEFAULT_INFINITE_SHEAR_RATIO,
     LUBRICANTS,
     InfiniteShearLaw,
     Lubricant,
-    cross_viscosity,
     lubricant,
 )
 

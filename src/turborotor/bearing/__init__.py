@@ -32,17 +32,8 @@ are re-exported when present, so that this package imports while a tree lacks
 one of them.
 """
 
-from turborotor.bearing.convection import (
-    ConvectionModel,
-    LaminarWallCondition,
-    TurbulentCorrelation,
-    nusselt_dittus_boelter,
-    nusselt_gnielinski,
-    prandtl_number,
-    reynolds_number,
-)
+from turborotor.bearing.film.viscosity import cross_viscosity
 from turborotor.bearing.film_energy import (
-    CavitationExchange,
     EnergyStatus,
     FilmEnergySolution,
     FilmFlow,
@@ -51,13 +42,22 @@ from turborotor.bearing.film_energy import (
     dissipation_function,
     solve_film_energy,
 )
-from turborotor.bearing.lubricant import (
+from turborotor.model.cavitation import CavitationExchange
+from turborotor.model.convection import (
+    ConvectionModel,
+    LaminarWallCondition,
+    TurbulentCorrelation,
+    nusselt_dittus_boelter,
+    nusselt_gnielinski,
+    prandtl_number,
+    reynolds_number,
+)
+from turborotor.model.lubricant import (
     DEFAULT_INFINITE_SHEAR_RATIO,
     LUBRICANT_DIMENSIONS,
     LUBRICANTS,
     InfiniteShearLaw,
     Lubricant,
-    cross_viscosity,
     lubricant,
 )
 

@@ -86,12 +86,12 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from turborotor.bearing import _film_energy_network as network
-from turborotor.bearing.convection import ConvectionModel, prandtl_number
-from turborotor.bearing.lubricant import Lubricant
 from turborotor.model._validate import require_positive
+from turborotor.model.cavitation import CavitationExchange
+from turborotor.model.convection import ConvectionModel, prandtl_number
+from turborotor.model.lubricant import Lubricant
 
 __all__ = [
-    "CavitationExchange",
     "EnergyStatus",
     "FilmEnergySolution",
     "FilmFlow",
@@ -103,18 +103,6 @@ __all__ = [
 
 #: Film content below which a cell counts as cavitated by default.
 _FULL_FILM = 1.0 - 1e-9
-
-
-class CavitationExchange(enum.Enum):
-    """Heat exchange of cavitated cells with the walls.
-
-    ``INSULATED`` (default): none, as spec page 02 states for the ring bore under a
-    cavitated film. ``SCALED``: the coefficient times the film fraction (the oil
-    streamers touch the walls over that share of the area).
-    """
-
-    INSULATED = "insulated"
-    SCALED = "scaled"
 
 
 class EnergyStatus(enum.Enum):

@@ -122,7 +122,7 @@ def _balance(tab: Table) -> BalanceSettings:
 
 def _calibration(tab: Table, system: RotorSystem) -> CalibrationSettings:
     try:
-        from turborotor.calibration import CalibrationParameter, CalibrationQuantity
+        from turborotor.model.analysis import CalibrationParameter, CalibrationQuantity
     except ImportError:
         tab.fail(None, "calibration is not available in this installation of turborotor")
     targets = tab.array("targets")

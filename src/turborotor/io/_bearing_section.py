@@ -133,7 +133,7 @@ def _read_thrust(tab: Table) -> ThrustGeometry:
 
 
 def _read_lubricant(tab: Table) -> Any:
-    from turborotor.bearing.lubricant import Lubricant, lubricant
+    from turborotor.model.lubricant import Lubricant, lubricant
 
     values: dict[str, Any] = {}
     for key, (dimension, sign) in _LUBRICANT_QUANTITIES.items():
@@ -179,7 +179,7 @@ def _read_settings(tab: Table | None) -> Any:
     switches as booleans, and the films' axial cells per segment as arrays)."""
     if tab is None:
         return None
-    from turborotor.bearing.thd import THDSettings
+    from turborotor.model.thd_settings import THDSettings
 
     values: dict[str, Any] = {}
     for field in dataclasses.fields(THDSettings):

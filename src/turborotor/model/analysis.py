@@ -7,21 +7,20 @@ are shaft speeds in rad/s, frequencies in Hz, amplitudes 0-peak in m.
 
 from __future__ import annotations
 
+import enum
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from turborotor.model._validate import require_increasing, require_positive
 from turborotor.model.connections import StationRef
 
-if TYPE_CHECKING:
-    from turborotor.calibration import CalibrationParameter
-
 __all__ = [
     "AnalysisSettings",
     "BalanceSettings",
+    "CalibrationParameter",
+    "CalibrationQuantity",
     "CalibrationSettings",
     "CampbellSettings",
     "FreeFreeSettings",
@@ -171,6 +170,58 @@ class BalanceSettings:
             require_positive("balance rotor_mass", self.rotor_mass)
 
 
+class CalibrationQuantity(enum.Enum):
+    """What a calibration parameter changes in the elements of its group."""
+
+    #: multiplies outer and inner diameters (relative to the body given)
+    DIAMETER_SCALE = "diameter_scale"
+    #: sets ``stiffness_factor`` (multiplies E and G; mass unchanged)
+    STIFFNESS_FACTOR = "stiffness_factor"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class CalibrationParameter:
+    """One tunable factor of an element group, with its bounds.
+
+    Parameters
+    ----------
+    group : str
+        The ``group`` label of the elements it acts on.
+    quantity : CalibrationQuantity
+        Diameter scale or stiffness factor.
+    lower, upper : float
+        Bounds of the factor, ``0 < lower < upper``.
+    """
+
+    group: str
+    quantity: CalibrationQuantity
+    lower: float
+    upper: float
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.group, str) or not self.group:
+            raise ValueError(
+                f"calibration parameter group must be a non-empty string, got {self.group!r}"
+            )
+        if not isinstance(self.quantity, CalibrationQuantity):
+            raise ValueError(
+                f"calibration parameter {self.group!r}: quantity must be a CalibrationQuantity, "
+                f"got {self.quantity!r}"
+            )
+        for name in ("lower", "upper"):
+            value = getattr(self, name)
+            if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
+                raise ValueError(
+                    f"calibration parameter {self.group!r}: {name} must be a positive number "
+                    f"(factors are positive), got {value!r}"
+                )
+        if not self.lower < self.upper:
+            raise ValueError(
+                f"calibration parameter {self.group!r}: lower ({self.lower:g}) must be smaller "
+                f"than upper ({self.upper:g})"
+            )
+
+
 @dataclass(frozen=True, slots=True, kw_only=True)
 class CalibrationSettings:
     """Tuning of section properties to measured free-free frequencies.
@@ -181,7 +232,7 @@ class CalibrationSettings:
         Measured free-free elastic frequencies, Hz, lowest first.
     parameters : tuple of CalibrationParameter
         The factors that may be tuned, with their bounds
-        (:class:`turborotor.calibration.CalibrationParameter`).
+        (:class:`CalibrationParameter`).
     """
 
     targets: tuple[float, ...]

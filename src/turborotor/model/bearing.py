@@ -22,7 +22,6 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
@@ -31,7 +30,9 @@ from turborotor.model._validate import (
     require_nonnegative,
     require_positive,
 )
+from turborotor.model.lubricant import Lubricant
 from turborotor.model.materials import Material
+from turborotor.model.thd_settings import THDSettings
 
 __all__ = [
     "BearingGeometry",
@@ -319,19 +320,19 @@ class BearingModel:
     Parameters
     ----------
     system : BearingSystem
-    lubricant : turborotor.bearing.Lubricant
+    lubricant : Lubricant
     conditions : OperatingConditions
     speeds : ndarray
         Shaft speeds of the THD sweep, rad/s, increasing.
-    settings : turborotor.bearing.thd.THDSettings or None
+    settings : THDSettings or None
         Grids and tolerances; ``None`` takes the defaults.
     """
 
     system: BearingSystem
-    lubricant: Any
+    lubricant: Lubricant
     conditions: OperatingConditions
     speeds: np.ndarray
-    settings: Any = None
+    settings: THDSettings | None = None
 
     def __post_init__(self) -> None:
         speeds = np.atleast_1d(np.asarray(self.speeds, dtype=float))

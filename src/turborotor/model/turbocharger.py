@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
 
 from turborotor.model.analysis import AnalysisSettings
+from turborotor.model.bearing import BearingModel
 from turborotor.model.system import RotorSystem
 
 __all__ = ["ModelSource", "Turbocharger"]
@@ -43,7 +43,7 @@ class Turbocharger:
         Free text from the model file.
     source : ModelSource, optional
         The model file, if the model was read from one.
-    bearing : object, optional
+    bearing : BearingModel, optional
         The bearing system of the thermohydrodynamic analysis (``[bearing]`` of the
         model file); ``None`` while a model has none.
     """
@@ -53,7 +53,7 @@ class Turbocharger:
     analysis: AnalysisSettings = field(default_factory=AnalysisSettings)
     description: str = ""
     source: ModelSource | None = None
-    bearing: Any = None
+    bearing: BearingModel | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name.strip():

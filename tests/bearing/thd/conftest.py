@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from turborotor.bearing.lubricant import Lubricant
 from turborotor.bearing.thd import CASE_A_SPEEDS_RPM, case_a, rpm_to_rad_s, thd_sweep
 from turborotor.model.bearing import BearingSystem, OperatingConditions
+from turborotor.model.lubricant import Lubricant
 
 
 @pytest.fixture(scope="session")

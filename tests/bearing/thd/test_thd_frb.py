@@ -42,7 +42,6 @@ import math
 
 import pytest
 
-from turborotor.bearing.lubricant import lubricant
 from turborotor.bearing.thd import THDSettings, ThermalModel, case_a, rpm_to_rad_s, solve_thd
 from turborotor.model.bearing import (
     BearingGeometry,
@@ -50,6 +49,7 @@ from turborotor.model.bearing import (
     OperatingConditions,
     RingKind,
 )
+from turborotor.model.lubricant import lubricant
 
 ISOTHERMAL = THDSettings(thermal_model=ThermalModel.ISOTHERMAL, cavitation_pressure=-1e5)
 

@@ -13,7 +13,7 @@ from turborotor.bearing.thd.predictor import (
     half_grid_settings,
 )
 from turborotor.bearing.thd.results import GRID_STUDY_QUANTITIES
-from turborotor.bearing.thd.settings import ThermalModel
+from turborotor.model.thd_settings import ThermalModel
 
 
 def test_prolongation_is_bilinear_in_the_cell_centres():

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 from turborotor.bearing.film import FilmGrid
-from turborotor.bearing.lubricant import lubricant
 from turborotor.bearing.thd import THDSettings, rpm_to_rad_s, solve_thd
 from turborotor.bearing.thermal_growth import ClearanceClosedError
 from turborotor.model.bearing import BearingGeometry
+from turborotor.model.lubricant import lubricant
 
 SPEED = rpm_to_rad_s(100e3)
 

@@ -8,8 +8,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from turborotor.bearing.lubricant import lubricant
 from turborotor.bearing.thrust import ThrustGrid, solve_thrust_pad, thrust_energy
+from turborotor.model.lubricant import lubricant
 
 
 @dataclass(frozen=True)

@@ -26,7 +26,6 @@ module             contents
 The design and its validation are in ``docs/design/film-solver.md``.
 """
 
-from turborotor.bearing.film.cavitation import Cavitation
 from turborotor.bearing.film.closed_form import (
     long_bearing_force,
     short_bearing_attitude,
@@ -36,10 +35,11 @@ from turborotor.bearing.film.closed_form import (
 from turborotor.bearing.film.coefficients import line_of_centres_stiffness
 from turborotor.bearing.film.force import film_force, with_speeds
 from turborotor.bearing.film.geometry import FilmGeometry, Groove
-from turborotor.bearing.film.grid import FilmGrid
 from turborotor.bearing.film.kernel import FilmKernel
 from turborotor.bearing.film.solution import FilmSolution
 from turborotor.bearing.film.solve import FilmConvergenceError, solve_film
+from turborotor.model.cavitation import Cavitation
+from turborotor.model.grids import FilmGrid
 
 __all__ = [
     "Cavitation",

@@ -18,7 +18,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from turborotor.bearing.film.grid import FilmGrid
+from turborotor.model.grids import FilmGrid
 
 __all__ = ["FilmGeometry", "Groove", "groove_map"]
 

@@ -19,14 +19,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from turborotor.bearing.film.cavitation import Cavitation
 from turborotor.bearing.film.force import NOT_CONVERGED, OUTSIDE_CLEARANCE, film_force
 from turborotor.bearing.film.geometry import FilmGeometry
-from turborotor.bearing.film.grid import FilmGrid
 from turborotor.bearing.film.problem import check_viscosity
 from turborotor.bearing.film.reynolds import adopt_factorisation
 from turborotor.bearing.film.solution import FilmSolution
 from turborotor.bearing.film.solve import _Film, solve_state
+from turborotor.model.cavitation import Cavitation
+from turborotor.model.grids import FilmGrid
 
 __all__ = ["FilmKernel"]
 

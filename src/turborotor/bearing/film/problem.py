@@ -11,10 +11,10 @@ import math
 import numba as nb
 import numpy as np
 
-from turborotor.bearing.film.cavitation import Cavitation
 from turborotor.bearing.film.geometry import FilmGeometry, Groove, groove_map
-from turborotor.bearing.film.grid import FilmGrid
 from turborotor.bearing.film.reynolds import FilmProblem
+from turborotor.model.cavitation import Cavitation
+from turborotor.model.grids import FilmGrid
 
 __all__ = ["build_problem", "check_viscosity", "groove_edge_ratios", "pressure_scale"]
 

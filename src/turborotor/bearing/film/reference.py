@@ -12,8 +12,8 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from turborotor.bearing.film.cavitation import Cavitation
 from turborotor.bearing.film.reynolds import FilmProblem
+from turborotor.model.cavitation import Cavitation
 
 __all__ = ["reference_jacobian", "reference_residual", "reference_solve"]
 

@@ -7,8 +7,8 @@ from dataclasses import dataclass, field, fields
 import numpy as np
 import xarray as xr
 
-from turborotor.bearing.film.cavitation import Cavitation
-from turborotor.bearing.film.grid import FilmGrid
+from turborotor.model.cavitation import Cavitation
+from turborotor.model.grids import FilmGrid
 
 __all__ = ["FilmSolution"]
 

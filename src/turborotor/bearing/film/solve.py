@@ -24,7 +24,6 @@ from functools import lru_cache
 
 import numpy as np
 
-from turborotor.bearing.film.cavitation import Cavitation
 from turborotor.bearing.film.closed_form import (
     long_bearing_force,
     short_bearing_attitude,
@@ -32,7 +31,6 @@ from turborotor.bearing.film.closed_form import (
 )
 from turborotor.bearing.film.force import OUTSIDE_CLEARANCE, film_force
 from turborotor.bearing.film.geometry import FilmGeometry
-from turborotor.bearing.film.grid import FilmGrid
 from turborotor.bearing.film.problem import build_problem, check_viscosity
 from turborotor.bearing.film.reynolds import (
     adopt_factorisation,
@@ -42,6 +40,8 @@ from turborotor.bearing.film.reynolds import (
 )
 from turborotor.bearing.film.solution import FilmSolution
 from turborotor.bearing.film.surface import film_flows, surface_fields
+from turborotor.model.cavitation import Cavitation
+from turborotor.model.grids import FilmGrid
 
 __all__ = ["FilmConvergenceError", "force_scale", "solve_film"]
 

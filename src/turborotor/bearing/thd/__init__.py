@@ -29,9 +29,9 @@ from turborotor.bearing.thd.coefficients import coefficient_tables
 from turborotor.bearing.thd.heat_flows import PATHS, HeatAccount, SectionHeat
 from turborotor.bearing.thd.operating_point import THDError, solve_operating_point, solve_thd
 from turborotor.bearing.thd.reference import CASE_A_SPEEDS_RPM, case_a, rpm_to_rad_s
-from turborotor.bearing.thd.settings import RingGrowth, THDSettings, ThermalModel, ThrustInlet
 from turborotor.bearing.thd.state import THDState
 from turborotor.bearing.thd.sweep import thd_sweep
+from turborotor.model.thd_settings import RingGrowth, THDSettings, ThermalModel, ThrustInlet
 
 __all__ = [
     "CASE_A_SPEEDS_RPM",

@@ -34,26 +34,21 @@ from dataclasses import dataclass, replace
 import numpy as np
 import scipy.optimize as so
 
-from turborotor.bearing.film import (
-    Cavitation,
-    FilmConvergenceError,
-    FilmGrid,
-    FilmSolution,
-    solve_film,
-)
+from turborotor.bearing.film import FilmConvergenceError, FilmSolution, solve_film
 from turborotor.bearing.film_energy import (
-    CavitationExchange,
     FilmEnergySolution,
     FilmFlow,
     FilmThermalConditions,
     solve_film_energy,
 )
-from turborotor.bearing.lubricant import Lubricant
 from turborotor.bearing.thd.equilibrium import WARM_PULL, DiskMap, find_equilibrium
 from turborotor.bearing.thd.grooves import land_dissipation, land_torques
 from turborotor.bearing.thd.layout import BearingLayout, FilmLayout, area_mean
-from turborotor.bearing.thd.settings import THDSettings
 from turborotor.model.bearing import BearingSystem, RingKind, RingSupport
+from turborotor.model.cavitation import Cavitation, CavitationExchange
+from turborotor.model.grids import FilmGrid
+from turborotor.model.lubricant import Lubricant
+from turborotor.model.thd_settings import THDSettings
 
 __all__ = [
     "FilmConvergenceError",

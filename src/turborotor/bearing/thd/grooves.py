@@ -36,9 +36,10 @@ from functools import cached_property
 import numba as nb
 import numpy as np
 
-from turborotor.bearing.film import FilmGeometry, FilmGrid, FilmSolution
+from turborotor.bearing.film import FilmGeometry, FilmSolution
 from turborotor.bearing.film.geometry import groove_map
 from turborotor.bearing.film.problem import groove_edge_ratios
+from turborotor.model.grids import FilmGrid
 
 __all__ = ["land_dissipation", "land_fraction", "land_torques"]
 

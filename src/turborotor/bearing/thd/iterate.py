@@ -13,7 +13,6 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from turborotor.bearing.lubricant import Lubricant
 from turborotor.bearing.thd.films import (
     FilmPair,
     exchange_share,
@@ -27,12 +26,13 @@ from turborotor.bearing.thd.heat_flows import account
 from turborotor.bearing.thd.layout import THDLayout, build_layout
 from turborotor.bearing.thd.results import Iterate
 from turborotor.bearing.thd.ring import FilmGaps, RingHeat, build_coupling, solve_ring, suits
-from turborotor.bearing.thd.settings import RingGrowth, THDSettings, ThermalModel, ThrustInlet
 from turborotor.bearing.thd.state import BearingState, FilmState, RingSurfaces, THDState
 from turborotor.bearing.thd.thrust_faces import face_mean, thrust_face
 from turborotor.bearing.thermal_growth import ClearanceClosedError, operating_clearances
 from turborotor.bearing.thrust import thrust_load
 from turborotor.model.bearing import BearingSystem, OperatingConditions, RingKind
+from turborotor.model.lubricant import Lubricant
+from turborotor.model.thd_settings import RingGrowth, THDSettings, ThermalModel, ThrustInlet
 
 __all__ = ["Changes", "Problem", "StepError", "iterate", "problem"]
 

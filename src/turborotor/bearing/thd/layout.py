@@ -77,12 +77,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from turborotor.bearing.film import FilmGeometry, FilmGrid, Groove
+from turborotor.bearing.film import FilmGeometry, Groove
 from turborotor.bearing.ring_conduction import RingGrid
 from turborotor.bearing.thd.grooves import land_fraction
-from turborotor.bearing.thd.settings import THDSettings
 from turborotor.bearing.thrust import ThrustPadGeometry
 from turborotor.model.bearing import BearingGeometry, BearingSystem, OperatingConditions
+from turborotor.model.grids import FilmGrid
+from turborotor.model.thd_settings import THDSettings
 
 __all__ = ["GRAVITY", "BearingLayout", "FilmLayout", "THDLayout", "area_mean", "build_layout"]
 

@@ -31,10 +31,10 @@ from dataclasses import replace
 
 import numpy as np
 
-from turborotor.bearing.film import FilmGrid
 from turborotor.bearing.thd.layout import THDLayout
-from turborotor.bearing.thd.settings import THDSettings, ThermalModel
 from turborotor.bearing.thd.state import BearingState, FilmState, THDState
+from turborotor.model.grids import FilmGrid
+from turborotor.model.thd_settings import THDSettings, ThermalModel
 
 __all__ = ["HALF_GRID_TOLERANCES", "half_grid_settings", "refined_state"]
 

@@ -22,13 +22,13 @@ import math
 
 import numpy as np
 
-from turborotor.bearing.lubricant import Lubricant, lubricant
 from turborotor.model.bearing import (
     BearingGeometry,
     BearingSystem,
     OperatingConditions,
     ThrustGeometry,
 )
+from turborotor.model.lubricant import Lubricant, lubricant
 from turborotor.model.materials import Material
 
 __all__ = ["CASE_A_SPEEDS_RPM", "case_a", "rpm_to_rad_s"]

@@ -47,16 +47,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from turborotor.bearing.lubricant import Lubricant
 from turborotor.bearing.ring_conduction import (
-    RingConductionOperator,
     RingTemperature,
     factorize_ring_conduction,
 )
 from turborotor.bearing.thd.layout import THDLayout
-from turborotor.bearing.thd.settings import THDSettings
+from turborotor.bearing.thd.ring_coupling import RingCoupling
 from turborotor.bearing.thd.state import RingSurfaces
 from turborotor.model.bearing import BearingSystem
+from turborotor.model.lubricant import Lubricant
+from turborotor.model.thd_settings import THDSettings
 
 __all__ = [
     "SUITABLE",
@@ -67,36 +67,6 @@ __all__ = [
     "solve_ring",
     "suits",
 ]
-
-
-@dataclass(frozen=True, slots=True, kw_only=True)
-class RingCoupling:
-    """The factorised ring operator and the conductances of its surfaces.
-
-    Attributes
-    ----------
-    operator : RingConductionOperator
-    g_bore, g_outer : ndarray, shape (n_theta_ring, n_z)
-        Conductance of each bore / outside face, W/(m^2 K): G of the film above it
-        (the area-weighted mean over the film cells the face spans), or H_MB where
-        bathed.
-    g_face_min, g_face_max : ndarray, shape (n_r, n_theta_ring)
-    area_bore, area_outer : ndarray, shape (n_theta_ring, n_z)
-        Face areas, m^2.
-    area_face : ndarray, shape (n_r, n_theta_ring)
-    thrust : bool
-        Whether the end faces carry thrust films (else they are bathed).
-    """
-
-    operator: RingConductionOperator
-    g_bore: np.ndarray
-    g_outer: np.ndarray
-    g_face_min: np.ndarray
-    g_face_max: np.ndarray
-    area_bore: np.ndarray
-    area_outer: np.ndarray
-    area_face: np.ndarray
-    thrust: bool
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)

@@ -23,7 +23,7 @@ if TYPE_CHECKING:
     import xarray as xr
 
     from turborotor.bearing.thd.layout import THDLayout
-    from turborotor.bearing.thd.ring import RingCoupling
+    from turborotor.bearing.thd.ring_coupling import RingCoupling
     from turborotor.model.bearing import OperatingConditions
 
 __all__ = [

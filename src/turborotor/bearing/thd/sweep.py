@@ -21,12 +21,12 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from turborotor.bearing.lubricant import Lubricant
 from turborotor.bearing.thd.operating_point import solve_operating_point
 from turborotor.bearing.thd.results import inputs_fingerprint
-from turborotor.bearing.thd.settings import THDSettings
 from turborotor.bearing.thd.state import THDState, pack_temperatures, unpack_temperatures
 from turborotor.model.bearing import BearingSystem, OperatingConditions
+from turborotor.model.lubricant import Lubricant
+from turborotor.model.thd_settings import THDSettings
 
 __all__ = ["thd_sweep"]
 

@@ -27,9 +27,6 @@ from dataclasses import replace
 
 import numpy as np
 
-from turborotor.bearing.convection import prandtl_number
-from turborotor.bearing.lubricant import Lubricant
-from turborotor.bearing.thd.settings import THDSettings
 from turborotor.bearing.thd.state import ThrustState
 from turborotor.bearing.thrust import (
     ThrustPadGeometry,
@@ -39,6 +36,9 @@ from turborotor.bearing.thrust import (
     solve_thrust_pad,
     thrust_energy,
 )
+from turborotor.model.convection import prandtl_number
+from turborotor.model.lubricant import Lubricant
+from turborotor.model.thd_settings import THDSettings
 
 __all__ = ["ThrustSolveError", "face_mean", "pad_coefficient", "thrust_face"]
 

@@ -20,7 +20,7 @@ from turborotor.bearing.thrust.energy import (
     ThrustEnergyBalance,
     thrust_energy,
 )
-from turborotor.bearing.thrust.geometry import EdgeCondition, ThrustGrid, ThrustPadGeometry
+from turborotor.bearing.thrust.geometry import EdgeCondition, ThrustPadGeometry
 from turborotor.bearing.thrust.load_law import thrust_load
 from turborotor.bearing.thrust.solve import (
     ThrustPadFlows,
@@ -29,6 +29,7 @@ from turborotor.bearing.thrust.solve import (
     find_c_min,
     solve_thrust_pad,
 )
+from turborotor.model.grids import ThrustGrid
 
 __all__ = [
     "EdgeCondition",

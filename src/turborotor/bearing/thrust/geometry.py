@@ -1,4 +1,4 @@
-"""Geometry of a tapered-land thrust pad, its finite-volume grid and its film.
+"""Geometry of a tapered-land thrust pad and its film.
 
 A pad is an annular sector ``R_i <= r <= R_o``, ``0 <= theta <= beta`` of a ring
 end face, with ``theta`` measured from the pad's leading edge in the direction in
@@ -16,7 +16,7 @@ import numpy as np
 
 from turborotor.model._validate import require_positive
 
-__all__ = ["EdgeCondition", "ThrustGrid", "ThrustPadGeometry"]
+__all__ = ["EdgeCondition", "ThrustPadGeometry"]
 
 #: relative tolerance for the agreement of a taper angle and a taper height given together
 _TAPER_AGREEMENT = 1e-9
@@ -227,31 +227,3 @@ def _linear_piece(length: np.ndarray, ha: np.ndarray, hb: np.ndarray, power: int
         ratio = np.where(small, 1.0 - 0.5 * x, np.log1p(x) / np.where(small, 1.0, x))
         return length * ratio / hb
     raise ValueError(f"power must be 3 or -1, got {power}")
-
-
-@dataclass(frozen=True, slots=True, kw_only=True)
-class ThrustGrid:
-    """Vertex-centred finite-volume grid of one pad.
-
-    ``n_r`` nodes from ``R_i`` to ``R_o`` and ``n_theta`` nodes from 0 to ``beta``,
-    edges included; the control volume of a node reaches halfway to its
-    neighbours (half volumes on the edges). The film kink at ``beta_T`` falls on
-    a node when ``(n_theta - 1) beta_T/beta`` is an integer (e.g. 51, 101, 201
-    nodes for ``beta_T/beta = 0.78``); this is not required, since the film
-    integrals are exact across the kink.
-    """
-
-    n_r: int = 21
-    n_theta: int = 101
-
-    def __post_init__(self) -> None:
-        for name in ("n_r", "n_theta"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int) or value < 3:
-                raise ValueError(f"grid {name} must be an integer >= 3, got {value!r}")
-
-    def nodes(self, geometry: ThrustPadGeometry) -> tuple[np.ndarray, np.ndarray]:
-        """Radii (n_r,) in m and angles (n_theta,) in rad of the grid nodes."""
-        r = np.linspace(geometry.inner_radius, geometry.outer_radius, self.n_r)
-        theta = np.linspace(0.0, geometry.pad_arc, self.n_theta)
-        return r, theta

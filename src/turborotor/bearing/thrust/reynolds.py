@@ -59,7 +59,8 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from turborotor.bearing.thrust.geometry import ThrustGrid, ThrustPadGeometry
+from turborotor.bearing.thrust.geometry import ThrustPadGeometry
+from turborotor.model.grids import ThrustGrid
 
 __all__ = [
     "ComplementarityResult",

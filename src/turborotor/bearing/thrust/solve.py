@@ -16,7 +16,7 @@ import numpy as np
 import scipy.optimize as so
 import xarray as xr
 
-from turborotor.bearing.thrust.geometry import EdgeCondition, ThrustGrid, ThrustPadGeometry
+from turborotor.bearing.thrust.geometry import EdgeCondition, ThrustPadGeometry
 from turborotor.bearing.thrust.reynolds import (
     PadOperator,
     build_operator,
@@ -28,6 +28,7 @@ from turborotor.bearing.thrust.reynolds import (
     solve_complementarity,
 )
 from turborotor.model._validate import require_positive
+from turborotor.model.grids import ThrustGrid
 
 __all__ = [
     "ThrustPadFlows",

@@ -1,4 +1,5 @@
-r"""Cavitation models of the film and the complementarity form that unites them.
+r"""Cavitation models of the film, the complementarity form that unites them, and the
+wall heat exchange of cavitated cells.
 
 Every model is solved on one universal variable ``u`` per cell (Elrod [1]_,
 in the complementarity form of Woloszynski et al. [2]_), with ``P_s`` a pressure
@@ -51,7 +52,7 @@ from __future__ import annotations
 
 import enum
 
-__all__ = ["Cavitation"]
+__all__ = ["Cavitation", "CavitationExchange"]
 
 
 class Cavitation(enum.Enum):
@@ -69,3 +70,15 @@ class Cavitation(enum.Enum):
     def conserves_mass(self) -> bool:
         """Whether the model's discrete flows balance in every cell."""
         return self in (Cavitation.JFO, Cavitation.NONE)
+
+
+class CavitationExchange(enum.Enum):
+    """Heat exchange of cavitated cells with the walls.
+
+    ``INSULATED`` (default): none, as spec page 02 states for the ring bore under a
+    cavitated film. ``SCALED``: the coefficient times the film fraction (the oil
+    streamers touch the walls over that share of the area).
+    """
+
+    INSULATED = "insulated"
+    SCALED = "scaled"

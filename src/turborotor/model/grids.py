@@ -1,4 +1,5 @@
-"""The finite-volume grid of a fluid film."""
+"""Finite-volume grids: of a fluid film (:class:`FilmGrid`) and of a thrust pad
+(:class:`ThrustGrid`)."""
 
 from __future__ import annotations
 
@@ -7,10 +8,25 @@ import math
 import operator
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
-__all__ = ["FilmGrid"]
+__all__ = ["FilmGrid", "PadExtent", "ThrustGrid"]
+
+
+class PadExtent(Protocol):
+    """What a thrust grid needs of a pad: its radii (m) and arc (rad), as
+    :class:`~turborotor.bearing.thrust.ThrustPadGeometry` gives them."""
+
+    @property
+    def inner_radius(self) -> float: ...
+
+    @property
+    def outer_radius(self) -> float: ...
+
+    @property
+    def pad_arc(self) -> float: ...
 
 
 def _count(name: str, value: object, low: int) -> int:
@@ -215,3 +231,31 @@ class FilmGrid:
         out[-1] = 0.5 * dz[-1]
         out[1:-1] = 0.5 * (dz[:-1] + dz[1:])
         return out
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ThrustGrid:
+    """Vertex-centred finite-volume grid of one pad.
+
+    ``n_r`` nodes from ``R_i`` to ``R_o`` and ``n_theta`` nodes from 0 to ``beta``,
+    edges included; the control volume of a node reaches halfway to its
+    neighbours (half volumes on the edges). The film kink at ``beta_T`` falls on
+    a node when ``(n_theta - 1) beta_T/beta`` is an integer (e.g. 51, 101, 201
+    nodes for ``beta_T/beta = 0.78``); this is not required, since the film
+    integrals are exact across the kink.
+    """
+
+    n_r: int = 21
+    n_theta: int = 101
+
+    def __post_init__(self) -> None:
+        for name in ("n_r", "n_theta"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 3:
+                raise ValueError(f"grid {name} must be an integer >= 3, got {value!r}")
+
+    def nodes(self, geometry: PadExtent) -> tuple[np.ndarray, np.ndarray]:
+        """Radii (n_r,) in m and angles (n_theta,) in rad of the grid nodes."""
+        r = np.linspace(geometry.inner_radius, geometry.outer_radius, self.n_r)
+        theta = np.linspace(0.0, geometry.pad_arc, self.n_theta)
+        return r, theta

@@ -6,10 +6,9 @@ import enum
 import math
 from dataclasses import dataclass, field
 
-from turborotor.bearing.convection import ConvectionModel
-from turborotor.bearing.film import Cavitation, FilmGrid
-from turborotor.bearing.film_energy import CavitationExchange
-from turborotor.bearing.thrust import ThrustGrid
+from turborotor.model.cavitation import Cavitation, CavitationExchange
+from turborotor.model.convection import ConvectionModel
+from turborotor.model.grids import FilmGrid, ThrustGrid
 
 __all__ = ["RingGrowth", "THDSettings", "ThermalModel", "ThrustInlet"]
 

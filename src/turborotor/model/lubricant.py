@@ -42,7 +42,6 @@ import types
 from dataclasses import dataclass
 from typing import Any
 
-import numba
 import numpy as np
 
 from turborotor.model._validate import require_nonnegative, require_positive
@@ -53,7 +52,6 @@ __all__ = [
     "LUBRICANT_DIMENSIONS",
     "InfiniteShearLaw",
     "Lubricant",
-    "cross_viscosity",
     "lubricant",
 ]
 
@@ -96,31 +94,6 @@ LUBRICANT_DIMENSIONS: types.MappingProxyType[str, str] = types.MappingProxyType(
         "flash_point": "temperature",
     }
 )
-
-
-@numba.njit(cache=True)
-def cross_viscosity(
-    temperature: float,
-    shear_rate: float,
-    reference_viscosity: float,
-    reference_temperature: float,
-    viscosity_coefficient: float,
-    infinite_shear_viscosity: float,
-    critical_shear_rate: float,
-    scaled: bool,
-) -> float:
-    """Viscosity of one point, Pa s: the compiled scalar form for numba kernels.
-
-    Same law as :meth:`Lubricant.viscosity`; the arguments are those of
-    :attr:`Lubricant.kernel_parameters` after ``temperature`` and ``shear_rate``.
-    ``critical_shear_rate <= 0`` means a Newtonian oil.
-    """
-    thinning = math.exp(-viscosity_coefficient * (temperature - reference_temperature))
-    mu_0 = reference_viscosity * thinning
-    if critical_shear_rate <= 0.0:
-        return mu_0
-    mu_inf = infinite_shear_viscosity * thinning if scaled else infinite_shear_viscosity
-    return mu_inf + (mu_0 - mu_inf) / (1.0 + abs(shear_rate / critical_shear_rate))
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -250,7 +223,8 @@ class Lubricant:
 
     @property
     def kernel_parameters(self) -> tuple[float, float, float, float, float, bool]:
-        """Arguments of :func:`cross_viscosity` after temperature and shear rate.
+        """Arguments of the compiled law after temperature and shear rate
+        (:func:`turborotor.bearing.film.viscosity.cross_viscosity`).
 
         ``(mu_R, T_R, a, mu_inf, gamma_c, scaled)`` with ``gamma_c = 0`` for a
         Newtonian oil, so that numba kernels need no optional values.
