@@ -11,7 +11,7 @@ each repetition:
 - the energy step (``film_energy``: ``FilmFlow.from_solution``, the groove land
   dissipation, ``solve_film_energy``) and its parts;
 - the linear solve alone: the network's substitution along the flow with the
-  Schur complement on its feedback nodes (``_film_energy_network.solve``), against
+  Schur complement on its feedback nodes (``energy.network_solve.solve``), against
   SuperLU (``splu``, the fill-reducing ordering the solver falls back to) and a
   plain ``scipy.sparse.linalg.spsolve`` of the same matrix;
 - ``solve_film_energy`` with the solve sent to SuperLU, the baseline of the step;
@@ -30,11 +30,13 @@ import numpy as np
 import scipy.sparse.linalg
 
 import turborotor.bearing.thd.iterate as iterate
-from turborotor.bearing import _film_energy_network as network
-from turborotor.bearing import film_energy as fe
+from turborotor.bearing import energy as fe
+from turborotor.bearing.energy import network, network_solve
+from turborotor.bearing.energy import solve as energy_solve
 from turborotor.bearing.film import Cavitation
 from turborotor.bearing.thd import case_a, films, rpm_to_rad_s, solve_thd
 from turborotor.bearing.thd.grooves import land_dissipation
+from turborotor.model import CavitationExchange
 
 FIELDS = ("temperature", "outflow_temperature", "heat_wall_1", "heat_wall_2", "groove_temperature")
 
@@ -75,9 +77,9 @@ def _energy_inputs(args, kwargs):
     settings = kwargs["settings"]
     flow = _flow(args, kwargs)
     exchange = settings.cavitation_exchange
-    if exchange is fe.CavitationExchange.INSULATED and settings.cavitation is Cavitation.JFO:
+    if exchange is CavitationExchange.INSULATED and settings.cavitation is Cavitation.JFO:
         flow = replace(flow, fraction=films.exchange_share(solution, settings))
-        exchange = fe.CavitationExchange.SCALED
+        exchange = CavitationExchange.SCALED
     conditions = fe.FilmThermalConditions(
         wall_temperature_1=kwargs["wall_1"],
         wall_temperature_2=kwargs["wall_2"],
@@ -93,27 +95,27 @@ def _energy_inputs(args, kwargs):
 def _network_of(flow, conditions, oil, options):
     """The assembled network of a solve (captured from ``solve_film_energy``)."""
     seen = []
-    solve = fe.network.solve
+    solve = energy_solve.network_solve.solve
 
     def keep(net, **kw):
         seen.append(net)
         return solve(net, **kw)
 
-    fe.network.solve = keep
+    energy_solve.network_solve.solve = keep
     try:
         fe.solve_film_energy(flow, conditions, oil, **options)
     finally:
-        fe.network.solve = solve
+        energy_solve.network_solve.solve = solve
     return seen[0]
 
 
 def _lu_solve(flow, conditions, oil, options):
-    solve = fe.network.solve
-    fe.network.solve = lambda net: solve(net, max_feedback=-1)
+    solve = energy_solve.network_solve.solve
+    energy_solve.network_solve.solve = lambda net: solve(net, max_feedback=-1)
     try:
         return fe.solve_film_energy(flow, conditions, oil, **options)
     finally:
-        fe.network.solve = solve
+        energy_solve.network_solve.solve = solve
 
 
 def _timed(fn) -> float:
@@ -135,9 +137,9 @@ def _film(args, kwargs, reps: int) -> dict[str, float]:
             solution, layout.template, layout.land, viscosity, sliding
         ),
         "  solve_film_energy": lambda: fe.solve_film_energy(flow, conditions, oil, **options),
-        "    network solve (substitution)": lambda: network.solve(net),
+        "    network solve (substitution)": lambda: network_solve.solve(net),
         "solve_film_energy, SuperLU solve": lambda: _lu_solve(flow, conditions, oil, options),
-        "linear solve: SuperLU splu": lambda: network.sparse_lu(net),
+        "linear solve: SuperLU splu": lambda: network_solve.sparse_lu(net),
         "linear solve: scipy spsolve": lambda: scipy.sparse.linalg.spsolve(csc, net.rhs),
     }
     for fn in variants.values():  # warm-up (compiled kernels, caches)
@@ -155,10 +157,11 @@ def _film(args, kwargs, reps: int) -> dict[str, float]:
         if b.size:
             diff = max(diff, float(np.max(np.abs(a - b)) / np.max(np.abs(b))))
     reference = scipy.sparse.linalg.spsolve(csc, net.rhs)
-    node_diff = float(np.max(np.abs(network.solve(net).passed - reference)) / np.max(reference))
+    passed = network_solve.solve(net).passed
+    node_diff = float(np.max(np.abs(passed - reference)) / np.max(reference))
     out["max rel diff, fields (substitution vs SuperLU)"] = diff
     out["max rel diff, node values (vs spsolve)"] = node_diff
-    out["feedback nodes"] = float(network.solve(net).message.split(", ")[1].split()[0])
+    out["feedback nodes"] = float(network_solve.solve(net).message.split(", ")[1].split()[0])
     out["cells"] = float(flow.thickness.size)
     return out
 

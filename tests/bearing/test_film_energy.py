@@ -8,13 +8,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from turborotor.bearing.film_energy import (
-    EnergyStatus,
-    FilmFlow,
-    FilmThermalConditions,
-    dissipation_function,
-    solve_film_energy,
-)
+from turborotor.bearing.energy.flow import FilmFlow, FilmThermalConditions
+from turborotor.bearing.energy.solution import EnergyStatus
+from turborotor.bearing.energy.solve import dissipation_function, solve_film_energy
 from turborotor.model.cavitation import CavitationExchange
 from turborotor.model.convection import ConvectionModel
 from turborotor.model.lubricant import lubricant

@@ -17,14 +17,11 @@ import scipy.sparse.linalg
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
-from turborotor.bearing import _film_energy_network as network
-from turborotor.bearing import film_energy
-from turborotor.bearing.film_energy import (
-    EnergyStatus,
-    FilmFlow,
-    FilmThermalConditions,
-    solve_film_energy,
-)
+from turborotor.bearing.energy import network, network_solve
+from turborotor.bearing.energy import solve as film_energy
+from turborotor.bearing.energy.flow import FilmFlow, FilmThermalConditions, OilStream
+from turborotor.bearing.energy.solution import EnergyStatus
+from turborotor.bearing.energy.solve import solve_film_energy
 from turborotor.model.cavitation import CavitationExchange
 from turborotor.model.lubricant import lubricant
 
@@ -81,7 +78,7 @@ def _network(rng, n, m, *, swirl, eddies, through=0.0, n_grooves=0, supply=0.0):
 
 
 def _feedback_count(net):
-    _, ok, n_f = network._solve_feedback(
+    _, ok, n_f = network_solve._solve_feedback(
         net.begin, net.end, net.up, net.value, net.diagonal, net.rhs, net.cut, 10**9
     )
     assert ok
@@ -114,11 +111,11 @@ def test_substitution_equals_sparse_lu(regime, shape):
         rng, *shape, swirl=swirl * q, eddies=eddies * q, through=through * q, n_grooves=n_grooves
     )
     assert net.undetermined == 0
-    sol = network.solve(net, max_feedback=10**9)
+    sol = network_solve.solve(net, max_feedback=10**9)
     assert sol.solved
     assert sol.message.startswith("substitution along the flow")
     _assert_matches_lu(net, sol.passed)
-    lu = network.solve(net, max_feedback=-1)
+    lu = network_solve.solve(net, max_feedback=-1)
     assert lu.message.startswith("sparse LU")
     np.testing.assert_allclose(sol.mean, lu.mean, rtol=0, atol=SOLVE_ROUNDOFF * 220.0)
 
@@ -142,8 +139,8 @@ def test_many_cycles_fall_back_to_sparse_lu():
     # Eddies of every cell's size, both ways round: cycles everywhere.
     rng = np.random.default_rng(3)
     net = _network(rng, 60, 20, swirl=0.0, eddies=2e-9)
-    assert _feedback_count(net) > network.MAX_FEEDBACK
-    sol = network.solve(net)
+    assert _feedback_count(net) > network_solve.MAX_FEEDBACK
+    sol = network_solve.solve(net)
     assert sol.solved
     assert sol.message.startswith("sparse LU")
     _assert_matches_lu(net, sol.passed)
@@ -169,7 +166,7 @@ def test_singular_network_is_reported_before_the_solve():
         rho_cp=RHO_CP,
     )
     assert net.undetermined == n * m
-    sol = network.solve(net)
+    sol = network_solve.solve(net)
     assert not sol.solved
     assert np.all(np.isnan(sol.passed))
 
@@ -237,9 +234,9 @@ def test_film_energy_solution_is_that_of_sparse_lu(seed, shape, eddies, cavitati
         inlet_temperature_end=rng.uniform(100.0, 130.0, shape[0]),
     )
     fast = solve_film_energy(flow, conditions, OIL, cavitation=cavitation)
-    solve = network.solve
+    solve = network_solve.solve
     with pytest.MonkeyPatch.context() as patch:
-        patch.setattr(film_energy.network, "solve", lambda net: solve(net, max_feedback=-1))
+        patch.setattr(film_energy.network_solve, "solve", lambda net: solve(net, max_feedback=-1))
         slow = solve_film_energy(flow, conditions, OIL, cavitation=cavitation)
     assert slow.message.startswith("sparse LU")
     assert fast.status is slow.status
@@ -253,7 +250,7 @@ def test_film_energy_solution_is_that_of_sparse_lu(seed, shape, eddies, cavitati
         if isinstance(a, np.ndarray):
             scale = max(float(np.max(np.abs(b), initial=0.0)), 1e-300)
             np.testing.assert_allclose(a, b, rtol=0, atol=SOLVE_ROUNDOFF * scale)
-        elif isinstance(a, film_energy.OilStream):
+        elif isinstance(a, OilStream):
             assert a.flow == b.flow
             assert a.temperature == pytest.approx(b.temperature, rel=SOLVE_ROUNDOFF, nan_ok=True)
     # E is a difference of enthalpy flows: round-off of the largest of them (the

@@ -12,12 +12,12 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.special import iv, ivp
 
-from turborotor.bearing.ring_conduction import (
+from turborotor.bearing.thermal.ring_conduction import (
     Convection,
-    RingGrid,
     factorize_ring_conduction,
     solve_ring_conduction,
 )
+from turborotor.bearing.thermal.ring_grid import RingGrid
 
 # Case A ring (spec 05): bore 6.015 mm, outside 10.920 mm, brass
 R_I, R_O, KAPPA = 3.0075e-3, 5.46e-3, 58.1

@@ -7,9 +7,9 @@ import doctest
 import numpy as np
 import pytest
 
-from turborotor.bearing import thermal_growth
 from turborotor.bearing.thd import case_a
-from turborotor.bearing.thermal_growth import (
+from turborotor.bearing.thermal import growth as thermal_growth
+from turborotor.bearing.thermal.growth import (
     ClearanceClosedError,
     grown_radius,
     inner_clearance,

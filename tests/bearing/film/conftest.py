@@ -49,7 +49,7 @@ def check_jacobian():
     every cell on its side of u = 0 is reproduced by the Jacobian up to round-off
     (relative 1e-7 covers the cancellation in the difference at this step size).
     """
-    from turborotor.bearing.film.reference import reference_jacobian, reference_residual
+    from turborotor.bearing.film.numpy_reference import reference_jacobian, reference_residual
     from turborotor.bearing.film.reynolds import assemble_jacobian
 
     def check(prob, work, e, v, u):

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from turborotor.bearing.film import Cavitation, FilmGeometry, FilmGrid, Groove, solve_film
+from turborotor.bearing.film.numpy_reference import reference_residual
 from turborotor.bearing.film.problem import build_problem
-from turborotor.bearing.film.reference import reference_residual
 from turborotor.bearing.film.reynolds import evaluate, make_work, set_kinematics
 
 R, C_R, MU, OMEGA = 3e-3, 10e-6, 5e-3, 20000.0

@@ -8,11 +8,8 @@ import pytest
 from turborotor.bearing.film import Cavitation, FilmGeometry, FilmGrid, Groove
 from turborotor.bearing.film.blocksolve import factor_cyclic, solve_cyclic
 from turborotor.bearing.film.force import film_force
+from turborotor.bearing.film.numpy_reference import reference_residual, reference_solve
 from turborotor.bearing.film.problem import build_problem
-from turborotor.bearing.film.reference import (
-    reference_residual,
-    reference_solve,
-)
 from turborotor.bearing.film.reynolds import (
     evaluate,
     make_work,

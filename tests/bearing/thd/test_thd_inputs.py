@@ -10,7 +10,7 @@ import pytest
 
 from turborotor.bearing.film import FilmGrid
 from turborotor.bearing.thd import THDSettings, rpm_to_rad_s, solve_thd
-from turborotor.bearing.thermal_growth import ClearanceClosedError
+from turborotor.bearing.thermal.growth import ClearanceClosedError
 from turborotor.model.bearing import BearingGeometry
 from turborotor.model.lubricant import lubricant
 

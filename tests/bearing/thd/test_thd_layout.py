@@ -11,7 +11,8 @@ from turborotor.bearing.film import FilmGeometry, FilmGrid, Groove, solve_film
 from turborotor.bearing.film.geometry import groove_map
 from turborotor.bearing.thd import THDSettings
 from turborotor.bearing.thd.grooves import land_dissipation, land_fraction, land_torques
-from turborotor.bearing.thd.layout import _theta_maps, build_layout
+from turborotor.bearing.thd.layout import build_layout
+from turborotor.bearing.thd.transfer_maps import theta_maps
 
 
 @pytest.fixture(scope="module")
@@ -361,7 +362,7 @@ def test_theta_maps_share_exactly(n_film, n_ring):
     """Theta weights: columns sum to 1 (each film cell shared out); shares: rows sum to 1;
     both the overlap lengths, over the film cell's and the ring cell's width; means: columns
     sum to 1 (a constant passes exactly)."""
-    weights, means, shares = _theta_maps(n_film, n_ring)
+    weights, means, shares = theta_maps(n_film, n_ring)
     assert weights.shape == means.shape == shares.shape == (n_ring, n_film)
     np.testing.assert_allclose(weights.sum(axis=0), 1.0, rtol=_ROUND_OFF)
     np.testing.assert_allclose(shares.sum(axis=1), 1.0, rtol=_ROUND_OFF)
@@ -377,7 +378,7 @@ def test_theta_maps_conserve_and_keep_linear_fields(n_film, n_ring):
     """Heat spread to the ring cells sums back to each film cell's (round-off); a ring field
     linear in theta reaches the film cells' centres exactly away from the periodic seam; a
     film field keeps its mean over the circumference on the ring."""
-    weights, means, shares = _theta_maps(n_film, n_ring)
+    weights, means, shares = theta_maps(n_film, n_ring)
     rng = np.random.default_rng(5)
     totals = rng.normal(size=(n_film, 4))
     spread = weights @ totals
@@ -398,7 +399,7 @@ def test_theta_maps_conserve_and_keep_linear_fields(n_film, n_ring):
 
 
 def test_theta_maps_of_one_grid_are_none():
-    assert _theta_maps(180, 180) is None
+    assert theta_maps(180, 180) is None
 
 
 _RING_THETA = THDSettings(ring_theta_cells=50)

@@ -1,27 +1,30 @@
 """Finite-length fluid films: Reynolds equation with cavitation, forces, flows, coefficients.
 
-=================  ==============================================================
-module             contents
-=================  ==============================================================
-``grid``           :class:`FilmGrid`, the cell-centred finite-volume grid
-``geometry``       :class:`FilmGeometry`, :class:`Groove`: radius, length,
-                   clearance (field), pressure-held regions, end pressures
-``cavitation``     :class:`Cavitation` models and their complementarity form
-``problem``        typed inputs to the constant arrays of the compiled kernels
-``reynolds``       compiled mass balance, Jacobian and semismooth Newton solve
-``blocksolve``     compiled periodic block-tridiagonal factorisation
-``surface``        compiled force, friction torques, dissipation, shear rate
-``coefficients``   compiled stiffness and damping by perturbation of the
-                   discrete equations; the line-of-centres stiffness
-``solve``          :func:`solve_film`: one film at an eccentricity or a load
-``solution``       :class:`FilmSolution` (and its ``to_dataset``)
-``force``          :func:`film_force`, the one compiled entry point of an
-                   evaluation (kinematics, Newton, coefficients, loads)
-``kernel``         :class:`FilmKernel`: warm-started forces and Jacobians for
-                   time integration
-``reference``      readable NumPy/SciPy version of the scheme, for the tests
-``closed_form``    short-bearing (Ocvirk) and long-bearing (Sommerfeld) formulas
-=================  ==============================================================
+===================  ==============================================================
+module               contents
+===================  ==============================================================
+``geometry``         :class:`FilmGeometry`, :class:`Groove`: radius, length,
+                     clearance (field), pressure-held regions, end pressures
+``problem``          typed inputs to the constant arrays of the compiled kernels
+``reynolds``         compiled mass balance, Jacobian and semismooth Newton solve
+``blocksolve``       compiled periodic block-tridiagonal factorisation
+``surface``          compiled force, friction torques, dissipation, shear rate
+``linearise``        compiled stiffness and damping by perturbation of the
+                     discrete equations; the line-of-centres stiffness
+``solve``            :func:`solve_film`: one film at an eccentricity or a load
+``solution``         :class:`FilmSolution` (and its ``to_dataset``)
+``force``            :func:`film_force`, the one compiled entry point of an
+                     evaluation (kinematics, Newton, coefficients, loads)
+``kernel``           :class:`FilmKernel`: warm-started forces and Jacobians for
+                     time integration
+``numpy_reference``  readable NumPy/SciPy version of the scheme, for the tests
+``closed_form``      short-bearing (Ocvirk) and long-bearing (Sommerfeld) formulas
+``viscosity``        :func:`cross_viscosity`, the compiled viscosity law of the kernels
+===================  ==============================================================
+
+The grid (:class:`FilmGrid`) and the cavitation models (:class:`Cavitation`, with
+their complementarity form) are inputs, defined in :mod:`turborotor.model` and
+re-exported here.
 
 The design and its validation are in ``docs/design/film-solver.md``.
 """
@@ -32,10 +35,10 @@ from turborotor.bearing.film.closed_form import (
     short_bearing_force,
     short_bearing_load,
 )
-from turborotor.bearing.film.coefficients import line_of_centres_stiffness
 from turborotor.bearing.film.force import film_force, with_speeds
 from turborotor.bearing.film.geometry import FilmGeometry, Groove
 from turborotor.bearing.film.kernel import FilmKernel
+from turborotor.bearing.film.linearise import line_of_centres_stiffness
 from turborotor.bearing.film.solution import FilmSolution
 from turborotor.bearing.film.solve import FilmConvergenceError, solve_film
 from turborotor.model.cavitation import Cavitation

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numba as nb
 
-from turborotor.bearing.film.coefficients import linearise
+from turborotor.bearing.film.linearise import linearise
 from turborotor.bearing.film.reynolds import (
     HALF_SOMMERFELD,
     FilmProblem,

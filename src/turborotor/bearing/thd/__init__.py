@@ -1,34 +1,46 @@
 """Coupled thermohydrodynamic (THD) solution of the (semi) floating ring bearing system.
 
-===================  ===========================================================
-module               contents
-===================  ===========================================================
-``settings``         :class:`THDSettings`, :class:`ThermalModel`, :class:`RingGrowth`
-``reference``        :func:`case_a` (spec page 05 inputs), :data:`CASE_A_SPEEDS_RPM`
-``layout``           films, grooves, ring grid and the film <-> ring maps
-``grooves``          land share of the cells a groove edge crosses, their shear
-``state``            :class:`THDState`: the typed iteration state
-``films``            viscosity, Reynolds equilibrium, ring position and speed,
-                     film energy
-``equilibrium``      load equilibrium near the wall with a varying clearance
-``thrust_faces``     thrust land film for the load and thrust film energy
-``ring``             ring conduction with transmission conditions
-``acceleration``     Anderson acceleration of the temperature fixed point
-``heat_flows``       every heat path, balance and share (:class:`HeatAccount`)
-``results``          the results Dataset of one operating point
-``operating_point``  :func:`solve_thd`, :func:`solve_operating_point`
-``sweep``            :func:`thd_sweep` (written per speed, resumable)
-``coefficients``     :func:`coefficient_tables` for the rotor model
-===================  ===========================================================
+=======================  ========================================================
+module                   contents
+=======================  ========================================================
+``case_a``               :func:`case_a` (spec page 05 inputs),
+                         :data:`CASE_A_SPEEDS_RPM`
+``layout``               films, thrust faces, bath surfaces on the ring
+                         (:func:`~.layout.build_layout`)
+``ring_mesh``            the ring grid's axial edges (sections, film ends)
+``transfer_maps``        the maps between the film grids and the ring grid
+``groove_templates``     the films' geometry templates and grooves
+``grooves``              land share of the cells a groove edge crosses, their shear
+``state``                :class:`THDState`: the typed iteration state
+``films``                viscosity, Reynolds equilibrium, ring position and speed,
+                         film energy
+``equilibrium``          load equilibrium near the wall with a varying clearance
+``thrust_faces``         thrust land film for the load and thrust film energy
+``ring_coupling``        the kept ring operator and its face conductances
+``ring``                 ring conduction with transmission conditions
+``iterate``              one coupled iterate (:class:`~.iterate.FilmGeometries`
+                         of each bearing, the step from one state to the next)
+``acceleration``         Anderson acceleration of the temperature fixed point
+``predictor``            the half-grid start of a cold solve
+``heat_flows``           every heat path, balance and share (:class:`HeatAccount`)
+``results``              the results Dataset of one operating point
+``operating_point``      :func:`solve_thd`, :func:`solve_operating_point`
+``sweep``                :func:`thd_sweep` (written per speed, resumable)
+``coefficient_tables``   :func:`coefficient_tables` for the rotor model
+=======================  ========================================================
+
+The settings (:class:`THDSettings`, :class:`ThermalModel`, :class:`RingGrowth`,
+:class:`ThrustInlet`) are inputs, defined in :mod:`turborotor.model.thd_settings` and
+re-exported here; :func:`rpm_to_rad_s` is :func:`turborotor.units.rpm_to_rad_s`.
 
 The design, the results contract and the measured accuracy and cost are in
 ``docs/design/thd.md``.
 """
 
-from turborotor.bearing.thd.coefficients import coefficient_tables
+from turborotor.bearing.thd.case_a import CASE_A_SPEEDS_RPM, case_a, rpm_to_rad_s
+from turborotor.bearing.thd.coefficient_tables import coefficient_tables
 from turborotor.bearing.thd.heat_flows import PATHS, HeatAccount, SectionHeat
 from turborotor.bearing.thd.operating_point import THDError, solve_operating_point, solve_thd
-from turborotor.bearing.thd.reference import CASE_A_SPEEDS_RPM, case_a, rpm_to_rad_s
 from turborotor.bearing.thd.state import THDState
 from turborotor.bearing.thd.sweep import thd_sweep
 from turborotor.model.thd_settings import RingGrowth, THDSettings, ThermalModel, ThrustInlet

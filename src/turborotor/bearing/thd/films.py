@@ -34,13 +34,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 import scipy.optimize as so
 
+from turborotor.bearing.energy.flow import FilmFlow, FilmThermalConditions
+from turborotor.bearing.energy.solution import FilmEnergySolution
+from turborotor.bearing.energy.solve import solve_film_energy
 from turborotor.bearing.film import FilmConvergenceError, FilmSolution, solve_film
-from turborotor.bearing.film_energy import (
-    FilmEnergySolution,
-    FilmFlow,
-    FilmThermalConditions,
-    solve_film_energy,
-)
 from turborotor.bearing.thd.equilibrium import WARM_PULL, DiskMap, find_equilibrium
 from turborotor.bearing.thd.grooves import land_dissipation, land_torques
 from turborotor.bearing.thd.layout import BearingLayout, FilmLayout, area_mean

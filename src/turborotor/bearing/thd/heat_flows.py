@@ -52,9 +52,9 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from turborotor.bearing.film_energy import FilmEnergySolution
-from turborotor.bearing.ring_conduction import RingTemperature
+from turborotor.bearing.energy.solution import FilmEnergySolution
 from turborotor.bearing.thd.layout import BearingLayout, THDLayout
+from turborotor.bearing.thermal.ring_temperature import RingTemperature
 from turborotor.bearing.thrust import ThrustEnergyBalance
 
 __all__ = ["PATHS", "HeatAccount", "SectionHeat", "account", "undefined_account"]

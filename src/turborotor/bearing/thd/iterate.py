@@ -28,11 +28,12 @@ from turborotor.bearing.thd.results import Iterate
 from turborotor.bearing.thd.ring import FilmGaps, RingHeat, build_coupling, solve_ring, suits
 from turborotor.bearing.thd.state import BearingState, FilmState, RingSurfaces, THDState
 from turborotor.bearing.thd.thrust_faces import face_mean, thrust_face
-from turborotor.bearing.thermal_growth import ClearanceClosedError, operating_clearances
+from turborotor.bearing.thermal.growth import ClearanceClosedError, operating_clearances
 from turborotor.bearing.thrust import thrust_load
 from turborotor.model.bearing import BearingSystem, OperatingConditions, RingKind
 from turborotor.model.lubricant import Lubricant
 from turborotor.model.thd_settings import RingGrowth, THDSettings, ThermalModel, ThrustInlet
+from turborotor.units import rad_s_to_rpm
 
 __all__ = ["Changes", "Problem", "StepError", "iterate", "problem"]
 
@@ -141,7 +142,7 @@ def _clearances(p: Problem, state: THDState, b, index: int) -> tuple[np.ndarray,
         )
     except ClearanceClosedError as exc:
         raise ClearanceClosedError(
-            f"bearing {b.name} at {p.speed * 30 / math.pi:.0f} rpm: {exc}"
+            f"bearing {b.name} at {rad_s_to_rpm(p.speed):.0f} rpm: {exc}"
         ) from exc
     return np.asarray(grown.inner, dtype=float), np.asarray(grown.outer, dtype=float)
 

@@ -29,7 +29,6 @@ import numpy as np
 import xarray as xr
 
 from turborotor.bearing.film import FilmConvergenceError
-from turborotor.bearing.ring_conduction import RingGrid
 from turborotor.bearing.thd.acceleration import Anderson
 from turborotor.bearing.thd.films import RingSpeedError, with_coefficients
 from turborotor.bearing.thd.heat_flows import account, undefined_account
@@ -38,6 +37,7 @@ from turborotor.bearing.thd.predictor import half_grid_settings, refined_state
 from turborotor.bearing.thd.results import build_dataset
 from turborotor.bearing.thd.state import THDState, pack_temperatures, unpack_temperatures
 from turborotor.bearing.thd.thrust_faces import ThrustSolveError
+from turborotor.bearing.thermal.ring_grid import RingGrid
 from turborotor.model.bearing import BearingSystem, OperatingConditions
 from turborotor.model.lubricant import Lubricant
 from turborotor.model.thd_settings import THDSettings

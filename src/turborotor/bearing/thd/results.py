@@ -24,6 +24,7 @@ from turborotor.bearing.film.geometry import groove_map
 from turborotor.bearing.thd.grooves import land_dissipation
 from turborotor.bearing.thd.heat_flows import PATHS, HeatAccount
 from turborotor.bearing.thd.layout import area_mean
+from turborotor.units import rad_s_to_rpm
 
 __all__ = ["GRID_STUDY_QUANTITIES", "Iterate", "build_dataset", "inputs_fingerprint"]
 
@@ -352,8 +353,8 @@ def _coords(p) -> dict[str, Any]:
     layout, grid = p.layout, p.layout.ring_grid
     b0 = layout.bearings[0]
     r_pad, theta_pad = p.settings.thrust_grid.nodes(b0.thrust)
-    # rounded to a micro-rpm, so that the speeds of a sweep select as they are written
-    rpm = round(p.speed * 60.0 / (2.0 * math.pi), 6)
+    # rounded (turborotor.units), so that the speeds of a sweep select as they are written
+    rpm = rad_s_to_rpm(p.speed)
     return {
         "speed": ("speed", [rpm], {"units": "rpm", "description": "shaft speed"}),
         "speed_rad_s": ("speed", [p.speed], {"units": "rad/s", "description": "shaft speed"}),

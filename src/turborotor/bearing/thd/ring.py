@@ -47,13 +47,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from turborotor.bearing.ring_conduction import (
-    RingTemperature,
-    factorize_ring_conduction,
-)
 from turborotor.bearing.thd.layout import THDLayout
 from turborotor.bearing.thd.ring_coupling import RingCoupling
 from turborotor.bearing.thd.state import RingSurfaces
+from turborotor.bearing.thermal.ring_conduction import factorize_ring_conduction
+from turborotor.bearing.thermal.ring_temperature import RingTemperature
 from turborotor.model.bearing import BearingSystem
 from turborotor.model.lubricant import Lubricant
 from turborotor.model.thd_settings import THDSettings

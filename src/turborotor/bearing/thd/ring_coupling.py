@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from turborotor.bearing.ring_conduction import RingConductionOperator
+from turborotor.bearing.thermal.ring_conduction import RingConductionOperator
 
 __all__ = ["RingCoupling"]
 

@@ -14,9 +14,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from turborotor.bearing.energy.solution import FilmEnergySolution
 from turborotor.bearing.film import FilmSolution
-from turborotor.bearing.film_energy import FilmEnergySolution
-from turborotor.bearing.ring_conduction import RingTemperature
+from turborotor.bearing.thermal.ring_temperature import RingTemperature
 from turborotor.bearing.thrust import ThrustEnergyBalance, ThrustPadSolution
 
 if TYPE_CHECKING:

@@ -62,153 +62,17 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-import xarray as xr
 
-from turborotor.model._validate import require_increasing, require_positive
+from turborotor.bearing.thermal.ring_grid import SURFACES, RingGrid, frozen_array
+from turborotor.bearing.thermal.ring_temperature import RingTemperature
+from turborotor.model._validate import require_positive
 
 __all__ = [
     "Convection",
     "RingConductionOperator",
-    "RingGrid",
-    "RingTemperature",
     "factorize_ring_conduction",
     "solve_ring_conduction",
 ]
-
-#: The four boundary surfaces, in the order used throughout.
-SURFACES = ("bore", "outer", "face_min", "face_max")
-
-
-def _frozen_array(values, dtype=float) -> np.ndarray:
-    arr = np.array(values, dtype=dtype)
-    arr.setflags(write=False)
-    return arr
-
-
-@dataclass(frozen=True, slots=True, kw_only=True)
-class RingGrid:
-    r"""Finite-volume grid of the ring annulus.
-
-    Parameters
-    ----------
-    inner_radius, outer_radius : float
-        Bore radius R_i and outside radius R_o, m.
-    n_r : int
-        Number of radial cells.
-    n_theta : int
-        Number of circumferential cells; centres at
-        :math:`\theta_j = (j + 1/2)\,2\pi/n_\theta`, the film solver's grid.
-    z_edges : array_like, shape (n_z + 1,)
-        Axial cell edges, m, strictly increasing. Put edges at the ends of the
-        film regions, the main body and the thrust faces so that the heat flows of
-        each section are sums over whole cells.
-    wall_clustering : float
-        Radial grading beta in [0, 1): edges at
-        :math:`r(\xi) = R_i + (R_o - R_i)(\xi - \beta \sin(2\pi\xi)/(2\pi))`,
-        :math:`\xi = 0, 1/n_r, \dots, 1`. The wall cells are
-        :math:`(1 - \beta)/(1 + \beta)` times the middle ones; the map is smooth,
-        so refinement keeps second order. 0 is uniform.
-
-    Attributes
-    ----------
-    r_edges : ndarray, shape (n_r + 1,)
-        Radial cell edges, m (derived).
-    """
-
-    inner_radius: float
-    outer_radius: float
-    n_r: int
-    n_theta: int
-    z_edges: np.ndarray
-    wall_clustering: float = 0.0
-    r_edges: np.ndarray = field(init=False, repr=False)
-
-    def __post_init__(self) -> None:
-        require_positive("ring grid: inner_radius", self.inner_radius)
-        require_positive("ring grid: outer_radius", self.outer_radius)
-        if self.outer_radius <= self.inner_radius:
-            raise ValueError(
-                f"ring grid: outer_radius ({self.outer_radius:g} m) must exceed "
-                f"inner_radius ({self.inner_radius:g} m)"
-            )
-        for name in ("n_r", "n_theta"):
-            value = getattr(self, name)
-            if not isinstance(value, int | np.integer) or value < 1:
-                raise ValueError(f"ring grid: {name} must be a positive integer, got {value!r}")
-        if not 0.0 <= self.wall_clustering < 1.0:
-            raise ValueError(
-                f"ring grid: wall_clustering must lie in [0, 1), got {self.wall_clustering!r}"
-            )
-        z_edges = np.asarray(self.z_edges, dtype=float)
-        require_increasing("ring grid: z_edges", z_edges)
-        if z_edges.size < 2 or not np.all(np.isfinite(z_edges)):
-            raise ValueError("ring grid: z_edges needs at least two finite edges (one cell)")
-        xi = np.linspace(0.0, 1.0, self.n_r + 1)
-        beta = self.wall_clustering
-        r_edges = self.inner_radius + (self.outer_radius - self.inner_radius) * (
-            xi - beta * np.sin(2.0 * np.pi * xi) / (2.0 * np.pi)
-        )
-        r_edges[0], r_edges[-1] = self.inner_radius, self.outer_radius
-        object.__setattr__(self, "z_edges", _frozen_array(z_edges))
-        object.__setattr__(self, "r_edges", _frozen_array(r_edges))
-
-    @property
-    def n_z(self) -> int:
-        """Number of axial cells."""
-        return self.z_edges.size - 1
-
-    @property
-    def shape(self) -> tuple[int, int, int]:
-        """``(n_r, n_theta, n_z)``, the shape of the cell temperature field."""
-        return (self.n_r, self.n_theta, self.n_z)
-
-    @property
-    def r(self) -> np.ndarray:
-        """Radial cell centres (midpoints of the edges), m, shape (n_r,)."""
-        return 0.5 * (self.r_edges[1:] + self.r_edges[:-1])
-
-    @property
-    def dtheta(self) -> float:
-        """Circumferential cell width, rad."""
-        return 2.0 * math.pi / self.n_theta
-
-    @property
-    def theta(self) -> np.ndarray:
-        """Circumferential cell centres, rad, shape (n_theta,)."""
-        return (np.arange(self.n_theta) + 0.5) * self.dtheta
-
-    @property
-    def z(self) -> np.ndarray:
-        """Axial cell centres, m, shape (n_z,)."""
-        return 0.5 * (self.z_edges[1:] + self.z_edges[:-1])
-
-    @property
-    def dz(self) -> np.ndarray:
-        """Axial cell widths, m, shape (n_z,)."""
-        return np.diff(self.z_edges)
-
-    @property
-    def face_area(self) -> np.ndarray:
-        r"""Area of an end-face cell, :math:`\Delta\theta (r_{+}^2 - r_{-}^2)/2`, m^2, (n_r,)."""
-        return 0.5 * self.dtheta * np.diff(self.r_edges**2)
-
-    def edge_index(self, z: float) -> int:
-        """Index of the axial edge at ``z`` (to a relative 1e-9 of the ring length)."""
-        k = int(np.argmin(np.abs(self.z_edges - z)))
-        tol = 1e-9 * (self.z_edges[-1] - self.z_edges[0])
-        if abs(self.z_edges[k] - z) > tol:
-            raise ValueError(
-                f"z = {z:g} m is not a cell edge of the ring grid; the nearest edge is "
-                f"{self.z_edges[k]:g} m (put an edge there when building z_edges)"
-            )
-        return k
-
-    def axial_cells(self, z_lo: float, z_hi: float) -> slice:
-        """The cells between the edges at ``z_lo`` and ``z_hi``, as a slice along z."""
-        lo, hi = self.edge_index(z_lo), self.edge_index(z_hi)
-        if hi <= lo:
-            raise ValueError(f"axial range [{z_lo:g}, {z_hi:g}] m holds no cells")
-        return slice(lo, hi)
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -229,8 +93,8 @@ class Convection:
     fluid_temperature: np.ndarray | float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "h", _frozen_array(self.h))
-        object.__setattr__(self, "fluid_temperature", _frozen_array(self.fluid_temperature))
+        object.__setattr__(self, "h", frozen_array(self.h))
+        object.__setattr__(self, "fluid_temperature", frozen_array(self.fluid_temperature))
 
 
 def _on_surface(grid: RingGrid, surface: str, value, what: str) -> np.ndarray:
@@ -248,7 +112,7 @@ def _checked_h(grid: RingGrid, surface: str, h) -> np.ndarray:
     arr = _on_surface(grid, surface, h, "h")
     if np.any(np.isnan(arr)) or np.any(arr < 0):
         raise ValueError(f"{surface}: h must be >= 0 (inf allowed) everywhere, no NaN")
-    return _frozen_array(arr)
+    return frozen_array(arr)
 
 
 def _checked_fluid(grid: RingGrid, surface: str, t_f, h: np.ndarray) -> np.ndarray:
@@ -453,9 +317,9 @@ def factorize_ring_conduction(
         )
     half = _half_cells(grid, conductivity)
     cells = tuple(c for c, _, _ in half)
-    k_half = tuple(_frozen_array(k) for _, _, k in half)
+    k_half = tuple(frozen_array(k) for _, _, k in half)
     g_b = tuple(
-        _frozen_array(_series(hs, area, k)) for hs, (_, area, k) in zip(h, half, strict=True)
+        frozen_array(_series(hs, area, k)) for hs, (_, area, k) in zip(h, half, strict=True)
     )
     n = grid.n_r * grid.n_theta * grid.n_z
     a, b, g = _interior_links(grid, conductivity)
@@ -539,142 +403,3 @@ def solve_ring_conduction(
     sides = {"bore": bore, "outer": outer, "face_min": face_min, "face_max": face_max}
     op = factorize_ring_conduction(grid, conductivity, **{s: c.h for s, c in sides.items()})
     return op.solve(**{s: c.fluid_temperature for s, c in sides.items()})
-
-
-@dataclass(frozen=True, slots=True, kw_only=True)
-class RingTemperature:
-    r"""Solution of the ring conduction.
-
-    Attributes
-    ----------
-    grid : RingGrid
-    conductivity : float
-        kappa, W/(m K).
-    temperature : ndarray, shape (n_r, n_theta, n_z)
-        Cell temperatures, degC.
-    bore_temperature, outer_temperature : ndarray, shape (n_theta, n_z)
-        Wall temperatures T_Ri, T_Ro on every bore and outside face, degC.
-    face_min_temperature, face_max_temperature : ndarray, shape (n_r, n_theta)
-        Wall temperatures on the end faces z = z_min and z = z_max, degC.
-    bore_heat, outer_heat : ndarray, shape (n_theta, n_z)
-        Heat flow into the ring through every bore and outside face, W
-        (negative where heat leaves the ring, as it does to the outer film).
-    face_min_heat, face_max_heat : ndarray, shape (n_r, n_theta)
-        Heat flow into the ring through every end face, W.
-    solver_residual : float
-        :math:`\|A T - b\|_\infty / \|b\|_\infty` of the direct solve.
-    """
-
-    grid: RingGrid
-    conductivity: float
-    temperature: np.ndarray
-    bore_temperature: np.ndarray
-    outer_temperature: np.ndarray
-    face_min_temperature: np.ndarray
-    face_max_temperature: np.ndarray
-    bore_heat: np.ndarray
-    outer_heat: np.ndarray
-    face_min_heat: np.ndarray
-    face_max_heat: np.ndarray
-    solver_residual: float
-
-    def __post_init__(self) -> None:
-        for name in _RESULT_FIELDS:
-            object.__setattr__(self, name, _frozen_array(getattr(self, name)))
-
-    @property
-    def bore_heat_total(self) -> float:
-        """Heat into the ring through the whole bore, W."""
-        return float(np.sum(self.bore_heat))
-
-    @property
-    def outer_heat_total(self) -> float:
-        """Heat into the ring through the whole outside surface, W."""
-        return float(np.sum(self.outer_heat))
-
-    @property
-    def face_min_heat_total(self) -> float:
-        """Heat into the ring through the end face z = z_min, W."""
-        return float(np.sum(self.face_min_heat))
-
-    @property
-    def face_max_heat_total(self) -> float:
-        """Heat into the ring through the end face z = z_max, W."""
-        return float(np.sum(self.face_max_heat))
-
-    @property
-    def balance_residual(self) -> float:
-        """Sum of the heat flows into the ring over all boundary faces, W (zero to round-off)."""
-        return (
-            self.bore_heat_total
-            + self.outer_heat_total
-            + self.face_min_heat_total
-            + self.face_max_heat_total
-        )
-
-    def axial_heat_flow(self, z_face: float) -> float:
-        """Heat flow through the plane z = ``z_face`` in the +z direction, W.
-
-        ``z_face`` must be a cell edge. At an internal edge the flow is the sum of
-        the axial face fluxes :math:`G_z (T_{k-1} - T_k)`, the same fluxes the
-        solve balanced; at the ends it is the heat entering through the end face
-        (z_min) or minus it (z_max). The heat balance of any axial slab
-        [z_a, z_b] therefore closes exactly:
-
-        .. math:: Q_{bore} + Q_{outer} + Q_z(z_a) - Q_z(z_b) = 0.
-        """
-        grid = self.grid
-        k = grid.edge_index(z_face)
-        if k == 0:
-            return self.face_min_heat_total
-        if k == grid.n_z:
-            return -self.face_max_heat_total
-        g_z = self.conductivity * grid.face_area / (grid.z[k] - grid.z[k - 1])
-        drop = self.temperature[:, :, k - 1] - self.temperature[:, :, k]
-        return float(np.sum(g_z[:, None] * drop))
-
-    def to_dataset(self) -> xr.Dataset:
-        """The fields as a labelled :class:`xarray.Dataset` (dims ``r``, ``theta``, ``z``)."""
-        grid = self.grid
-        dims = {"temperature": ("r", "theta", "z"), "bore": ("theta", "z"), "outer": ("theta", "z")}
-        data = {
-            name: xr.Variable(
-                dims.get(name.rsplit("_", 1)[0], ("r", "theta")),
-                np.asarray(getattr(self, name)),
-                {"units": "W" if name.endswith("heat") else "degC"},
-            )
-            for name in _RESULT_FIELDS
-        }
-        ds = xr.Dataset(
-            data,
-            coords={
-                "r": ("r", grid.r, {"units": "m"}),
-                "theta": ("theta", grid.theta, {"units": "rad"}),
-                "z": ("z", grid.z, {"units": "m"}),
-                "r_edge": ("r_edge", np.asarray(grid.r_edges), {"units": "m"}),
-                "z_edge": ("z_edge", np.asarray(grid.z_edges), {"units": "m"}),
-            },
-        )
-        ds.attrs.update(
-            conductivity=self.conductivity,
-            conductivity_units="W/(m K)",
-            balance_residual=self.balance_residual,
-            balance_residual_units="W",
-            solver="scipy.sparse.linalg.splu (direct)",
-            solver_residual=self.solver_residual,
-            status="solved",
-        )
-        return ds
-
-
-_RESULT_FIELDS = (
-    "temperature",
-    "bore_temperature",
-    "outer_temperature",
-    "face_min_temperature",
-    "face_max_temperature",
-    "bore_heat",
-    "outer_heat",
-    "face_min_heat",
-    "face_max_heat",
-)

@@ -30,17 +30,12 @@ from turborotor.model.bearing import (
 )
 from turborotor.model.lubricant import Lubricant, lubricant
 from turborotor.model.materials import Material
+from turborotor.units import rpm_to_rad_s
 
 __all__ = ["CASE_A_SPEEDS_RPM", "case_a", "rpm_to_rad_s"]
 
 #: The speeds of the source's sweep, 30 to 240 krpm in steps of 15 krpm, rpm.
 CASE_A_SPEEDS_RPM = np.arange(30e3, 240e3 + 1.0, 15e3)
-
-
-def rpm_to_rad_s(rpm: float | np.ndarray) -> float | np.ndarray:
-    """Convert rev/min to rad/s (a float for a scalar, else an array)."""
-    value = np.asarray(rpm, dtype=float) * (2.0 * math.pi / 60.0)
-    return float(value) if value.ndim == 0 else value
 
 
 def _materials() -> tuple[Material, Material, Material]:
