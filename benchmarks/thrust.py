@@ -31,7 +31,7 @@ from contextlib import contextmanager
 import turborotor.bearing.thd.iterate as iterate
 from turborotor.bearing.thd import case_a, rpm_to_rad_s, solve_thd
 from turborotor.bearing.thd.thrust_faces import thrust_face
-from turborotor.bearing.thrust import reynolds
+from turborotor.bearing.thrust import numpy_reference
 from turborotor.bearing.thrust import solve as pad_solve
 
 
@@ -56,8 +56,8 @@ def _capture() -> list[tuple[tuple, dict]]:
 def _spsolve_path():
     """Send the pad solve through the NumPy / SciPy reference functions."""
     saved = (pad_solve.build_operator, pad_solve.solve_complementarity, pad_solve._friction_torque)
-    pad_solve.build_operator = reynolds.build_operator_reference
-    pad_solve.solve_complementarity = reynolds.solve_complementarity_reference
+    pad_solve.build_operator = numpy_reference.build_operator_reference
+    pad_solve.solve_complementarity = numpy_reference.solve_complementarity_reference
     pad_solve._friction_torque = pad_solve._friction_torque_reference
     try:
         yield

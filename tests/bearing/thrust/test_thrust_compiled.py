@@ -7,17 +7,18 @@ import pytest
 
 from turborotor.bearing.thrust import EdgeCondition, ThrustGrid, ThrustPadGeometry, solve_thrust_pad
 from turborotor.bearing.thrust import solve as thrust_solve
+from turborotor.bearing.thrust.complementarity import solve_complementarity, solve_fixed_banded
+from turborotor.bearing.thrust.numpy_reference import (
+    build_operator_reference,
+    solve_complementarity_reference,
+    solve_fixed_reference,
+)
 from turborotor.bearing.thrust.reynolds import (
     PadOperator,
     build_operator,
-    build_operator_reference,
     film_integral_at,
     flux_residual,
     pad_statics,
-    solve_complementarity,
-    solve_complementarity_reference,
-    solve_fixed_banded,
-    solve_fixed_reference,
 )
 
 

@@ -7,13 +7,11 @@ import pytest
 import scipy.sparse as sp
 
 from turborotor.bearing.thrust import EdgeCondition, ThrustGrid, ThrustPadGeometry, solve_thrust_pad
-from turborotor.bearing.thrust.reynolds import (
-    assemble_free_system,
+from turborotor.bearing.thrust.numpy_reference import (
     assemble_free_system_reference,
-    build_operator,
-    flux_residual,
     flux_residual_reference,
 )
+from turborotor.bearing.thrust.reynolds import assemble_free_system, build_operator, flux_residual
 
 
 def random_operator(rng, n_r=6, n_t=9):

@@ -182,25 +182,10 @@ def _determined(begin, end, up, anchored, empty):
 
 
 @nb.njit(cache=True, nogil=True, error_model="numpy")
-def _assemble(
-    flux_theta,
-    flux_z,
-    dz,
-    r_dtheta,
-    labels,
-    n_g,
-    conductance,
-    dissipated,
-    wall_1,
-    wall_2,
-    supply,
-    t_start,
-    t_end,
-    rho_cp,
-):
+def _face_flows(flux_theta, flux_z, dz, r_dtheta):
+    """Face flows (m^3/s) from the fluxes per unit length: theta faces (n, m), z faces
+    (n, m + 1)."""
     n, m = flux_theta.shape
-    n_cells = n * m
-    n_nodes = n_cells + n_g
     f_theta = np.empty((n, m))
     f_z = np.empty((n, m + 1))
     for j in range(n):
@@ -208,8 +193,17 @@ def _assemble(
             f_theta[j, k] = flux_theta[j, k] * dz[k]
         for k in range(m + 1):
             f_z[j, k] = flux_z[j, k] * r_dtheta
+    return f_theta, f_z
+
+
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def _nodes(labels, n_g):
+    """The node of each cell (its groove's for groove cells) and the inflow slots of
+    each node (a cell has 4 faces to take in flows by, a groove those of its cells)."""
+    n, m = labels.shape
+    n_cells = n * m
     node = np.empty(n_cells, np.int64)
-    capacity = np.full(n_nodes, 4, np.int64)  # a cell has 4 faces to take in flows by
+    capacity = np.full(n_cells + n_g, 4, np.int64)
     capacity[n_cells:] = 0
     for j in range(n):
         for k in range(m):
@@ -217,7 +211,13 @@ def _assemble(
             node[j * m + k] = n_cells + g if g >= 0 else j * m + k
             if g >= 0:
                 capacity[n_cells + g] += 4
-    # the theta column of fewest nodes (grooves count once)
+    return node, capacity
+
+
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def _cut(labels, node, n_g, n_nodes):
+    """The nodes of the theta column of fewest nodes (grooves count once)."""
+    n, m = labels.shape
     seen = np.full(max(n_g, 1), -1, np.int64)
     best, best_count = 0, n_nodes + 1
     for j in range(n):
@@ -241,7 +241,14 @@ def _assemble(
             count += 1
             if g >= 0:
                 seen[g] = best
-    # continuity residuals (round-off dropped) and the net supply of each groove
+    return cut
+
+
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def _residuals(f_theta, f_z, labels, n_g):
+    """Continuity residuals of the cells (round-off dropped) and the net supply of
+    each groove."""
+    n, m = f_theta.shape
     residual = np.empty((n, m))
     groove_net = np.zeros(n_g)
     for j in range(n):
@@ -255,7 +262,29 @@ def _assemble(
             residual[j, k] = r
             if labels[j, k] >= 0:
                 groove_net[labels[j, k]] += r
-    # cell terms onto their nodes: wall, sources, boundary streams
+    return residual, groove_net
+
+
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def _node_terms(
+    f_z,
+    residual,
+    groove_net,
+    labels,
+    node,
+    conductance,
+    dissipated,
+    wall_1,
+    wall_2,
+    supply,
+    t_start,
+    t_end,
+):
+    """Cell and groove terms onto their nodes: wall exchange, sources, boundary streams,
+    and the value an empty node is pinned to."""
+    n, m = residual.shape
+    n_cells = n * m
+    n_nodes = n_cells + groove_net.size
     exchange = np.zeros(n_nodes)
     source = np.zeros(n_nodes)
     leaving = np.zeros(n_nodes)
@@ -285,15 +314,23 @@ def _assemble(
             leaving[d] += out
             bound_in[d] += into
             entering[d] += enthalpy
-    for g in range(n_g):
+    for g in range(groove_net.size):
         d = n_cells + g
         supplied = max(groove_net[g], 0.0)
         leaving[d] += max(-groove_net[g], 0.0)
         entering[d] += supplied * supply[g]
         bound_in[d] += supplied
         pinned[d] = supply[g]
-    # flows between nodes, by downstream node (theta faces first); faces inside a
-    # groove join it to itself and are dropped
+    return exchange, source, leaving, entering, bound_in, pinned
+
+
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def _links(f_theta, f_z, node, capacity):
+    """Flows between nodes, by downstream node (theta faces first); faces inside a
+    groove join it to itself and are dropped. Returns the rows' slots and the outflow
+    of each node."""
+    n, m = f_theta.shape
+    n_nodes = capacity.size
     begin = np.empty(n_nodes, np.int64)
     total = 0
     for i in range(n_nodes):
@@ -319,7 +356,14 @@ def _assemble(
                     axial[e] = s == 1
                     end[d] = e + 1
                     outflow[u] += f
-    # empty nodes; the others must trace back to an anchor (wall or given inflow)
+    return begin, end, up, flow, axial, outflow
+
+
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def _classify(begin, end, up, bound_in, exchange, leaving, outflow):
+    """Empty nodes (no flow, no wall), and the count of the others that trace back to
+    no anchor (a wall or a given inflow)."""
+    n_nodes = begin.size
     anchored = np.empty(n_nodes, np.bool_)
     empty = np.empty(n_nodes, np.bool_)
     loose = 0
@@ -335,12 +379,33 @@ def _assemble(
         for i in range(n_nodes):
             if not reached[i]:
                 undetermined += 1
-    # inflow per direction, weights of the inflow temperatures, the matrix
+    return empty, undetermined
+
+
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def _rows(
+    begin,
+    end,
+    flow,
+    axial,
+    outflow,
+    n_cells,
+    exchange,
+    source,
+    leaving,
+    entering,
+    bound_in,
+    pinned,
+    empty,
+    rho_cp,
+):
+    """Inflow per direction, the weights of the inflow temperatures, and the matrix."""
+    n_nodes = begin.size
     inflow = np.zeros((2, n_nodes))
     weight = np.zeros((2, n_nodes))
     diagonal = np.empty(n_nodes)
     rhs = np.empty(n_nodes)
-    value = np.empty(total)
+    value = np.empty(flow.size)
     for d in range(n_nodes):
         in_theta = 0.0
         in_z = 0.0
@@ -371,6 +436,64 @@ def _assemble(
             within = (1.0 - (weight[0, d] + weight[1, d])) * g_wall
             diagonal[d] = rho_cp * outflow[d] + rho_cp * leaving[d] + within
             rhs[d] = source[d] + carry_z * entering[d]
+    return inflow, weight, diagonal, rhs, value
+
+
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def _assemble(
+    flux_theta,
+    flux_z,
+    dz,
+    r_dtheta,
+    labels,
+    n_g,
+    conductance,
+    dissipated,
+    wall_1,
+    wall_2,
+    supply,
+    t_start,
+    t_end,
+    rho_cp,
+):
+    n, m = flux_theta.shape
+    n_cells = n * m
+    f_theta, f_z = _face_flows(flux_theta, flux_z, dz, r_dtheta)
+    node, capacity = _nodes(labels, n_g)
+    cut = _cut(labels, node, n_g, n_cells + n_g)
+    residual, groove_net = _residuals(f_theta, f_z, labels, n_g)
+    exchange, source, leaving, entering, bound_in, pinned = _node_terms(
+        f_z,
+        residual,
+        groove_net,
+        labels,
+        node,
+        conductance,
+        dissipated,
+        wall_1,
+        wall_2,
+        supply,
+        t_start,
+        t_end,
+    )
+    begin, end, up, flow, axial, outflow = _links(f_theta, f_z, node, capacity)
+    empty, undetermined = _classify(begin, end, up, bound_in, exchange, leaving, outflow)
+    inflow, weight, diagonal, rhs, value = _rows(
+        begin,
+        end,
+        flow,
+        axial,
+        outflow,
+        n_cells,
+        exchange,
+        source,
+        leaving,
+        entering,
+        bound_in,
+        pinned,
+        empty,
+        rho_cp,
+    )
     return (
         f_theta,
         f_z,

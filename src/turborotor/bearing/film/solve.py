@@ -3,8 +3,8 @@
 Given the journal position (or the load it carries) and velocity, solve the
 Reynolds equation with the chosen cavitation model on a finite-volume grid and
 return pressure, content, flows, force, friction and, on request, the linearised
-stiffness and damping (see :mod:`.reynolds`, :mod:`.cavitation`,
-:mod:`.coefficients`).
+stiffness and damping (see :mod:`.reynolds`, :mod:`turborotor.model.cavitation`,
+:mod:`.linearise`).
 
 A cold solve starts from a hierarchy of coarser grids (each about half the size
 of the next): the full-film solution on the coarsest grid, then the
@@ -12,7 +12,8 @@ Swift-Stieber and JFO problems, each level starting from the interpolated
 solution of the one below. The semismooth Newton method moves a cavitation
 boundary by about one cell per step from a poor start, so the nesting keeps the
 number of steps on the fine grid small and nearly independent of its size. A warm
-start (``initial=`` a previous solution) skips it.
+start (``initial=`` a previous solution) skips it. The grids and the interpolation
+between them are in :mod:`.regrid`.
 """
 
 from __future__ import annotations
@@ -20,7 +21,6 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import math
-from functools import lru_cache
 
 import numpy as np
 
@@ -32,6 +32,7 @@ from turborotor.bearing.film.closed_form import (
 from turborotor.bearing.film.force import OUTSIDE_CLEARANCE, film_force
 from turborotor.bearing.film.geometry import FilmGeometry
 from turborotor.bearing.film.problem import build_problem, check_viscosity
+from turborotor.bearing.film.regrid import COARSEST, coarser_grid, regrid
 from turborotor.bearing.film.reynolds import (
     adopt_factorisation,
     content_guess,
@@ -45,9 +46,6 @@ from turborotor.model.grids import FilmGrid
 
 __all__ = ["FilmConvergenceError", "force_scale", "solve_film"]
 
-# the coarsest level of the nested start has at least this many cells around
-_COARSEST = 24
-
 
 class FilmConvergenceError(RuntimeError):
     """The equilibrium search failed; ``solution`` holds the last state reached."""
@@ -55,54 +53,6 @@ class FilmConvergenceError(RuntimeError):
     def __init__(self, message: str, solution: FilmSolution | None = None) -> None:
         super().__init__(message)
         self.solution = solution
-
-
-@lru_cache(maxsize=64)
-def _interpolation(n_from: int, n_to: int, periodic: bool) -> np.ndarray:
-    """Linear interpolation matrix between cell-centred uniform grids, (n_to, n_from)."""
-    s = (np.arange(n_to) + 0.5) * n_from / n_to - 0.5
-    out = np.zeros((n_to, n_from))
-    if n_from == 1:
-        out[:, 0] = 1.0
-        return out
-    if not periodic:
-        s = np.clip(s, 0.0, n_from - 1.0)
-    i0 = np.minimum(np.floor(s).astype(int), n_from - 1 if periodic else n_from - 2)
-    w = s - i0
-    rows = np.arange(n_to)
-    np.add.at(out, (rows, i0 % n_from), 1.0 - w)
-    np.add.at(out, (rows, (i0 + 1) % n_from), w)
-    return out
-
-
-@lru_cache(maxsize=64)
-def _z_interpolation(source: FilmGrid, target: FilmGrid) -> np.ndarray:
-    """Linear interpolation in z between the cell centres of two grids, (n_to, n_from).
-
-    Uniform grids keep :func:`_interpolation` (the same matrix, bit for bit); a graded
-    one interpolates in position, held constant beyond the outermost centres.
-    """
-    if source.uniform and target.uniform:
-        return _interpolation(source.n_z, target.n_z, False)
-    z_from, z_to = source.z(1.0), target.z(1.0)
-    if source.n_z == 1:
-        return np.ones((target.n_z, 1))
-    return np.stack([np.interp(z_to, z_from, col) for col in np.eye(source.n_z)], axis=1)
-
-
-def _regrid(field: np.ndarray, source: FilmGrid, target: FilmGrid) -> np.ndarray:
-    """Interpolate a cell field from grid ``source`` onto ``target`` (periodic in theta)."""
-    i_theta = _interpolation(source.n_theta, target.n_theta, True)
-    return i_theta @ field @ _z_interpolation(source, target).T
-
-
-def _coarser_grid(grid: FilmGrid) -> FilmGrid:
-    """A grid of about half the cells in each direction (every other z-face kept)."""
-    n_theta, n_z = (grid.n_theta + 1) // 2, max(1, (grid.n_z + 1) // 2)
-    if grid.uniform:
-        return FilmGrid(n_theta, n_z)
-    faces = grid.z_fractions[::2] + ((1.0,) if grid.n_z % 2 else ())
-    return FilmGrid(n_theta, len(faces) - 1, faces)
 
 
 @dataclasses.dataclass(slots=True)
@@ -136,16 +86,16 @@ class _Film:
 
     def coarser(self) -> _Film | None:
         """The same film on a grid of about half the size, or None at the coarsest level."""
-        if self.grid.n_theta < 2 * _COARSEST:
+        if self.grid.n_theta < 2 * COARSEST:
             return None
-        grid = _coarser_grid(self.grid)
+        grid = coarser_grid(self.grid)
         geometry = self.geometry
         if geometry.clearance_field is not None:
             geometry = dataclasses.replace(
-                geometry, clearance_field=_regrid(geometry.clearance_field, self.grid, grid)
+                geometry, clearance_field=regrid(geometry.clearance_field, self.grid, grid)
             )
         return dataclasses.replace(
-            self, geometry=geometry, grid=grid, viscosity=_regrid(self.viscosity, self.grid, grid)
+            self, geometry=geometry, grid=grid, viscosity=regrid(self.viscosity, self.grid, grid)
         )
 
     def run(
@@ -199,7 +149,7 @@ class _Film:
         coarse = self.coarser()
         if coarse is not None:
             u_coarse, _ = coarse.cold_solve(e, v)
-            u = _regrid(u_coarse, coarse.grid, self.grid)
+            u = regrid(u_coarse, coarse.grid, self.grid)
         else:
             u = np.zeros(self.grid.shape)
             self.run(e, v, u, model=Cavitation.NONE)
@@ -625,7 +575,7 @@ def solve_film(
             adopt_factorisation(film.work, initial.factorisation)
     elif initial is not None and initial.state is not None:
         # a solution on other grids (a coarser one's, say): its state interpolated
-        u0 = _regrid(np.asarray(initial.state), initial.grid, grid)
+        u0 = regrid(np.asarray(initial.state), initial.grid, grid)
     if eccentricity is not None:
         e = _pair("eccentricity", eccentricity)
         if np.hypot(*e) >= geometry.clearance:

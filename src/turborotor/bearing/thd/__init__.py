@@ -18,8 +18,9 @@ module                   contents
 ``thrust_faces``         thrust land film for the load and thrust film energy
 ``ring_coupling``        the kept ring operator and its face conductances
 ``ring``                 ring conduction with transmission conditions
-``iterate``              one coupled iterate (:class:`~.iterate.FilmGeometries`
-                         of each bearing, the step from one state to the next)
+``film_inputs``          :class:`~.film_inputs.FilmInputs`: a bearing's film
+                         geometries, viscosities and clearances at one iterate
+``iterate``              one coupled iterate: the step from one state to the next
 ``acceleration``         Anderson acceleration of the temperature fixed point
 ``predictor``            the half-grid start of a cold solve
 ``heat_flows``           every heat path, balance and share (:class:`HeatAccount`)

@@ -13,6 +13,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from turborotor.bearing.thd.film_inputs import FilmInputs
 from turborotor.bearing.thd.films import (
     FilmPair,
     exchange_share,
@@ -147,7 +148,7 @@ def _clearances(p: Problem, state: THDState, b, index: int) -> tuple[np.ndarray,
     return np.asarray(grown.inner, dtype=float), np.asarray(grown.outer, dtype=float)
 
 
-def _film_inputs(p: Problem, state: THDState, ratio: float):
+def _film_inputs(p: Problem, state: THDState, ratio: float) -> list[FilmInputs]:
     """Geometries and viscosities of every film for this iterate."""
     out = []
     omega_r = ratio * p.speed if p.floating else 0.0
@@ -163,7 +164,16 @@ def _film_inputs(p: Problem, state: THDState, ratio: float):
         mu_o = film_viscosity(
             p.oil, bs.outer.temperature, bs.outer.shear_rate, b.outer.template.radius * omega_r, c_o
         )
-        out.append((b.inner.geometry(c_i), b.outer.geometry(c_o), mu_i, mu_o, c_i, c_o))
+        out.append(
+            FilmInputs(
+                inner_geometry=b.inner.geometry(c_i),
+                outer_geometry=b.outer.geometry(c_o),
+                inner_viscosity=mu_i,
+                outer_viscosity=mu_o,
+                inner_clearance=c_i,
+                outer_clearance=c_o,
+            )
+        )
     return out
 
 
@@ -183,15 +193,14 @@ def solve_all_films(
 ):
     """Solve all films; for a floating ring find the ring speed first (unless told not to)."""
 
-    def one(b, x, prev, s: float) -> FilmPair:
-        gi, go, mi, mo, _, _ = x
+    def one(b, x: FilmInputs, prev, s: float) -> FilmPair:
         return solve_films(
             b,
             p.system,
-            inner_geometry=gi,
-            outer_geometry=go,
-            inner_viscosity=mi,
-            outer_viscosity=mo,
+            inner_geometry=x.inner_geometry,
+            outer_geometry=x.outer_geometry,
+            inner_viscosity=x.inner_viscosity,
+            outer_viscosity=x.outer_viscosity,
             omega_s=p.speed,
             ratio=s,
             initial=prev,
@@ -214,7 +223,15 @@ def solve_all_films(
     if ratio <= 0:
         ratio = petroff_ratio(
             p.layout.bearings,
-            *([float(np.mean(x[k])) for x in inputs] for k in (2, 3, 4, 5)),
+            *(
+                [float(np.mean(getattr(x, name))) for x in inputs]
+                for name in (
+                    "inner_viscosity",
+                    "outer_viscosity",
+                    "inner_clearance",
+                    "outer_clearance",
+                )
+            ),
         )
     return floating_ring_speed(
         at, ratio, thrust_torque, state.ring_speed_ratio, 0.01 * p.settings.position_tol
@@ -233,7 +250,7 @@ def _energies(p: Problem, state: THDState, pairs, inputs, ratio: float):
             film_energy(
                 b.inner,
                 pair.inner,
-                x[2],
+                x.inner_viscosity,
                 speed_1=r_s * p.speed,
                 speed_2=r_s * omega_r,
                 wall_1=b.shaft_temperature,
@@ -245,7 +262,7 @@ def _energies(p: Problem, state: THDState, pairs, inputs, ratio: float):
             film_energy(
                 b.outer,
                 pair.outer,
-                x[3],
+                x.outer_viscosity,
                 speed_1=r_o * omega_r,
                 speed_2=0.0,
                 wall_1=b.outer.to_film(state.surfaces.outer),
@@ -360,8 +377,22 @@ def _next_state(p: Problem, state, pairs, inner, outer, thrusts, inputs, ring, r
     for k, (bs, pair, x, th) in enumerate(zip(state.bearings, pairs, inputs, thrusts, strict=True)):
         films = []
         for old, sol, energy, mu, c, located in (
-            (bs.inner, pair.inner, inner[k] if inner else None, x[2], x[4], None),
-            (bs.outer, pair.outer, outer[k] if outer else None, x[3], x[5], pair.outer_position),
+            (
+                bs.inner,
+                pair.inner,
+                inner[k] if inner else None,
+                x.inner_viscosity,
+                x.inner_clearance,
+                None,
+            ),
+            (
+                bs.outer,
+                pair.outer,
+                outer[k] if outer else None,
+                x.outer_viscosity,
+                x.outer_clearance,
+                pair.outer_position,
+            ),
         ):
             t_new = old.temperature if energy is None else energy.temperature
             d_temp = max(d_temp, float(np.max(np.abs(t_new - old.temperature))))

@@ -165,10 +165,10 @@ def solve_operating_point(
     coefficients = [
         with_coefficients(
             pair,
-            inner_geometry=x[0],
-            outer_geometry=x[1],
-            inner_viscosity=x[2],
-            outer_viscosity=x[3],
+            inner_geometry=x.inner_geometry,
+            outer_geometry=x.outer_geometry,
+            inner_viscosity=x.inner_viscosity,
+            outer_viscosity=x.outer_viscosity,
             omega_s=p.speed,
             omega_r=omega_r,
             settings=settings,

@@ -21,6 +21,7 @@ import numpy as np
 import xarray as xr
 
 from turborotor.bearing.film.geometry import groove_map
+from turborotor.bearing.thd.film_inputs import FilmInputs
 from turborotor.bearing.thd.grooves import land_dissipation
 from turborotor.bearing.thd.heat_flows import PATHS, HeatAccount
 from turborotor.bearing.thd.layout import area_mean
@@ -81,7 +82,7 @@ class Iterate:
     outer_energy: tuple | None
     thrust: tuple
     ring: Any
-    inputs: tuple
+    inputs: tuple[FilmInputs, ...]
     ratio: float
 
 
@@ -125,14 +126,20 @@ def _per_bearing(p, it: Iterate, coeffs, supply: float) -> dict[str, list]:
     for k, (b, pair, x, th, cp) in enumerate(
         zip(p.layout.bearings, it.pairs, it.inputs, it.thrust, coeffs, strict=True)
     ):
-        put("inner_clearance", area_mean(x[4], b.inner.dz()))
-        put("outer_clearance", area_mean(x[5], b.outer.dz()))
-        put("inner_viscosity", _effective(x[2], pair.inner, b.inner.template))
-        put("outer_viscosity", _effective(x[3], pair.outer, b.outer.template))
+        put("inner_clearance", area_mean(x.inner_clearance, b.inner.dz()))
+        put("outer_clearance", area_mean(x.outer_clearance, b.outer.dz()))
+        put("inner_viscosity", _effective(x.inner_viscosity, pair.inner, b.inner.template))
+        put("outer_viscosity", _effective(x.outer_viscosity, pair.outer, b.outer.template))
         omega_r = it.ratio * p.speed if p.floating else 0.0
         for film, fl, sol, mu, sliding in (
-            ("inner", b.inner, pair.inner, x[2], b.inner.template.radius * (p.speed - omega_r)),
-            ("outer", b.outer, pair.outer, x[3], b.outer.template.radius * omega_r),
+            (
+                "inner",
+                b.inner,
+                pair.inner,
+                x.inner_viscosity,
+                b.inner.template.radius * (p.speed - omega_r),
+            ),
+            ("outer", b.outer, pair.outer, x.outer_viscosity, b.outer.template.radius * omega_r),
         ):
             phi = land_dissipation(sol, fl.template, fl.land, mu, sliding)
             area = fl.template.radius * sol.grid.d_theta * sol.grid.dz(fl.length)
@@ -143,8 +150,8 @@ def _per_bearing(p, it: Iterate, coeffs, supply: float) -> dict[str, list]:
         put("flow_inner_to_thrust", float(pair.inner.side_flow[outboard]))
         position = pair.outer_position
         for name, sol, c, fl in (
-            ("journal", pair.inner, x[4], b.inner),
-            ("ring", position, x[5], b.outer),
+            ("journal", pair.inner, x.inner_clearance, b.inner),
+            ("ring", position, x.outer_clearance, b.outer),
         ):
             put(f"{name}_eccentricity", np.array(sol.eccentricity))
             ratio = float(np.hypot(*sol.eccentricity)) / area_mean(c, fl.dz())
@@ -157,8 +164,8 @@ def _per_bearing(p, it: Iterate, coeffs, supply: float) -> dict[str, list]:
         _thermal(put, p, it, k, b, grid, supply)
         _thrust(put, p, b, th)
         for film, sol, mu, c in (
-            ("inner", pair.inner, x[2], x[4]),
-            ("outer", pair.outer, x[3], x[5]),
+            ("inner", pair.inner, x.inner_viscosity, x.inner_clearance),
+            ("outer", pair.outer, x.outer_viscosity, x.outer_clearance),
         ):
             put(f"{film}_pressure_map", np.asarray(sol.pressure))
             put(f"{film}_film_thickness_map", np.asarray(sol.h))

@@ -36,8 +36,9 @@ complementarity problem [2]_
 solved exactly by a primal-dual active-set iteration (each step one direct
 solve, a banded Cholesky factorisation of the free-node system); for the
 M-matrix ``A`` of this scheme the iteration is monotone and ends in finitely
-many steps [3]_. The kernels are compiled; each keeps a readable NumPy/SciPy
-``*_reference`` twin that the tests hold it to.
+many steps [3]_. The operator is here, the complementarity solve in
+:mod:`.complementarity`. The kernels are compiled; each keeps a readable NumPy/SciPy
+``*_reference`` twin (:mod:`.numpy_reference`) that the tests hold it to.
 
 References
 ----------
@@ -56,32 +57,21 @@ from dataclasses import dataclass
 
 import numba
 import numpy as np
-import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 
 from turborotor.bearing.thrust.geometry import ThrustPadGeometry
 from turborotor.model.grids import ThrustGrid
 
 __all__ = [
-    "ComplementarityResult",
     "PadOperator",
     "PadStatics",
-    "active_set",
     "assemble_free_system",
-    "assemble_free_system_reference",
     "build_operator",
-    "build_operator_reference",
     "control_volume_bounds",
     "film_at",
     "film_integral_at",
     "flux_residual",
-    "flux_residual_reference",
     "operator_coefficients",
     "pad_statics",
-    "solve_complementarity",
-    "solve_complementarity_reference",
-    "solve_fixed_banded",
-    "solve_fixed_reference",
 ]
 
 
@@ -246,33 +236,6 @@ def build_operator(
     return PadOperator(g_t, g_r, c_t, st.cell_area)
 
 
-def build_operator_reference(
-    geometry: ThrustPadGeometry,
-    grid: ThrustGrid,
-    *,
-    c_min: float,
-    fluidity: np.ndarray,
-    omega: float,
-) -> PadOperator:
-    """Readable NumPy form of :func:`build_operator` (film integrals of the geometry)."""
-    r, theta = grid.nodes(geometry)
-    dr = r[1] - r[0]
-    dth = theta[1] - theta[0]
-    r_s, r_n, th_w, th_e = control_volume_bounds(geometry, grid)
-    r_int = 0.5 * (r_n**2 - r_s**2)  # int r dr over a volume's radial extent
-    h_face = geometry.film(0.5 * (theta[1:] + theta[:-1]), c_min)
-    h3_cv = geometry.film_integral(th_w, th_e, c_min, 3)
-    phi_t = 0.5 * (fluidity[:, 1:] + fluidity[:, :-1])
-    phi_r = 0.5 * (fluidity[1:, :] + fluidity[:-1, :])
-    # int dr/r over the face, exact, so a wide-radius pad and a narrow one are equally accurate
-    g_t = phi_t * (h_face**3 / 12.0)[None, :] * np.log(r_n / r_s)[:, None] / dth
-    r_face = 0.5 * (r[1:] + r[:-1])
-    g_r = phi_r * r_face[:, None] * (h3_cv / 12.0)[None, :] / dr
-    c_t = 0.5 * omega * h_face[None, :] * r_int[:, None]
-    area = r_int[:, None] * (th_e - th_w)[None, :]
-    return PadOperator(g_t, g_r, c_t, area)
-
-
 @numba.njit(cache=True)
 def assemble_free_system(g_t, g_r, c_t, fixed, p_fixed):  # pragma: no cover - compiled
     """Sparse system for the free nodes, fixed-node values moved to the right side.
@@ -362,293 +325,3 @@ def flux_residual(g_t, g_r, c_t, p):  # pragma: no cover - compiled
                 f += g_r[i - 1, j] * (p[i, j] - p[i - 1, j])
             out[i, j] = f
     return out
-
-
-def flux_residual_reference(
-    g_t: np.ndarray, g_r: np.ndarray, c_t: np.ndarray, p: np.ndarray
-) -> np.ndarray:
-    """Readable NumPy form of :func:`flux_residual` (face fluxes, then their divergence)."""
-    flux_t = g_t * (p[:, :-1] - p[:, 1:]) + c_t  # across theta faces, towards +theta
-    flux_r = g_r * (p[:-1, :] - p[1:, :])  # across radial faces, towards +r
-    out = np.zeros_like(p)
-    out[:, :-1] += flux_t
-    out[:, 1:] -= flux_t
-    out[:-1, :] += flux_r
-    out[1:, :] -= flux_r
-    return out
-
-
-def assemble_free_system_reference(
-    g_t: np.ndarray, g_r: np.ndarray, c_t: np.ndarray, fixed: np.ndarray, p_fixed: np.ndarray
-) -> tuple[sp.csr_matrix, np.ndarray]:
-    """Readable form of :func:`assemble_free_system`: the full matrix, then its free block.
-
-    Returns the free-free matrix (CSR) and right-hand side, unknowns numbered
-    row by row like the compiled kernel.
-    """
-    n_r, n_t = fixed.shape
-    num = np.arange(n_r * n_t).reshape(n_r, n_t)
-    a, b = num[:, :-1].ravel(), num[:, 1:].ravel()
-    c, d = num[:-1, :].ravel(), num[1:, :].ravel()
-    g = np.concatenate([g_t.ravel(), g_r.ravel()])
-    left = np.concatenate([a, c])
-    right = np.concatenate([b, d])
-    n = n_r * n_t
-    off = sp.coo_matrix((-g, (left, right)), shape=(n, n))
-    full = (off + off.T).tocsr()
-    full = full - sp.diags(np.asarray(full.sum(axis=1)).ravel())
-    rhs = np.zeros((n_r, n_t))
-    rhs[:, 1:] += c_t
-    rhs[:, :-1] -= c_t
-    free = ~fixed.ravel()
-    p_known = np.where(fixed, p_fixed, 0.0).ravel()
-    rhs_free = rhs.ravel()[free] - full[free][:, ~free] @ p_known[~free]
-    return full[free][:, free], rhs_free
-
-
-@dataclass(frozen=True, slots=True)
-class ComplementarityResult:
-    """Pressure field of a complementarity solve and its status."""
-
-    pressure: np.ndarray
-    cavitated: np.ndarray
-    iterations: int
-    converged: bool
-
-
-def solve_fixed_reference(op: PadOperator, fixed: np.ndarray, p_fixed: np.ndarray) -> np.ndarray:
-    """Readable form of :func:`solve_fixed_banded`: SciPy's sparse direct solve (SuperLU)."""
-    rows, cols, vals, rhs, index = assemble_free_system(
-        op.theta_conductance, op.radial_conductance, op.couette_flux, fixed, p_fixed
-    )
-    p = np.where(fixed, p_fixed, 0.0)
-    if rhs.size:
-        matrix = sp.csc_matrix((vals, (rows, cols)), shape=(rhs.size, rhs.size))
-        p[~fixed] = spla.spsolve(matrix, rhs)[index[~fixed]]
-    return p
-
-
-def solve_complementarity_reference(
-    op: PadOperator,
-    boundary: np.ndarray,
-    p_boundary: np.ndarray,
-    *,
-    p_cav: float,
-    max_iter: int = 200,
-) -> ComplementarityResult:
-    """Readable form of :func:`solve_complementarity`: NumPy active-set loop, sparse solves.
-
-    The same iteration, margins and stopping rule as the compiled kernel, with
-    every linear solve done by :func:`solve_fixed_reference`.
-    """
-    cavitated = np.zeros_like(boundary)
-    p = solve_fixed_reference(op, boundary, p_boundary)
-    p_scale = max(float(np.max(np.abs(p - p_cav))), 1e-300)
-    q_scale = max(float(np.max(np.abs(op.couette_flux))), 1e-300)
-    for iteration in range(1, max_iter + 1):
-        lam = flux_residual(op.theta_conductance, op.radial_conductance, op.couette_flux, p)
-        below = p < p_cav - 1e-12 * p_scale
-        new = ~boundary & ((~cavitated & below) | (cavitated & (lam > -1e-12 * q_scale)))
-        if np.array_equal(new, cavitated):
-            return ComplementarityResult(p, cavitated, iteration - 1, True)
-        cavitated = new
-        fixed = boundary | cavitated
-        p = solve_fixed_reference(op, fixed, np.where(cavitated, p_cav, p_boundary))
-    return ComplementarityResult(p, cavitated, max_iter, False)
-
-
-@numba.njit(cache=True, nogil=True)
-def solve_fixed_banded(g_t, g_r, c_t, fixed, p_fixed):  # pragma: no cover - compiled
-    """Pressures with the ``fixed`` nodes held at ``p_fixed`` and the rest solved exactly.
-
-    The free nodes are numbered along the shorter grid direction first, so
-    that the symmetric positive definite system of :func:`assemble_free_system`
-    has a half bandwidth ``b`` of at most ``min(n_r, n_theta)`` (``n_r - 2`` on
-    a pad with both radial edges fixed). The band is factored in place by
-    Cholesky, ``A = L L^T`` (no pivoting is needed for a symmetric positive
-    definite matrix [1]_), column by column with the trailing updates
-    innermost and contiguous, then solved by forward and back substitution:
-    ``n b^2 / 2`` multiply-adds for ``n`` free nodes, and no matrix objects to
-    build (:func:`solve_fixed_reference` is the sparse-LU form).
-
-    Parameters
-    ----------
-    g_t, g_r, c_t : ndarray
-        Face conductances and Couette fluxes (:class:`PadOperator`).
-    fixed : ndarray of bool (n_r, n_theta)
-        Nodes whose pressure is prescribed. Every connected set of free nodes
-        must touch a fixed node (the system is singular otherwise).
-    p_fixed : ndarray (n_r, n_theta)
-        Their pressures; entries of free nodes are ignored.
-
-    Returns
-    -------
-    ndarray (n_r, n_theta)
-        The pressure field, ``p_fixed`` at the fixed nodes.
-
-    References
-    ----------
-    .. [1] Golub, G. H., Van Loan, C. F. (2013). Matrix Computations, 4th ed.,
-       sections 4.2-4.3 (positive definite and banded systems). Johns Hopkins
-       University Press.
-    """
-    n_r, n_t = fixed.shape
-    radial_first = n_r <= n_t
-    outer, inner = (n_t, n_r) if radial_first else (n_r, n_t)
-    index = -np.ones((n_r, n_t), dtype=np.int64)
-    n = 0
-    for a in range(outer):
-        for c in range(inner):
-            i, j = (c, a) if radial_first else (a, c)
-            if not fixed[i, j]:
-                index[i, j] = n
-                n += 1
-    p = p_fixed.copy()
-    if n == 0:
-        return p
-    # half bandwidth: the largest number gap between free neighbours
-    bw = 0
-    for i in range(n_r):
-        for j in range(n_t):
-            k = index[i, j]
-            if k >= 0:
-                if i + 1 < n_r and index[i + 1, j] >= 0:
-                    bw = max(bw, abs(index[i + 1, j] - k))
-                if j + 1 < n_t and index[i, j + 1] >= 0:
-                    bw = max(bw, abs(index[i, j + 1] - k))
-    # band[m, d] holds A[m + d, m] (column m of the lower band, diagonal at d = 0)
-    band = np.zeros((n, bw + 1))
-    x = np.zeros(n)
-    for i in range(n_r):
-        for j in range(n_t):
-            k = index[i, j]
-            if k < 0:
-                continue
-            diag = 0.0
-            f = 0.0
-            if j > 0:
-                f += c_t[i, j - 1]
-            if j < n_t - 1:
-                f -= c_t[i, j]
-            for di, dj in ((0, 1), (0, -1), (1, 0), (-1, 0)):
-                ii, jj = i + di, j + dj
-                if ii < 0 or ii >= n_r or jj < 0 or jj >= n_t:
-                    continue
-                g = g_t[i, min(j, jj)] if di == 0 else g_r[min(i, ii), j]
-                diag += g
-                kk = index[ii, jj]
-                if kk < 0:
-                    f += g * p_fixed[ii, jj]
-                elif kk > k:
-                    band[k, kk - k] = -g
-            band[k, 0] = diag
-            x[k] = f
-    # right-looking Cholesky: scale column m, then update the trailing band
-    for m in range(n):
-        d = np.sqrt(band[m, 0])
-        band[m, 0] = d
-        top = min(bw, n - 1 - m)
-        for e in range(1, top + 1):
-            band[m, e] /= d
-        for e in range(1, top + 1):
-            l_em = band[m, e]
-            col = m + e
-            for q in range(e, top + 1):
-                band[col, q - e] -= band[m, q] * l_em
-    # L y = b (by columns), then L^T x = y (by rows), in place
-    for m in range(n):
-        x[m] /= band[m, 0]
-        y_m = x[m]
-        for e in range(1, min(bw, n - 1 - m) + 1):
-            x[m + e] -= band[m, e] * y_m
-    for m in range(n - 1, -1, -1):
-        s = x[m]
-        for e in range(1, min(bw, n - 1 - m) + 1):
-            s -= band[m, e] * x[m + e]
-        x[m] = s / band[m, 0]
-    for i in range(n_r):
-        for j in range(n_t):
-            k = index[i, j]
-            if k >= 0:
-                p[i, j] = x[k]
-    return p
-
-
-@numba.njit(cache=True, nogil=True)
-def active_set(g_t, g_r, c_t, boundary, p_boundary, p_cav, max_iter):  # pragma: no cover
-    """Compiled primal-dual active-set loop of :func:`solve_complementarity`.
-
-    Returns ``(pressure, cavitated, iterations, converged)``; every linear
-    solve is :func:`solve_fixed_banded`.
-    """
-    n_r, n_t = boundary.shape
-    cavitated = np.zeros((n_r, n_t), dtype=np.bool_)
-    p = solve_fixed_banded(g_t, g_r, c_t, boundary, p_boundary)
-    p_scale = max(np.max(np.abs(p - p_cav)), 1e-300)
-    q_scale = max(np.max(np.abs(c_t)), 1e-300)
-    fixed = boundary.copy()
-    p_fixed = p_boundary.copy()
-    for iteration in range(1, max_iter + 1):
-        lam = flux_residual(g_t, g_r, c_t, p)
-        changed = False
-        for i in range(n_r):
-            for j in range(n_t):
-                if boundary[i, j]:
-                    continue
-                if cavitated[i, j]:
-                    new = lam[i, j] > -1e-12 * q_scale
-                else:
-                    new = p[i, j] < p_cav - 1e-12 * p_scale
-                if new != cavitated[i, j]:
-                    changed = True
-                    cavitated[i, j] = new
-                    fixed[i, j] = new
-                    p_fixed[i, j] = p_cav if new else p_boundary[i, j]
-        if not changed:
-            return p, cavitated, iteration - 1, True
-        p = solve_fixed_banded(g_t, g_r, c_t, fixed, p_fixed)
-    return p, cavitated, max_iter, False
-
-
-def solve_complementarity(
-    op: PadOperator,
-    boundary: np.ndarray,
-    p_boundary: np.ndarray,
-    *,
-    p_cav: float,
-    max_iter: int = 200,
-) -> ComplementarityResult:
-    """Swift-Stieber pressure field: ``p >= p_cav`` with complementary outflow.
-
-    Parameters
-    ----------
-    op : PadOperator
-    boundary : ndarray of bool (n_r, n_theta)
-        Nodes with a prescribed (edge) pressure.
-    p_boundary : ndarray (n_r, n_theta)
-        The prescribed pressures, Pa.
-    p_cav : float
-        Cavitation pressure, Pa.
-    max_iter : int
-        Cap on active-set updates; the result says whether the set settled.
-
-    Notes
-    -----
-    Primal-dual active set: the cavitated set is updated to the nodes where
-    ``lambda + c (p_cav - p) > 0`` with ``lambda = A p - b`` on the set and 0
-    off it. Round-off margins (relative 1e-12 of the pressure and flux scales)
-    keep a node on the boundary of the set from flipping back and forth. The
-    loop and its linear solves (banded Cholesky, :func:`solve_fixed_banded`)
-    are compiled; :func:`solve_complementarity_reference` is the same iteration
-    in NumPy with sparse solves.
-    """
-    p, cavitated, iterations, converged = active_set(
-        op.theta_conductance,
-        op.radial_conductance,
-        op.couette_flux,
-        np.ascontiguousarray(boundary, dtype=np.bool_),
-        np.ascontiguousarray(p_boundary, dtype=float),
-        float(p_cav),
-        int(max_iter),
-    )
-    return ComplementarityResult(p, cavitated, int(iterations), bool(converged))

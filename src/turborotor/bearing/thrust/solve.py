@@ -16,6 +16,7 @@ import numpy as np
 import scipy.optimize as so
 import xarray as xr
 
+from turborotor.bearing.thrust.complementarity import solve_complementarity
 from turborotor.bearing.thrust.geometry import EdgeCondition, ThrustPadGeometry
 from turborotor.bearing.thrust.reynolds import (
     PadOperator,
@@ -25,7 +26,6 @@ from turborotor.bearing.thrust.reynolds import (
     film_integral_at,
     flux_residual,
     pad_statics,
-    solve_complementarity,
 )
 from turborotor.model._validate import require_positive
 from turborotor.model.grids import ThrustGrid
