@@ -28,7 +28,7 @@ class ThermalModel(enum.Enum):
 
 
 class RingGrowth(enum.Enum):
-    """Which ring temperature grows the ring's radii (see :mod:`..thermal_growth`).
+    """Which ring temperature grows the ring's radii (see :mod:`turborotor.bearing.thermal.growth`).
 
     ``SURFACE`` (default, the source's model): the bore and the outside grow each
     with the local temperature of its own surface. ``MEAN``: both radii of a bearing
@@ -112,7 +112,8 @@ class THDSettings:
         Axial ring cells of each bearing section, independent of the film grids:
         edges at the ring's end face, the section plane and every film's start and
         end, each stretch between them cut into uniform cells, about this many in
-        the section in all (at least one per stretch; see :mod:`.layout`). Default
+        the section in all (at least one per stretch; see
+        :mod:`turborotor.bearing.thd.ring_mesh`). Default
         16 (within 0.14 % of the union grid on Case A but for the hottest ring bore
         cell, 0.66 %); ``None``: the section takes the union of its films' cell
         edges, so that every ring surface cell lies in one film cell.
@@ -120,7 +121,8 @@ class THDSettings:
         Cells around the circumference of the ring conduction grid, independent of
         the films' (uniform, periodic, from theta = 0; the maps between the two grids
         share heat by overlap and carry fields linear in theta exactly, see
-        :mod:`.layout`; any count, not only a divisor of the films' ``n_theta``).
+        :mod:`turborotor.bearing.thd.transfer_maps`; any count, not only a divisor of the
+        films' ``n_theta``).
         Default 40: 9 deg cells, whose faces lie 1 deg from every edge of Case A's
         bore grooves (35 and 55 deg + k 90 deg); every result within 0.16 % of the
         films' 180 cells at 45 and 240 krpm, at half the factorisation cost of 72
@@ -133,7 +135,8 @@ class THDSettings:
         (``docs/design/thd.md``). ``None``: the films'
         theta cells (:attr:`n_theta`), the maps of the axial direction alone.
     ring_wall_clustering : float
-        Radial grading of the ring grid (see :class:`~..ring_conduction.RingGrid`).
+        Radial grading of the ring grid (see
+        :class:`~turborotor.bearing.thermal.ring_grid.RingGrid`).
     thrust_grid : ThrustGrid
         Grid of one thrust pad.
     cavitation : Cavitation
@@ -145,7 +148,7 @@ class THDSettings:
     insulation_ramp : float
         With insulated cavitated cells and the JFO model: content below which a
         cavitated cell is fully insulated; above it the exchange grows linearly to
-        the full film's at content 1 (see :func:`.films.film_energy`).
+        the full film's at content 1 (see :func:`~turborotor.bearing.thd.films.film_energy`).
     convection : ConvectionModel
         Film-wall convection coefficients of every film and thrust film.
     thermal_model : ThermalModel
@@ -166,7 +169,7 @@ class THDSettings:
         Under-relaxation of the film temperatures that set the viscosity, in (0, 1].
     anderson_memory : int
         Iterates that Anderson acceleration combines (0: plain fixed-point iteration),
-        see :mod:`.acceleration`.
+        see :mod:`turborotor.bearing.thd.acceleration`.
     transmission_factor : float
         Scale of the ring-side conductance of the film-ring coupling; changes the
         speed of convergence only (see ``docs/design/thd.md``).
@@ -175,8 +178,9 @@ class THDSettings:
         relative force imbalance).
     half_grid_start : bool
         Start a cold solve on film grids of half the cells each way
-        (:mod:`.predictor`): the iteration converges there to the loose
-        :data:`~.predictor.HALF_GRID_TOLERANCES` first, at about a tenth of the cost
+        (:mod:`turborotor.bearing.thd.predictor`): the iteration converges there to the
+        loose :data:`~turborotor.bearing.thd.predictor.HALF_GRID_TOLERANCES` first, at
+        about a tenth of the cost
         per film solve, and the settings' grids start from its temperatures, ring,
         thrust films and film positions. The converged result is that of the
         settings' grids either way (to the tolerances). It applies to THD solves

@@ -2,7 +2,7 @@
 
 The same discretisation as :mod:`.reynolds`, written with whole-array operations
 and an assembled sparse Jacobian solved by SuperLU: slow, but short enough to check
-by eye against the equations of :mod:`.reynolds` and :mod:`.cavitation`. The tests
+by eye against the equations of :mod:`.reynolds` and :mod:`turborotor.model.cavitation`. The tests
 hold the compiled residual, Jacobian and solution to it.
 """
 

@@ -36,7 +36,7 @@ pressure on any spacing). Summing
 the squeeze storage balance to the residual of the solve: mass conservation is a
 property of the discrete scheme, not of the solution's accuracy.
 
-The state is the universal variable ``u`` of :mod:`.cavitation`; the Newton
+The state is the universal variable ``u`` of :mod:`turborotor.model.cavitation`; the Newton
 Jacobian has the stencil of a periodic block-tridiagonal matrix and is factored by
 :mod:`.blocksolve`. All functions here are pure array kernels: inputs a
 :class:`FilmProblem` (constant per film and operating point) and a

@@ -495,7 +495,7 @@ def solve_film(
         + \vartheta \frac{\partial h}{\partial t},
 
     ``h = c - e_x cos theta - e_y sin theta``, with the cavitation model's
-    complementarity between ``p - p_cav`` and ``1 - vartheta`` (:mod:`.cavitation`).
+    complementarity between ``p - p_cav`` and ``1 - vartheta`` (:mod:`turborotor.model.cavitation`).
     The squeeze term is quasi-static: the content has no memory of earlier states.
 
     Parameters

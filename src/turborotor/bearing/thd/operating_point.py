@@ -3,7 +3,7 @@ r"""The coupled THD solution of the (semi) floating ring bearing system at one s
 Each iterate (spec page 02, "Coupled solution"):
 
 1. clearance fields of every film from the thermal growth of shaft, ring and
-   casing at their temperatures (:func:`~turborotor.bearing.thermal_growth.operating_clearances`);
+   casing at their temperatures (:func:`~turborotor.bearing.thermal.growth.operating_clearances`);
    viscosity fields from the film temperatures (relaxed) and the last shear rates
    (Cross law);
 2. Reynolds equilibrium of every film under its static load (and, for a floating
@@ -234,7 +234,7 @@ def solve_thd(
     Raises
     ------
     ValueError
-        For invalid input; :class:`~turborotor.bearing.thermal_growth.ClearanceClosedError`
+        For invalid input; :class:`~turborotor.bearing.thermal.growth.ClearanceClosedError`
         (a ValueError) if thermal growth closes a clearance.
     THDError
         If not even the first iterate could be completed.

@@ -22,7 +22,7 @@ the heat away), and 0 where it is insulated (cavitated): G is taken as the
 laminar H of each film cell's thickness times its exchange share
 (:func:`~.films.exchange_share`), scaled by ``THDSettings.transmission_factor``;
 a ring face under several film cells (a ring grid coarser than the film's, in z
-or theta, see :mod:`.layout`) takes their area-weighted mean
+or theta, see :mod:`.transfer_maps`) takes their area-weighted mean
 (:meth:`~.layout.FilmLayout.to_ring`), the response of the face to a change of its
 wall temperature. The heat the films
 deliver reaches the ring faces by overlap (:meth:`~.layout.FilmLayout.spread`),

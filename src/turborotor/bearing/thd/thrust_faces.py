@@ -152,7 +152,7 @@ def thrust_face(
 
     The fresh oil is ``inlet_flow`` at ``inlet_temperature``; with a
     ``make_up_temperature`` the shortfall to what the pads draw is made up with oil
-    at that temperature (mixed, :class:`~.settings.ThrustInlet`).
+    at that temperature (mixed, :class:`~turborotor.model.thd_settings.ThrustInlet`).
 
     Raises
     ------
