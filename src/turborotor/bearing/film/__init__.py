@@ -12,7 +12,8 @@ module               contents
 ``linearise``        compiled stiffness and damping by perturbation of the
                      discrete equations; the line-of-centres stiffness
 ``solve``            :func:`solve_film`: one film at an eccentricity or a load
-``solution``         :class:`FilmSolution` (and its ``to_dataset``)
+``solution``         :class:`FilmSolution` (and its ``to_dataset``),
+                     :class:`FilmConvergenceError`
 ``force``            :func:`film_force`, the one compiled entry point of an
                      evaluation (kinematics, Newton, coefficients, loads)
 ``kernel``           :class:`FilmKernel`: warm-started forces and Jacobians for
@@ -39,8 +40,8 @@ from turborotor.bearing.film.force import film_force, with_speeds
 from turborotor.bearing.film.geometry import FilmGeometry, Groove
 from turborotor.bearing.film.kernel import FilmKernel
 from turborotor.bearing.film.linearise import line_of_centres_stiffness
-from turborotor.bearing.film.solution import FilmSolution
-from turborotor.bearing.film.solve import FilmConvergenceError, solve_film
+from turborotor.bearing.film.solution import FilmConvergenceError, FilmSolution
+from turborotor.bearing.film.solve import solve_film
 from turborotor.model.cavitation import Cavitation
 from turborotor.model.grids import FilmGrid
 

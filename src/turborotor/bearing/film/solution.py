@@ -10,7 +10,7 @@ import xarray as xr
 from turborotor.model.cavitation import Cavitation
 from turborotor.model.grids import FilmGrid
 
-__all__ = ["FilmSolution"]
+__all__ = ["FilmConvergenceError", "FilmSolution"]
 
 _UNITS = {
     "pressure": "Pa",
@@ -205,3 +205,11 @@ class FilmSolution:
             squeeze_flow_units="m^3/s",
         )
         return ds
+
+
+class FilmConvergenceError(RuntimeError):
+    """The equilibrium search failed; ``solution`` holds the last state reached."""
+
+    def __init__(self, message: str, solution: FilmSolution | None = None) -> None:
+        super().__init__(message)
+        self.solution = solution

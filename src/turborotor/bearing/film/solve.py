@@ -39,20 +39,12 @@ from turborotor.bearing.film.reynolds import (
     factorisation_of,
     make_work,
 )
-from turborotor.bearing.film.solution import FilmSolution
+from turborotor.bearing.film.solution import FilmConvergenceError, FilmSolution
 from turborotor.bearing.film.surface import film_flows, surface_fields
 from turborotor.model.cavitation import Cavitation
 from turborotor.model.grids import FilmGrid
 
 __all__ = ["FilmConvergenceError", "force_scale", "solve_film"]
-
-
-class FilmConvergenceError(RuntimeError):
-    """The equilibrium search failed; ``solution`` holds the last state reached."""
-
-    def __init__(self, message: str, solution: FilmSolution | None = None) -> None:
-        super().__init__(message)
-        self.solution = solution
 
 
 @dataclasses.dataclass(slots=True)
@@ -463,6 +455,20 @@ def _start(film: _Film, load: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np
     return _initial_eccentricity(film, load + run.force), u, steps
 
 
+def _warm_state(film: _Film, initial: FilmSolution | None) -> np.ndarray | None:
+    """The state to start from: a previous solution's (with its factorisation on the
+    same grid, interpolated from another), or None for a cold start."""
+    if initial is None or initial.state is None:
+        return None
+    if initial.state.shape == film.grid.shape:
+        u0 = np.array(initial.state)
+        if initial.factorisation is not None:
+            adopt_factorisation(film.work, initial.factorisation)
+        return u0
+    # a solution on other grids (a coarser one's, say): its state interpolated
+    return regrid(np.asarray(initial.state), initial.grid, film.grid)
+
+
 def solve_film(
     geometry: FilmGeometry,
     *,
@@ -568,14 +574,7 @@ def solve_film(
         tol=tol,
         max_iter=max_iter,
     )
-    u0 = None
-    if initial is not None and initial.state is not None and initial.state.shape == grid.shape:
-        u0 = np.array(initial.state)
-        if initial.factorisation is not None:
-            adopt_factorisation(film.work, initial.factorisation)
-    elif initial is not None and initial.state is not None:
-        # a solution on other grids (a coarser one's, say): its state interpolated
-        u0 = regrid(np.asarray(initial.state), initial.grid, grid)
+    u0 = _warm_state(film, initial)
     if eccentricity is not None:
         e = _pair("eccentricity", eccentricity)
         if np.hypot(*e) >= geometry.clearance:
