@@ -154,6 +154,42 @@ def _wall_coefficient(
     return h_wall
 
 
+def _network(flow: FilmFlow, labels, n_grooves: int, conductance, dissipated, rho_cp, walls):
+    """The assembled energy network of ``flow`` (:func:`.network.assemble`)."""
+    return network.assemble(
+        flow.flux_theta,
+        flow.flux_z,
+        dz=flow.cell_lengths,
+        r_dtheta=flow.radius * 2.0 * math.pi / flow.shape[0],
+        grooves=labels,
+        n_grooves=n_grooves,
+        conductance=conductance,
+        dissipated=dissipated,
+        rho_cp=rho_cp,
+        **walls,
+    )
+
+
+def _empty_note(net: network.Network, labels: np.ndarray) -> str:
+    """The note on cells and grooves without flow or wall contact, if any."""
+    n_cells = labels.size
+    # groove cells are aliases of their groove node, not cells without flow
+    empty = np.count_nonzero(net.empty[n_cells:])
+    empty += np.count_nonzero(net.empty[:n_cells] & (labels.ravel() < 0))
+    return f"; {empty} cells or grooves without flow or wall contact" if empty else ""
+
+
+def _boundary_streams(cells: cell_fields.CellResults, rho_cp: float):
+    """The streams crossing the film's boundary and the heat they carry out, W."""
+    streams = {
+        name: OilStream(flow=total, temperature=carried / total if total > 0 else math.nan)
+        for name, (total, carried) in zip(STREAMS, cells.streams.tolist(), strict=True)
+    }
+    out = sum(streams[name].enthalpy for name in STREAMS_OUT)
+    into = sum(streams[name].enthalpy for name in STREAMS_IN)
+    return streams, rho_cp * (out - into)
+
+
 def solve_film_energy(
     flow: FilmFlow,
     conditions: FilmThermalConditions,
@@ -198,40 +234,17 @@ def solve_film_energy(
     phi = dissipation_function(flow) if dissipation is None else dissipation
     dissipated = checked_field("dissipation", phi, flow.shape) * area
     h_wall = _wall_coefficient(flow, lubricant, convection, cavitation, labels)
-    n_theta = flow.shape[0]
     conductance = h_wall * area
     walls = {"wall_1": temps.wall_1, "wall_2": temps.wall_2, "supply": temps.supply}
     walls |= {"inlet_start": temps.start, "inlet_end": temps.end}
-    net = network.assemble(
-        flow.flux_theta,
-        flow.flux_z,
-        dz=flow.cell_lengths,
-        r_dtheta=flow.radius * 2.0 * math.pi / n_theta,
-        grooves=labels,
-        n_grooves=n_grooves,
-        conductance=conductance,
-        dissipated=dissipated,
-        rho_cp=rho_cp,
-        **walls,
-    )
+    net = _network(flow, labels, n_grooves, conductance, dissipated, rho_cp, walls)
     solution = network_solve.solve(net)
-    message = solution.message
+    message = solution.message + _empty_note(net, labels)
     n_cells = flow.thickness.size
-    # groove cells are aliases of their groove node, not cells without flow
-    empty = np.count_nonzero(net.empty[n_cells:])
-    empty += np.count_nonzero(net.empty[:n_cells] & (labels.ravel() < 0))
-    if empty:
-        message += f"; {empty} cells or grooves without flow or wall contact"
     cells = cell_fields.cells(net, solution, labels, conductance=conductance, **walls)
     temperature, passed, heat_1, heat_2, _ = cells
     groove_temperature = solution.passed[n_cells:]
-    streams = {
-        name: OilStream(flow=total, temperature=carried / total if total > 0 else math.nan)
-        for name, (total, carried) in zip(STREAMS, cells.streams.tolist(), strict=True)
-    }
-    out = sum(streams[name].enthalpy for name in STREAMS_OUT)
-    into = sum(streams[name].enthalpy for name in STREAMS_IN)
-    carried = rho_cp * (out - into)
+    streams, carried = _boundary_streams(cells, rho_cp)
     residual = carried - float(dissipated.sum()) - float(heat_1.sum()) - float(heat_2.sum())
     groove_flow = net.groove_net
     for arr in (temperature, passed, groove_temperature, heat_1, heat_2, dissipated, h_wall):
