@@ -1,18 +1,23 @@
 """Tapered-land thrust pads: polar Reynolds solve, C_MIN for a load, film energy balance.
 
-===============  ==============================================================
-module           contents
-===============  ==============================================================
-``geometry``     :class:`ThrustPadGeometry`, :class:`ThrustGrid`,
-                 :class:`EdgeCondition` (pad, grid, edge conditions, film)
-``reynolds``     finite-volume Reynolds operator (numba kernels) and the
-                 Swift-Stieber complementarity solve
-``solve``        :func:`solve_thrust_pad`, :func:`find_c_min`,
-                 :class:`ThrustPadSolution`, :class:`ThrustPadFlows`
-``energy``       :func:`thrust_energy`, :class:`ThrustEnergyBalance`
-                 (global energy balance of a pad's film with carry-over)
-``load_law``     :func:`thrust_load` (thrust load growing as a power of speed)
-===============  ==============================================================
+===================  ==========================================================
+module               contents
+===================  ==========================================================
+``geometry``         :class:`ThrustPadGeometry`, :class:`EdgeCondition` (pad,
+                     edge conditions, film)
+``reynolds``         finite-volume Reynolds operator (numba kernels)
+``complementarity``  the Swift-Stieber complementarity solve (active set,
+                     banded Cholesky)
+``solve``            :func:`solve_thrust_pad`, :func:`find_c_min`,
+                     :class:`ThrustPadSolution`, :class:`ThrustPadFlows`
+``energy``           :func:`thrust_energy`, :class:`ThrustEnergyBalance`
+                     (global energy balance of a pad's film with carry-over)
+``load_law``         :func:`thrust_load` (thrust load growing as a power of speed)
+``numpy_reference``  readable NumPy/SciPy forms of the kernels, for the tests
+===================  ==========================================================
+
+The pad's grid (:class:`ThrustGrid`) is an input, defined in :mod:`turborotor.model.grids`
+and re-exported here.
 """
 
 from turborotor.bearing.thrust.energy import (
