@@ -37,9 +37,9 @@ import numpy as np
 import xarray as xr
 
 from turborotor.bearing.film import FilmSolution
-from turborotor.bearing.ring_conduction import RingTemperature
+from turborotor.bearing.thermal import RingTemperature
 from turborotor.bearing.thd.layout import THDLayout
-from turborotor.bearing.thd.settings import THDSettings
+from turborotor.model.thd_settings import THDSettings
 from turborotor.bearing.thd.state import (
     BearingState,
     FilmState,

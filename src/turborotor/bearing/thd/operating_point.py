@@ -3,7 +3,7 @@ r"""The coupled THD solution of the (semi) floating ring bearing system at one s
 Each iterate (spec page 02, "Coupled solution"):
 
 1. clearance fields of every film from the thermal growth of shaft, ring and
-   casing at their temperatures (:func:`~turborotor.bearing.thermal_growth.operating_clearances`);
+   casing at their temperatures (:func:`~turborotor.bearing.thermal.growth.operating_clearances`);
    viscosity fields from the film temperatures (relaxed) and the last shear rates
    (Cross law);
 2. Reynolds equilibrium of every film under its static load (and, for a floating
@@ -29,18 +29,18 @@ import numpy as np
 import xarray as xr
 
 from turborotor.bearing.film import FilmConvergenceError
-from turborotor.bearing.lubricant import Lubricant
-from turborotor.bearing.ring_conduction import RingGrid
 from turborotor.bearing.thd.acceleration import Anderson
 from turborotor.bearing.thd.films import RingSpeedError, with_coefficients
 from turborotor.bearing.thd.heat_flows import account, undefined_account
 from turborotor.bearing.thd.iterate import Changes, Problem, StepError, iterate, problem
 from turborotor.bearing.thd.predictor import half_grid_settings, refined_state
 from turborotor.bearing.thd.results import build_dataset
-from turborotor.bearing.thd.settings import THDSettings
 from turborotor.bearing.thd.state import THDState, pack_temperatures, unpack_temperatures
 from turborotor.bearing.thd.thrust_faces import ThrustSolveError
+from turborotor.bearing.thermal.ring_grid import RingGrid
 from turborotor.model.bearing import BearingSystem, OperatingConditions
+from turborotor.model.lubricant import Lubricant
+from turborotor.model.thd_settings import THDSettings
 
 __all__ = ["THDError", "solve_operating_point", "solve_thd"]
 
@@ -165,10 +165,10 @@ def solve_operating_point(
     coefficients = [
         with_coefficients(
             pair,
-            inner_geometry=x[0],
-            outer_geometry=x[1],
-            inner_viscosity=x[2],
-            outer_viscosity=x[3],
+            inner_geometry=x.inner_geometry,
+            outer_geometry=x.outer_geometry,
+            inner_viscosity=x.inner_viscosity,
+            outer_viscosity=x.outer_viscosity,
             omega_s=p.speed,
             omega_r=omega_r,
             settings=settings,
@@ -234,7 +234,7 @@ def solve_thd(
     Raises
     ------
     ValueError
-        For invalid input; :class:`~turborotor.bearing.thermal_growth.ClearanceClosedError`
+        For invalid input; :class:`~turborotor.bearing.thermal.growth.ClearanceClosedError`
         (a ValueError) if thermal growth closes a clearance.
     THDError
         If not even the first iterate could be completed.

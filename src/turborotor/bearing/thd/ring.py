@@ -22,7 +22,7 @@ the heat away), and 0 where it is insulated (cavitated): G is taken as the
 laminar H of each film cell's thickness times its exchange share
 (:func:`~.films.exchange_share`), scaled by ``THDSettings.transmission_factor``;
 a ring face under several film cells (a ring grid coarser than the film's, in z
-or theta, see :mod:`.layout`) takes their area-weighted mean
+or theta, see :mod:`.transfer_maps`) takes their area-weighted mean
 (:meth:`~.layout.FilmLayout.to_ring`), the response of the face to a change of its
 wall temperature. The heat the films
 deliver reaches the ring faces by overlap (:meth:`~.layout.FilmLayout.spread`),
@@ -47,16 +47,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from turborotor.bearing.lubricant import Lubricant
-from turborotor.bearing.ring_conduction import (
-    RingConductionOperator,
-    RingTemperature,
-    factorize_ring_conduction,
-)
 from turborotor.bearing.thd.layout import THDLayout
-from turborotor.bearing.thd.settings import THDSettings
+from turborotor.bearing.thd.ring_coupling import RingCoupling
 from turborotor.bearing.thd.state import RingSurfaces
+from turborotor.bearing.thermal.ring_conduction import factorize_ring_conduction
+from turborotor.bearing.thermal.ring_temperature import RingTemperature
 from turborotor.model.bearing import BearingSystem
+from turborotor.model.lubricant import Lubricant
+from turborotor.model.thd_settings import THDSettings
 
 __all__ = [
     "SUITABLE",
@@ -67,36 +65,6 @@ __all__ = [
     "solve_ring",
     "suits",
 ]
-
-
-@dataclass(frozen=True, slots=True, kw_only=True)
-class RingCoupling:
-    """The factorised ring operator and the conductances of its surfaces.
-
-    Attributes
-    ----------
-    operator : RingConductionOperator
-    g_bore, g_outer : ndarray, shape (n_theta_ring, n_z)
-        Conductance of each bore / outside face, W/(m^2 K): G of the film above it
-        (the area-weighted mean over the film cells the face spans), or H_MB where
-        bathed.
-    g_face_min, g_face_max : ndarray, shape (n_r, n_theta_ring)
-    area_bore, area_outer : ndarray, shape (n_theta_ring, n_z)
-        Face areas, m^2.
-    area_face : ndarray, shape (n_r, n_theta_ring)
-    thrust : bool
-        Whether the end faces carry thrust films (else they are bathed).
-    """
-
-    operator: RingConductionOperator
-    g_bore: np.ndarray
-    g_outer: np.ndarray
-    g_face_min: np.ndarray
-    g_face_max: np.ndarray
-    area_bore: np.ndarray
-    area_outer: np.ndarray
-    area_face: np.ndarray
-    thrust: bool
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)

@@ -14,16 +14,16 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from turborotor.bearing.energy.solution import FilmEnergySolution
 from turborotor.bearing.film import FilmSolution
-from turborotor.bearing.film_energy import FilmEnergySolution
-from turborotor.bearing.ring_conduction import RingTemperature
+from turborotor.bearing.thermal.ring_temperature import RingTemperature
 from turborotor.bearing.thrust import ThrustEnergyBalance, ThrustPadSolution
 
 if TYPE_CHECKING:
     import xarray as xr
 
     from turborotor.bearing.thd.layout import THDLayout
-    from turborotor.bearing.thd.ring import RingCoupling
+    from turborotor.bearing.thd.ring_coupling import RingCoupling
     from turborotor.model.bearing import OperatingConditions
 
 __all__ = [

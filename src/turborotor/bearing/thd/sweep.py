@@ -32,7 +32,6 @@ import numpy as np
 import xarray as xr
 
 from turborotor.bearing.film import FilmConvergenceError
-from turborotor.bearing.lubricant import Lubricant
 from turborotor.bearing.thd.continuation import (
     RESTART,
     Continuation,
@@ -46,10 +45,11 @@ from turborotor.bearing.thd.iterate import StepError
 from turborotor.bearing.thd.layout import build_layout
 from turborotor.bearing.thd.operating_point import THDError, solve_operating_point
 from turborotor.bearing.thd.results import inputs_fingerprint
-from turborotor.bearing.thd.settings import THDSettings
 from turborotor.bearing.thd.thrust_faces import ThrustSolveError
-from turborotor.bearing.thermal_growth import ClearanceClosedError
+from turborotor.bearing.thermal.growth import ClearanceClosedError
 from turborotor.model.bearing import BearingSystem, OperatingConditions
+from turborotor.model.lubricant import Lubricant
+from turborotor.model.thd_settings import THDSettings
 from turborotor.store import DamagedEntryError, Store
 from turborotor.units import rad_s_to_rpm
 

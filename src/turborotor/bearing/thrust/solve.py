@@ -16,7 +16,8 @@ import numpy as np
 import scipy.optimize as so
 import xarray as xr
 
-from turborotor.bearing.thrust.geometry import EdgeCondition, ThrustGrid, ThrustPadGeometry
+from turborotor.bearing.thrust.complementarity import solve_complementarity
+from turborotor.bearing.thrust.geometry import EdgeCondition, ThrustPadGeometry
 from turborotor.bearing.thrust.reynolds import (
     PadOperator,
     build_operator,
@@ -25,9 +26,9 @@ from turborotor.bearing.thrust.reynolds import (
     film_integral_at,
     flux_residual,
     pad_statics,
-    solve_complementarity,
 )
 from turborotor.model._validate import require_positive
+from turborotor.model.grids import ThrustGrid
 
 __all__ = [
     "ThrustPadFlows",

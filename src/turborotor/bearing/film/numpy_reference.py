@@ -2,7 +2,7 @@
 
 The same discretisation as :mod:`.reynolds`, written with whole-array operations
 and an assembled sparse Jacobian solved by SuperLU: slow, but short enough to check
-by eye against the equations of :mod:`.reynolds` and :mod:`.cavitation`. The tests
+by eye against the equations of :mod:`.reynolds` and :mod:`turborotor.model.cavitation`. The tests
 hold the compiled residual, Jacobian and solution to it.
 """
 
@@ -12,8 +12,8 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from turborotor.bearing.film.cavitation import Cavitation
 from turborotor.bearing.film.reynolds import FilmProblem
+from turborotor.model.cavitation import Cavitation
 
 __all__ = ["reference_jacobian", "reference_residual", "reference_solve"]
 
