@@ -83,12 +83,7 @@ SUBLAYERS: dict[str, dict[str, int]] = {
 
 #: imports that break a rule and wait for work under way elsewhere; each names why.
 #: An entry that no longer occurs fails the test, so that it is removed.
-PENDING: dict[tuple[str, str], str] = {
-    (
-        "turborotor.bearing.thd.sweep",
-        "turborotor.io.results",
-    ): "the sweep's resumable store moves saving and reopening into turborotor.store",
-}
+PENDING: dict[tuple[str, str], str] = {}
 
 
 def _within(module: str, prefix: str) -> bool:
