@@ -37,9 +37,7 @@ import numpy as np
 import xarray as xr
 
 from turborotor.bearing.film import FilmSolution
-from turborotor.bearing.thermal import RingTemperature
 from turborotor.bearing.thd.layout import THDLayout
-from turborotor.model.thd_settings import THDSettings
 from turborotor.bearing.thd.state import (
     BearingState,
     FilmState,
@@ -49,7 +47,9 @@ from turborotor.bearing.thd.state import (
     pack_temperatures,
     unpack_temperatures,
 )
+from turborotor.bearing.thermal import RingTemperature
 from turborotor.bearing.thrust import ThrustPadFlows, ThrustPadSolution
+from turborotor.model.thd_settings import THDSettings
 
 __all__ = [
     "RESTART",
