@@ -50,6 +50,8 @@ module                   contents
 ``continuation``         :class:`Continuation`: what a sweep hands to its next speed
 ``sweep``                :func:`thd_sweep` (kept per speed in a store, resumable)
 ``coefficient_tables``   :func:`coefficient_tables` for the rotor model
+``bridge``               :func:`operating_films`: the films of a result at a speed,
+                         as the transient evaluates them (:class:`OperatingFilm`)
 =======================  ========================================================
 
 The settings (:class:`THDSettings`, :class:`ThermalModel`, :class:`RingGrowth`,
@@ -60,6 +62,7 @@ The design, the results contract and the measured accuracy and cost are in
 ``docs/design/thd.md``.
 """
 
+from turborotor.bearing.thd.bridge import OperatingFilm, operating_films, result_settings
 from turborotor.bearing.thd.case_a import CASE_A_SPEEDS_RPM, case_a, rpm_to_rad_s
 from turborotor.bearing.thd.coefficient_tables import coefficient_tables
 from turborotor.bearing.thd.heat_flows import PATHS, HeatAccount, SectionHeat
@@ -72,6 +75,7 @@ __all__ = [
     "CASE_A_SPEEDS_RPM",
     "PATHS",
     "HeatAccount",
+    "OperatingFilm",
     "RingGrowth",
     "SectionHeat",
     "THDError",
@@ -81,6 +85,8 @@ __all__ = [
     "ThrustInlet",
     "case_a",
     "coefficient_tables",
+    "operating_films",
+    "result_settings",
     "rpm_to_rad_s",
     "solve_operating_point",
     "solve_thd",

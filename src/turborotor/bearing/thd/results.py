@@ -25,6 +25,7 @@ from turborotor.bearing.thd.film_inputs import FilmInputs
 from turborotor.bearing.thd.grooves import land_dissipation
 from turborotor.bearing.thd.heat_flows import PATHS, HeatAccount
 from turborotor.bearing.thd.layout import area_mean
+from turborotor.model import records
 from turborotor.units import rad_s_to_rpm
 
 __all__ = ["GRID_STUDY_QUANTITIES", "Iterate", "build_dataset", "inputs_fingerprint"]
@@ -555,6 +556,7 @@ def build_dataset(
         cavitation=p.settings.cavitation.name,
         lubricant=p.oil.name,
         inputs_hash=inputs_fingerprint(p.system, p.oil, p.conditions, p.settings),
+        thd_settings=records.dumps(p.settings),
         conventions=(
             "SI units, temperatures in degC; angles from +x in the direction of rotation; "
             "gravity along -y; ring z from the CB end face; heat flows positive in the "
