@@ -1,4 +1,4 @@
-"""The ``turborotor`` command line: parse arguments, call a job, show progress, print.
+"""The ``turborotor`` command line: parse arguments, run the pipeline, show progress, print.
 
 Every command takes a model file and ``--out DIR``; it writes netCDF results and
 PNG figures into DIR and prints a short table. A bad model file prints its
@@ -11,12 +11,14 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import click
 
 from turborotor import __version__
-from turborotor.io import ModelFileError, load_model
-from turborotor.model import Turbocharger
+
+if TYPE_CHECKING:
+    from turborotor.model import Turbocharger
 
 __all__ = ["main"]
 
@@ -46,6 +48,9 @@ class _Bars:
 
 
 def _load(path: str) -> Turbocharger:
+    # imported here, so that --help and argument errors need none of the package
+    from turborotor.io import ModelFileError, load_model
+
     try:
         return load_model(path)
     except ModelFileError as exc:
@@ -60,6 +65,7 @@ def _refuse(message: str) -> None:
 
 def _guarded(run: Callable[[], object]) -> object:
     """Run a job; a model that lacks what the command needs exits 2 with its message."""
+    from turborotor.io import ModelFileError
     from turborotor.store import StoreError
 
     try:

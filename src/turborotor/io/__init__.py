@@ -12,10 +12,14 @@ module            contents
 ================  ============================================================
 """
 
+from typing import TYPE_CHECKING
+
 from turborotor.io._reader import ModelFileError
 from turborotor.io.model_file import load_model, parse_model
-from turborotor.io.results import open_dataset, save_dataset
-from turborotor.io.store import DirectoryStore
+
+if TYPE_CHECKING:
+    from turborotor.io.results import open_dataset, save_dataset
+    from turborotor.io.store import DirectoryStore
 
 __all__ = [
     "DirectoryStore",
@@ -25,3 +29,21 @@ __all__ = [
     "parse_model",
     "save_dataset",
 ]
+
+#: names imported on first use: reading a model file needs neither xarray nor the
+#: result files, so a command refuses a bad file before loading them
+_LAZY = {
+    "open_dataset": "turborotor.io.results",
+    "save_dataset": "turborotor.io.results",
+    "DirectoryStore": "turborotor.io.store",
+}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
