@@ -10,6 +10,13 @@ loop that calls them allocates nothing per step.
 The first ``n`` rows of ``df/dy`` are always ``[0, I, 0]``; :func:`jacobian`
 writes only the other ``m = n + r`` rows (shape (m, N)), which the implicit
 integrator's linear solve uses as they are.
+
+Cost: every dense product is written column by column (``acc += A[:, j] y_j``
+over the contiguous transposed matrices of :class:`~.system.SystemArrays`), an
+``axpy`` the compiler vectorises without changing the order of any sum (no
+``fastmath``: the films' status tests rely on NaN comparisons); the films use
+the sparse columns of their maps. A derivative is then about ``2 n^2``
+multiply-adds of the linear part, ``2 n`` per film and the films themselves.
 """
 
 from __future__ import annotations
@@ -23,7 +30,7 @@ from turborotor.nonlinear.films import film_loads
 __all__ = ["derivative", "jacobian"]
 
 
-@nb.njit(cache=True, nogil=True)
+@nb.njit(cache=True, nogil=True, inline="always")
 def _film_kinematics(s, f, y):
     """Relative position and velocity of film ``f`` and its surface speeds."""
     n = s.n
@@ -31,9 +38,10 @@ def _film_kinematics(s, f, y):
     ey = s.film_offset[f, 1]
     vx = 0.0
     vy = 0.0
-    for i in range(n):
-        dx = s.film_map[f, 0, i]
-        dy = s.film_map[f, 1, i]
+    for k in range(s.film_nnz[f]):
+        i = s.film_cols[f, k]
+        dx = s.film_rows[f, 0, k]
+        dy = s.film_rows[f, 1, k]
         ex += dx * y[i]
         ey += dy * y[i]
         vx += dx * y[n + i]
@@ -47,7 +55,7 @@ def _film_kinematics(s, f, y):
     return ex, ey, vx, vy, wj, wb
 
 
-@nb.njit(cache=True, nogil=True)
+@nb.njit(cache=True, nogil=True, inline="always")
 def _evaluate_films(s, y, want_jac):
     """All films at ``y`` into ``s.film_out`` (and ``s.film_jac``); first failure code."""
     status = 0
@@ -73,6 +81,7 @@ def derivative(t, y, s, out):
     y : ndarray, shape (N,)
     s : SystemArrays
     out : ndarray, shape (N,)
+        Must not share memory with ``y``.
     """
     n = s.n
     status = _evaluate_films(s, y, False)
@@ -82,25 +91,28 @@ def derivative(t, y, s, out):
     st = math.sin(s.speed * t)
     for i in range(n):
         out[i] = y[n + i]
-        acc = s.b_static[i] + s.b_cos[i] * ct + s.b_sin[i] * st
-        for j in range(n):
-            acc -= s.a_k[i, j] * y[j] + s.a_c[i, j] * y[n + j]
-        out[n + i] = acc
+        out[n + i] = s.b_static[i] + s.b_cos[i] * ct + s.b_sin[i] * st
+    lin = s.lin_t
+    for j in range(2 * n):
+        yj = y[j]
+        for i in range(n):
+            out[n + i] += lin[j, i] * yj
+    gyro = s.gyro_t
     for k in range(s.n_spin):
         out[2 * n + k] = 0.0
         if not s.g_active[k]:
             continue
         wk = y[2 * n + k]
-        for i in range(n):
-            acc = 0.0
-            for j in range(n):
-                acc += s.a_g[k, i, j] * y[n + j]
-            out[n + i] -= wk * acc
+        for j in range(n):
+            vj = -wk * y[n + j]
+            for i in range(n):
+                out[n + i] += gyro[k, j, i] * vj
+    gain = s.film_gain_t
     for f in range(s.film_tier.shape[0]):
         fx = s.film_out[f, 0]
         fy = s.film_out[f, 1]
         for i in range(n):
-            out[n + i] += s.film_gain[f, i, 0] * fx + s.film_gain[f, i, 1] * fy
+            out[n + i] += gain[f, 0, i] * fx + gain[f, 1, i] * fy
         for side in range(2):
             k = s.film_spin[f, side]
             if k >= 0:
@@ -115,63 +127,57 @@ def jacobian(t, y, s, jz):
     status = _evaluate_films(s, y, True)
     if status != 0:
         return status
-    jz[:, :] = 0.0
-    for i in range(n):
-        for j in range(n):
-            jz[i, j] = -s.a_k[i, j]
-            jz[i, n + j] = -s.a_c[i, j]
+    jz[:, :] = s.jz_lin
+    gyro = s.gyro_t
     for k in range(s.n_spin):
         if not s.g_active[k]:
             continue
         wk = y[2 * n + k]
-        for i in range(n):
-            acc = 0.0
-            for j in range(n):
-                jz[i, n + j] -= wk * s.a_g[k, i, j]
-                acc += s.a_g[k, i, j] * y[n + j]
-            jz[i, 2 * n + k] -= acc
+        for j in range(n):
+            vj = y[n + j]
+            for i in range(n):
+                jz[i, n + j] -= wk * gyro[k, j, i]
+                jz[i, 2 * n + k] -= gyro[k, j, i] * vj
     for f in range(s.film_tier.shape[0]):
         _film_rows(s, f, jz)
     return 0
 
 
-@nb.njit(cache=True, nogil=True)
+@nb.njit(cache=True, nogil=True, inline="always")
 def _film_rows(s, f, jz):
     """Add film ``f``'s chain-rule terms to ``jz`` (force rows and torque rows)."""
     n = s.n
     jac = s.film_jac[f]
-    spin_j = s.film_spin[f, 0]
-    spin_b = s.film_spin[f, 1]
+    spin = s.film_spin[f]
+    gain = s.film_gain_t
     # d(force, torques)/dq and /dq' through e = D q + d, v = D q'
-    for c in range(n):
-        dx = s.film_map[f, 0, c]
-        dy = s.film_map[f, 1, c]
-        if dx == 0.0 and dy == 0.0:
-            continue
+    for kc in range(s.film_nnz[f]):
+        c = s.film_cols[f, kc]
+        dx = s.film_rows[f, 0, kc]
+        dy = s.film_rows[f, 1, kc]
         for r in range(4):
             de = jac[r, 0] * dx + jac[r, 1] * dy
             dv = jac[r, 2] * dx + jac[r, 3] * dy
             if r < 2:
                 for i in range(n):
-                    g = s.film_gain[f, i, r]
-                    jz[i, c] += g * de
-                    jz[i, n + c] += g * dv
+                    jz[i, c] += gain[f, r, i] * de
+                    jz[i, n + c] += gain[f, r, i] * dv
             else:
-                k = spin_j if r == 2 else spin_b
+                k = spin[r - 2]
                 if k >= 0:
                     jz[n + k, c] += de / s.spin_inertia[k]
                     jz[n + k, n + c] += dv / s.spin_inertia[k]
     # d/d(omega_k) through the surface speeds
     for side in range(2):
-        k = s.film_spin[f, side]
+        k = spin[side]
         if k < 0:
             continue
         for r in range(4):
             dw = jac[r, 4 + side]
             if r < 2:
                 for i in range(n):
-                    jz[i, 2 * n + k] += s.film_gain[f, i, r] * dw
+                    jz[i, 2 * n + k] += gain[f, r, i] * dw
             else:
-                kk = spin_j if r == 2 else spin_b
+                kk = spin[r - 2]
                 if kk >= 0:
                     jz[n + kk, 2 * n + k] += dw / s.spin_inertia[kk]

@@ -104,30 +104,51 @@ class FilmElement:
 class SystemArrays(NamedTuple):
     """The compiled form of a :class:`TransientSystem` (arrays and scalars only).
 
-    ``n`` coordinates, ``r`` spin states, ``m`` films; products with ``M^-1``
-    precomputed so that a derivative is a few dense mat-vecs.
+    ``n`` coordinates, ``r`` spin states, ``m`` films. Products with ``M^-1`` are
+    precomputed and the matrices stored transposed (column ``j`` of a product
+    contiguous), so that every mat-vec of a derivative is a sequence of
+    contiguous ``axpy`` updates of the ``n`` accelerations, which the compiler
+    vectorises without reordering any sum. The film maps ``D_f`` are stored
+    sparse (the columns where either row is nonzero: four for two physical
+    stations), so the films' kinematics cost a few multiply-adds.
     """
 
     n: int
     n_spin: int
     speed: float
-    a_k: np.ndarray  # (n, n) M^-1 K
-    a_c: np.ndarray  # (n, n) M^-1 (C + Omega G)
-    a_g: np.ndarray  # (r, n, n) M^-1 G_k
+    lin_t: np.ndarray  # (2n, n) -[M^-1 K, M^-1 (C + Omega G)] transposed
+    gyro_t: np.ndarray  # (r, n, n) M^-1 G_k transposed
     g_active: np.ndarray  # (r,) bool: G_k has a nonzero entry
     b_static: np.ndarray  # (n,) M^-1 f_0
     b_cos: np.ndarray  # (n,) Omega^2 M^-1 Re(u)
     b_sin: np.ndarray  # (n,) -Omega^2 M^-1 Im(u)
+    jz_lin: np.ndarray  # (n + r, N) rows n.. of df/dy of the linear part (no G_k)
     film_tier: np.ndarray  # (m,) int64
     film_params: np.ndarray  # (m, 4) mu, R, L, c
-    film_map: np.ndarray  # (m, 2, n) D_f
-    film_gain: np.ndarray  # (m, n, 2) M^-1 D_f^T
+    film_nnz: np.ndarray  # (m,) int64 nonzero columns of D_f
+    film_cols: np.ndarray  # (m, p) int64 their indices (first film_nnz[f] valid)
+    film_rows: np.ndarray  # (m, 2, p) D_f at those columns
+    film_gain_t: np.ndarray  # (m, 2, n) (M^-1 D_f^T) transposed
     film_offset: np.ndarray  # (m, 2)
     film_ratio: np.ndarray  # (m, 2) surface speed ratios (inner, outer)
     film_spin: np.ndarray  # (m, 2) int64 spin state of each surface, -1 none
     spin_inertia: np.ndarray  # (r,)
     film_out: np.ndarray  # (m, 4) scratch: last loads
     film_jac: np.ndarray  # (m, 4, 6) scratch: last Jacobians
+
+
+def _sparse_maps(maps: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Nonzero columns of each ``D_f`` (m, 2, n): counts, indices, values."""
+    m = maps.shape[0]
+    cols = [np.flatnonzero(np.any(d != 0.0, axis=0)) for d in maps]
+    p = max([len(c) for c in cols] + [1])
+    nnz = np.array([len(c) for c in cols], dtype=np.int64)
+    idx = np.zeros((m, p), dtype=np.int64)
+    rows = np.zeros((m, 2, p))
+    for f, c in enumerate(cols):
+        idx[f, : len(c)] = c
+        rows[f, :, : len(c)] = maps[f][:, c]
+    return nnz, idx, rows
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -193,7 +214,7 @@ class TransientSystem:
 
     def arrays(self) -> SystemArrays:
         """The compiled form (fresh scratch buffers: one per thread)."""
-        n, films = self.n, self.films
+        n, r, films = self.n, len(self.spin_inertia), self.films
         m_inv = np.linalg.inv(np.asarray(self.M, dtype=float))
         f0 = np.zeros(n) if self.static_force is None else _matrix("f", self.static_force, (n,))
         u = np.zeros(n, complex) if self.imbalance is None else np.asarray(self.imbalance, complex)
@@ -201,24 +222,32 @@ class TransientSystem:
             raise ValueError(f"imbalance must have shape ({n},), got {u.shape}")
         maps = np.array([f.difference_map(n) for f in films]).reshape(len(films), 2, n)
         ring_g = [_matrix("ring_gyroscopic", g, (n, n)) for g in self.ring_gyroscopic]
+        a_k = m_inv @ np.asarray(self.K, dtype=float)
+        a_c = m_inv @ (np.asarray(self.C, dtype=float) + self.speed * np.asarray(self.G))
+        jz_lin = np.zeros((n + r, 2 * n + r))
+        jz_lin[:n, :n], jz_lin[:n, n : 2 * n] = -a_k, -a_c
+        nnz, cols, rows = _sparse_maps(maps)
         w2 = self.speed**2
+        c = np.ascontiguousarray
         return SystemArrays(
             n=n,
-            n_spin=len(self.spin_inertia),
+            n_spin=r,
             speed=float(self.speed),
-            a_k=m_inv @ self.K,
-            a_c=m_inv @ (np.asarray(self.C) + self.speed * np.asarray(self.G)),
-            a_g=np.array([m_inv @ g for g in ring_g]).reshape(len(ring_g), n, n),
+            lin_t=c(np.hstack([-a_k, -a_c]).T),
+            gyro_t=c(np.array([(m_inv @ g).T for g in ring_g]).reshape(r, n, n)),
             g_active=np.array([bool(np.any(g)) for g in ring_g], dtype=np.bool_),
             b_static=m_inv @ f0,
             b_cos=w2 * (m_inv @ u.real),
             b_sin=-w2 * (m_inv @ u.imag),
+            jz_lin=jz_lin,
             film_tier=np.array([f.tier.value for f in films], dtype=np.int64),
             film_params=np.array(
                 [[f.viscosity, f.radius, f.length, f.clearance] for f in films]
             ).reshape(len(films), 4),
-            film_map=maps,
-            film_gain=np.ascontiguousarray(np.einsum("ij,fkj->fik", m_inv, maps)),
+            film_nnz=nnz,
+            film_cols=cols,
+            film_rows=rows,
+            film_gain_t=c(np.einsum("ij,fkj->fki", m_inv, maps)),
             film_offset=np.array([f.offset for f in films], dtype=float).reshape(len(films), 2),
             film_ratio=np.array(
                 [[f.inner_speed_ratio, f.outer_speed_ratio] for f in films], dtype=float

@@ -107,13 +107,16 @@ def _factor(s, h, w):
     n = s.n
     m = w.lu.shape[0]
     g = 1.0 / (h * _G)
+    hg = h * _G
+    jz = w.jz
+    lu = w.lu
     for i in range(m):
-        for j in range(m):
-            w.lu[i, j] = -w.jz[i, n + j]
         for j in range(n):
-            w.lu[i, j] -= w.jz[i, j] / g
-        w.lu[i, i] += g
-    lu_factor(w.lu, w.piv)
+            lu[i, j] = -jz[i, n + j] - hg * jz[i, j]
+        for j in range(n, m):
+            lu[i, j] = -jz[i, n + j]
+        lu[i, i] += g
+    lu_factor(lu, w.piv)
 
 
 @nb.njit(cache=True, nogil=True)
@@ -121,17 +124,20 @@ def _solve_stage(s, h, w, r, u):
     """``u = (I / (h gamma) - J)^-1 r`` with the reduced factorisation."""
     n = s.n
     m = w.lu.shape[0]
-    g = 1.0 / (h * _G)
+    hg = h * _G
+    jz = w.jz
+    rhs = w.rhs
     for i in range(m):
-        acc = r[n + i]
-        for j in range(n):
-            acc += w.jz[i, j] * r[j] / g
-        w.rhs[i] = acc
-    lu_solve(w.lu, w.piv, w.rhs)
+        rhs[i] = r[n + i]
+    for j in range(n):
+        rj = hg * r[j]
+        for i in range(m):
+            rhs[i] += jz[i, j] * rj
+    lu_solve(w.lu, w.piv, rhs)
     for i in range(m):
-        u[n + i] = w.rhs[i]
+        u[n + i] = rhs[i]
     for i in range(n):
-        u[i] = (r[i] + w.rhs[i]) / g
+        u[i] = hg * (r[i] + rhs[i])
 
 
 @nb.njit(cache=True, nogil=True)
