@@ -31,40 +31,39 @@ __all__ = ["derivative", "jacobian"]
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
-def _film_kinematics(s, f, y):
-    """Relative position and velocity of film ``f`` and its surface speeds."""
-    n = s.n
-    ex = s.film_offset[f, 0]
-    ey = s.film_offset[f, 1]
-    vx = 0.0
-    vy = 0.0
-    for k in range(s.film_nnz[f]):
-        i = s.film_cols[f, k]
-        dx = s.film_rows[f, 0, k]
-        dy = s.film_rows[f, 1, k]
-        ex += dx * y[i]
-        ey += dy * y[i]
-        vx += dx * y[n + i]
-        vy += dy * y[n + i]
-    wj = s.film_ratio[f, 0] * s.speed
-    wb = s.film_ratio[f, 1] * s.speed
-    if s.film_spin[f, 0] >= 0:
-        wj += y[2 * n + s.film_spin[f, 0]]
-    if s.film_spin[f, 1] >= 0:
-        wb += y[2 * n + s.film_spin[f, 1]]
-    return ex, ey, vx, vy, wj, wb
-
-
-@nb.njit(cache=True, nogil=True, inline="always")
 def _evaluate_films(s, y, want_jac):
-    """All films at ``y`` into ``s.film_out`` (and ``s.film_jac``); first failure code."""
+    """All films at ``y`` into ``s.film_out`` (and ``s.film_jac``); first failure code.
+
+    Each film's relative position and velocity ``e = D_f q + d_f``, ``v = D_f q'``
+    from the sparse columns of ``D_f``, and its surface speeds. (The arrays are
+    taken out of ``s`` once: attribute access inside the loop costs reference
+    counting per film.)
+    """
+    n = s.n
     status = 0
-    for f in range(s.film_tier.shape[0]):
-        ex, ey, vx, vy, wj, wb = _film_kinematics(s, f, y)
-        st = film_loads(
-            s.film_tier[f], s.film_params[f], ex, ey, vx, vy, wj, wb,
-            s.film_out[f], s.film_jac[f], want_jac,
-        )  # fmt: skip
+    offset, nnz, cols, rows = s.film_offset, s.film_nnz, s.film_cols, s.film_rows
+    ratio, spin, params, tier = s.film_ratio, s.film_spin, s.film_params, s.film_tier
+    loads, jac = s.film_out, s.film_jac
+    for f in range(tier.shape[0]):
+        ex = offset[f, 0]
+        ey = offset[f, 1]
+        vx = 0.0
+        vy = 0.0
+        for k in range(nnz[f]):
+            i = cols[f, k]
+            dx = rows[f, 0, k]
+            dy = rows[f, 1, k]
+            ex += dx * y[i]
+            ey += dy * y[i]
+            vx += dx * y[n + i]
+            vy += dy * y[n + i]
+        wj = ratio[f, 0] * s.speed
+        wb = ratio[f, 1] * s.speed
+        if spin[f, 0] >= 0:
+            wj += y[2 * n + spin[f, 0]]
+        if spin[f, 1] >= 0:
+            wb += y[2 * n + spin[f, 1]]
+        st = film_loads(tier[f], params[f], ex, ey, vx, vy, wj, wb, loads[f], jac[f], want_jac)
         if st != 0 and status == 0:
             status = st
     return status
@@ -89,9 +88,10 @@ def derivative(t, y, s, out):
         return status
     ct = math.cos(s.speed * t)
     st = math.sin(s.speed * t)
+    b0, b1, b2 = s.b_static, s.b_cos, s.b_sin
     for i in range(n):
         out[i] = y[n + i]
-        out[n + i] = s.b_static[i] + s.b_cos[i] * ct + s.b_sin[i] * st
+        out[n + i] = b0[i] + b1[i] * ct + b2[i] * st
     lin = s.lin_t
     for j in range(2 * n):
         yj = y[j]
@@ -107,16 +107,16 @@ def derivative(t, y, s, out):
             vj = -wk * y[n + j]
             for i in range(n):
                 out[n + i] += gyro[k, j, i] * vj
-    gain = s.film_gain_t
-    for f in range(s.film_tier.shape[0]):
-        fx = s.film_out[f, 0]
-        fy = s.film_out[f, 1]
+    gain, loads, spin, inertia = s.film_gain_t, s.film_out, s.film_spin, s.spin_inertia
+    for f in range(loads.shape[0]):
+        fx = loads[f, 0]
+        fy = loads[f, 1]
         for i in range(n):
             out[n + i] += gain[f, 0, i] * fx + gain[f, 1, i] * fy
         for side in range(2):
-            k = s.film_spin[f, side]
+            k = spin[f, side]
             if k >= 0:
-                out[2 * n + k] += s.film_out[f, 2 + side] / s.spin_inertia[k]
+                out[2 * n + k] += loads[f, 2 + side] / inertia[k]
     return 0
 
 

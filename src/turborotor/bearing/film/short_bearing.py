@@ -54,7 +54,11 @@ eccentric-to-true anomaly map)
 
 which turns every integrand into a trigonometric polynomial in ``nu``; ``nu(phi)``
 is continuous and monotone, so no branch of ``tan(phi / 2)`` is ever chosen, and
-the forms hold uniformly down to ``eps = 0``.
+the forms hold uniformly down to ``eps = 0``. The film's ends are reached from the
+direction of ``sigma`` without any angle: ``sin nu`` and ``cos nu`` are rational in
+``sin phi``, ``cos phi``, and the film's extent in ``nu`` is one arctangent (see
+``_tensors``), so a force with its Jacobian costs two square roots and one
+arctangent.
 
 Friction torques (full film in shear over 360 deg, as usual for short-bearing
 floating-ring models [3]_; the Couette integral
@@ -98,20 +102,14 @@ __all__ = ["OK", "OUTSIDE_CLEARANCE", "short_bearing_batch", "short_bearing_load
 
 
 @nb.njit(cache=True, nogil=True)
-def _anomaly(phi, eps, b):
-    """Sommerfeld's variable ``nu(phi)``, continuous in ``phi``."""
-    return phi + 2.0 * math.atan2(b * math.sin(phi), 1.0 - b * math.cos(phi))
+def _primitives(nu, s, c, eps):
+    """Antiderivatives in ``nu`` of the seven film integrands, at ``nu``.
 
-
-@nb.njit(cache=True, nogil=True)
-def _primitives(nu, eps):
-    """Antiderivatives in ``nu`` of the seven film integrands.
-
-    Returns (cc3, sc3, ss3, ccc4, ccs4, css4, sss4) without the powers of
-    ``1 - eps^2``; ``cc3`` is the primitive of ``cos^2 phi / u^3`` and so on.
+    ``s, c = sin(nu), cos(nu)``. Returns (cc3, sc3, ss3, ccc4, ccs4, css4, sss4)
+    without the powers of ``1 - eps^2``; ``cc3`` is the primitive of
+    ``cos^2 phi / u^3`` and so on.
     """
-    s, c = math.sin(nu), math.cos(nu)
-    s2 = math.sin(2.0 * nu)
+    s2 = 2.0 * s * c
     return (
         0.5 * nu + 0.25 * s2 + 2.0 * eps * s + eps * eps * nu,
         0.5 * s * s - eps * c,
@@ -124,19 +122,29 @@ def _primitives(nu, eps):
 
 
 @nb.njit(cache=True, nogil=True)
-def _tensors(eps, phi1):
+def _tensors(eps, s1, c1):
     """Film tensors over ``phi`` in ``[phi1, phi1 + pi]`` in the line-of-centres frame.
 
-    Returns ``t2 = (cc, sc, ss)``, the entries of ``int n n / u^3``
-    (``t2[i + j]`` is entry ``(i, j)``), and ``t3 = (ccc, ccs, css, sss)``, those of
-    ``int n n n / u^4`` (``t3[i + j + k]``), with ``u = 1 - eps cos(phi)`` (divide by
-    ``c^3`` and ``c^4`` for ``h``).
+    ``s1, c1 = sin(phi1), cos(phi1)``. Returns ``t2 = (cc, sc, ss)``, the entries of
+    ``int n n / u^3`` (``t2[i + j]`` is entry ``(i, j)``), and
+    ``t3 = (ccc, ccs, css, sss)``, those of ``int n n n / u^4`` (``t3[i + j + k]``),
+    with ``u = 1 - eps cos(phi)`` (divide by ``c^3`` and ``c^4`` for ``h``).
+
+    No angle is needed, only its sine and cosine: at each end
+    ``cos nu = (cos phi - eps) / u``, ``sin nu = sqrt(1 - eps^2) sin phi / u``, and
+    the film's extent in ``nu`` follows from ``nu - phi = 2 atan(b sin phi /
+    (1 - b cos phi))`` at ``phi1`` and ``phi1 + pi``, whose difference of two
+    arctangents of arguments with positive denominators is one arctangent:
+    ``nu_2 - nu_1 = pi - 2 atan(2 b sin(phi1) / (1 - b^2))``.
     """
     q = 1.0 - eps * eps
-    b = eps / (1.0 + math.sqrt(q))
-    lo = _primitives(_anomaly(phi1, eps, b), eps)
-    hi = _primitives(_anomaly(phi1 + math.pi, eps, b), eps)
     sq = math.sqrt(q)
+    b = eps / (1.0 + sq)
+    span = math.pi - 2.0 * math.atan(2.0 * b * s1 / (1.0 - b * b))
+    u1 = 1.0 - eps * c1
+    u2 = 1.0 + eps * c1
+    lo = _primitives(0.0, sq * s1 / u1, (c1 - eps) / u1, eps)
+    hi = _primitives(span, -sq * s1 / u2, (-c1 - eps) / u2, eps)
     t2 = (
         (hi[0] - lo[0]) / (q * q * sq),
         (hi[1] - lo[1]) / (q * q),
@@ -213,8 +221,13 @@ def short_bearing_loads(
     # sigma in the line-of-centres frame, and the film's leading edge there
     r0 = cp * sig0 + sp * sig1
     r1 = -sp * sig0 + cp * sig1
-    phi1 = math.atan2(r1, r0) + 0.5 * math.pi
-    t2, t3 = _tensors(eps, phi1)
+    # the film's leading edge phi1 = atan2(r1, r0) + pi / 2, by its sine and cosine
+    rr = math.sqrt(r0 * r0 + r1 * r1)
+    if rr > 0.0:
+        s1, c1 = r0 / rr, -r1 / rr
+    else:
+        s1, c1 = 1.0, 0.0
+    t2, t3 = _tensors(eps, s1, c1)
     scale = mu * radius * length**3 / clearance**3
     f0 = scale * (t2[0] * r0 + t2[1] * r1)
     f1 = scale * (t2[1] * r0 + t2[2] * r1)

@@ -97,8 +97,10 @@ def step(s, t, h, w):
 
 
 @nb.njit(cache=True, nogil=True)
-def solve(s, t0, t1, dt, rtol, atol, h0, h_max, max_steps, w, samples, stats):
+def solve(s, t0, t1, dt, rtol, atol, h0, h_max, max_steps, jacobian_age, w, samples, stats):
     """The compiled step loop from the committed ``w.y`` at ``t0`` to ``t1``.
+
+    ``jacobian_age`` is the implicit methods' (unused: no Jacobian here).
 
     Writes the samples ``t0 + j dt`` into ``samples`` (shape (n_out, N)) and the
     record :data:`~.base.STAT_NAMES` into ``stats``; returns the run status.

@@ -53,6 +53,7 @@ def integrate(
     h0: float = 0.0,
     h_max: float = np.inf,
     max_steps: int = 10_000_000,
+    jacobian_age: int = 1,
 ) -> xr.Dataset:
     """Integrate the transient from ``y0`` at ``t0`` to ``t1``, sampled at a fixed rate.
 
@@ -74,6 +75,9 @@ def integrate(
         First step (0: automatic) and largest step, s.
     max_steps : int
         Limit of step attempts.
+    jacobian_age : int
+        Implicit methods: accepted steps one Jacobian and its factorisation may
+        serve (1: fresh at every step); see :mod:`.rosenbrock`.
 
     Returns
     -------
@@ -90,6 +94,8 @@ def integrate(
         raise ValueError(f"sample_rate must be positive, got {sample_rate!r}")
     if not 0 < rtol < 1:
         raise ValueError(f"rtol must be in (0, 1), got {rtol!r}")
+    if int(jacobian_age) < 1:
+        raise ValueError(f"jacobian_age must be at least 1, got {jacobian_age!r}")
     y0 = np.asarray(y0, dtype=float)
     if y0.shape != (system.n_state,) or not np.all(np.isfinite(y0)):
         raise ValueError(f"y0 must be finite with shape ({system.n_state},)")
@@ -104,7 +110,7 @@ def integrate(
     start = time.perf_counter()
     status = module.solve(
         s, float(t0), float(t1), dt, float(rtol), _atol_vector(system, atol),
-        float(h0), float(h_max), int(max_steps), w, samples, stats,
+        float(h0), float(h_max), int(max_steps), int(jacobian_age), w, samples, stats,
     )  # fmt: skip
     wall = time.perf_counter() - start
     record = dict(zip(STAT_NAMES, stats.tolist(), strict=True))
@@ -117,6 +123,7 @@ def integrate(
     attrs["ok"] = int(status == SUCCESS)
     attrs["method"] = Method(method).value
     attrs["rtol"] = float(rtol)
+    attrs["jacobian_age"] = int(jacobian_age)
     attrs["wall_time"] = wall
     attrs["speed_rad_s"] = float(system.speed)
     time_ = t0 + dt * np.arange(n_out)

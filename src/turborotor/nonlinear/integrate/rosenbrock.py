@@ -21,9 +21,15 @@ The linear solve uses the structure of ``J`` (its first ``n`` rows are
 ``[0, I, 0]``): with ``g = 1/(h gamma)`` and ``J = [[0, E], [J_zq, J_zz]]``,
 ``u_q = (r_q + E u_z) / g`` and
 ``(g I - J_zz - J_zq E / g) u_z = r_z + J_zq r_q / g``, an LU factorisation of size
-``n + r`` instead of ``2 n + r`` (an eighth of the work). The Jacobian is evaluated
-at the start of every step (tier (i) gives it analytically, at about the cost
-of one derivative).
+``n + r`` instead of ``2 n + r`` (an eighth of the work).
+
+Jacobian and factorisation are held over up to ``jacobian_age`` accepted steps
+(the W-method property; 1: fresh at every step). While they are held the step
+size is held too, unless the controller asks for a smaller step or for more than
+``HOLD_GROWTH`` times the present one: then the Jacobian is evaluated afresh and
+the matrix factorised for the new step. On a dense reduced model the
+factorisation (``m^3 / 3`` multiply-adds) costs several derivatives, so holding it
+cuts the cost of a step by about half.
 
 References
 ----------
@@ -62,7 +68,22 @@ from turborotor.nonlinear.integrate.base import (
     start_stats,
 )
 
-__all__ = ["ALPHA", "B_HAT", "ERROR_ORDER", "GAMMA", "N_STAGES", "B", "init", "solve", "step"]
+__all__ = [
+    "ALPHA",
+    "B_HAT",
+    "ERROR_ORDER",
+    "GAMMA",
+    "HOLD_GROWTH",
+    "N_STAGES",
+    "B",
+    "factor",
+    "init",
+    "solve",
+    "step",
+]
+
+#: largest step growth for which a held factorisation keeps the present step
+HOLD_GROWTH = 1.3
 
 N_STAGES = 4
 ERROR_ORDER = 3
@@ -102,8 +123,8 @@ def init(s, t0, w):
 
 
 @nb.njit(cache=True, nogil=True)
-def _factor(s, h, w):
-    """Factorise the reduced matrix ``g I - J_zz - J_zq E / g`` into ``w.lu``."""
+def factor(s, h, w):
+    """Factorise the reduced matrix ``g I - J_zz - J_zq E / g`` of ``w.jz`` into ``w.lu``."""
     n = s.n
     m = w.lu.shape[0]
     g = 1.0 / (h * _G)
@@ -144,11 +165,11 @@ def _solve_stage(s, h, w, r, u):
 def step(s, t, h, w):
     """One trial step of size ``h`` from ``(t, w.y)`` into ``w.y1``, ``w.err``, ``w.f1``.
 
-    ``w.jz`` must hold the Jacobian rows at ``(t, w.y)``. Returns the film status.
+    ``w.lu`` must hold :func:`factor` at this ``h`` of a Jacobian ``w.jz`` (at
+    ``(t, w.y)`` or, a W-method, at an earlier state). Returns the film status.
     """
     u = w.stages
     n_state = w.y.shape[0]
-    _factor(s, h, w)
     for i in range(N_STAGES):
         if i == 0:
             w.ytmp[:] = w.f0
@@ -179,8 +200,11 @@ def step(s, t, h, w):
 
 
 @nb.njit(cache=True, nogil=True)
-def solve(s, t0, t1, dt, rtol, atol, h0, h_max, max_steps, w, samples, stats):
-    """The compiled step loop; same arguments and outputs as :func:`.dopri5.solve`."""
+def solve(s, t0, t1, dt, rtol, atol, h0, h_max, max_steps, jacobian_age, w, samples, stats):
+    """The compiled step loop; the arguments and outputs of :func:`.dopri5.solve`.
+
+    ``jacobian_age``: accepted steps a Jacobian and its factorisation may serve.
+    """
     start_stats(stats)
     samples[0, :] = w.y
     if init(s, t0, w) != 0:
@@ -194,19 +218,23 @@ def solve(s, t0, t1, dt, rtol, atol, h0, h_max, max_steps, w, samples, stats):
     after_reject = False
     status = SUCCESS
     n_try = 0
-    jac_fresh = False
+    age = -1  # accepted steps since the Jacobian in w.jz (-1: none)
+    h_lu = -1.0  # step of the factorisation in w.lu
     while t < t1:
         if n_try >= max_steps:
             status = MAX_STEPS
             break
         n_try += 1
         h = min(h, h_max, t1 - t)
-        if not jac_fresh:
-            jacobian(t, w.y, s, w.jz)
-            stats[I_NJ] += 1
-            jac_fresh = True
+        if h != h_lu:
+            if age != 0:
+                jacobian(t, w.y, s, w.jz)
+                stats[I_NJ] += 1
+                age = 0
+            factor(s, h, w)
+            stats[I_NLU] += 1
+            h_lu = h
         st = step(s, t, h, w)
-        stats[I_NLU] += 1
         stats[I_NF] += N_STAGES
         if st != 0:
             stats[I_FAILED] += 1
@@ -222,8 +250,13 @@ def solve(s, t0, t1, dt, rtol, atol, h0, h_max, max_steps, w, samples, stats):
             commit(w)
             record_accept(stats, e, h)
             t += h
-            jac_fresh = False
-            h = next_step(h, e, e_prev, ERROR_ORDER, after_reject)
+            age += 1
+            h_new = next_step(h, e, e_prev, ERROR_ORDER, after_reject)
+            if age >= jacobian_age:
+                h_lu = -1.0  # the Jacobian has served its steps
+            elif h <= h_new <= HOLD_GROWTH * h:
+                h_new = h  # keep the factorisation
+            h = h_new
             e_prev = max(e, 1e-4)
             after_reject = False
         else:
