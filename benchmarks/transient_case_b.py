@@ -18,8 +18,8 @@ For each speed (30, 120, 240 krpm by default) and integrator it prints the wall
 and CPU time of 0.5 s of motion, steps per revolution, film evaluations per
 second, and the total motion (0-pk, compressor nose, over the second half) and
 SSV amplitude (largest DFT line between 0.05X and 0.9X) with their change
-against a run at a tolerance ten times tighter. ``--old`` adds the settings used
-before (rtol 1e-6, atol 1e-10 m) for comparison.
+against a run at a tolerance ten times tighter (fresh Jacobians). ``--old`` adds
+the settings used before (rtol 1e-6, atol 1e-10 m, a Jacobian every step).
 
 This builder of a :class:`~turborotor.nonlinear.TransientSystem` from a model is
 the benchmark's own (a stand-in until the pipeline provides one).
@@ -48,7 +48,7 @@ from turborotor.nonlinear import (
 )
 from turborotor.rotor import assemble
 from turborotor.rotor.reduction import Reduction, reduce_model
-from turborotor.units import RAD_S_PER_RPM, rad_s_to_hz, rpm_to_rad_s
+from turborotor.units import rad_s_to_hz, rpm_to_rad_s
 
 MODEL = Path(__file__).resolve().parents[1] / "examples" / "tc_sfrb.toml"
 GRAVITY = 9.80665
@@ -56,6 +56,11 @@ VISCOSITY = {"inner": 5e-3, "outer": 6.4e-3}  # Pa s, hot inner films; outer nea
 ZETA, F_REF = 0.01, 4328.0  # structural damping ratio at the second free-free mode, Hz
 DURATION = 0.5
 SAMPLES_PER_REV = 20
+#: tolerance of the runs, relative and as a fraction of the smallest clearance (the
+#: position atol; velocities atol * 4 Omega): 3e-4 measured 2e-3 (60 krpm) and
+#: 3e-4 (30, 240 krpm) error in total motion against 1e-5
+TOL = 3e-4
+JACOBIAN_AGE = 10
 
 
 class CaseB:
@@ -76,17 +81,17 @@ class CaseB:
             inner = conn.b is not None
             length = lengths[conn.bearing][0 if inner else 1]
             pa = self._rows(conn.a)
-            pb = self._rows(conn.b) if inner else None
+            film = {"inner_map": pa, "length": length, "inner_speed_ratio": 1.0,
+                    "outer_speed_ratio": 0.0}  # fmt: skip
             if inner:
-                films.append(dict(inner_map=pa, outer_map=pb, radius=geom.shaft_diameter / 2,
-                                  length=length, clearance=(geom.ring_bore - geom.shaft_diameter) / 2,
-                                  viscosity=VISCOSITY["inner"], inner_speed_ratio=1.0,
-                                  outer_speed_ratio=0.0))  # fmt: skip
+                film.update(outer_map=self._rows(conn.b), radius=geom.shaft_diameter / 2,
+                            clearance=(geom.ring_bore - geom.shaft_diameter) / 2,
+                            viscosity=VISCOSITY["inner"])  # fmt: skip
             else:
-                films.append(dict(inner_map=pa, radius=geom.ring_outer_diameter / 2, length=length,
-                                  clearance=(geom.casing_bore - geom.ring_outer_diameter) / 2,
-                                  viscosity=VISCOSITY["outer"], inner_speed_ratio=ratio,
-                                  outer_speed_ratio=0.0))  # fmt: skip
+                film.update(radius=geom.ring_outer_diameter / 2,
+                            clearance=(geom.casing_bore - geom.ring_outer_diameter) / 2,
+                            viscosity=VISCOSITY["outer"], inner_speed_ratio=ratio)  # fmt: skip
+            films.append(film)
         self.films = films
         self.clearance_min = min(f["clearance"] for f in films)
         r_y = np.zeros(full.n_dof)
@@ -100,7 +105,9 @@ class CaseB:
         nose = 3  # compressor nose face (the model file's rotor.stations)
         T = red.T.tocsr()
         self.nose = np.vstack([T[full.dof_map.dof("rotor", nose, d)].toarray() for d in "xy"])
-        self.w_max = float(np.sqrt(np.max(np.abs(np.linalg.eigvals(np.linalg.solve(red.M, red.K))))))
+        self.w_max = float(
+            np.sqrt(np.max(np.abs(np.linalg.eigvals(np.linalg.solve(red.M, red.K)))))
+        )
 
     def _rows(self, ref) -> np.ndarray:
         p = np.zeros((2, self.n))
@@ -118,8 +125,12 @@ class CaseB:
         """Static equilibrium from the short-bearing estimate, zero velocities."""
         short = {}
         for conn, f in zip(self.model.system.connections, self.films, strict=True):
-            short[conn.name] = ShortFilm(radius=f["radius"], length=f["length"],
-                                         clearance=f["clearance"], viscosity=f["viscosity"])
+            short[conn.name] = ShortFilm(
+                radius=f["radius"],
+                length=f["length"],
+                clearance=f["clearance"],
+                viscosity=f["viscosity"],
+            )
         est = static_estimate(self.model.system, short, system.speed,
                               outer_spin_ratio=self.ratio)  # fmt: skip
         q0 = np.zeros(system.n)
@@ -180,7 +191,8 @@ def report(case, r, speed, ref=None, label=""):
             f"total {1e6 * total:7.3f} um ssv {1e6 * ssv:7.3f} um")  # fmt: skip
     if ref is not None:
         t_ref, s_ref = case.metrics(ref, speed)
-        line += f" | d_total {abs(total / t_ref - 1):.1e} d_ssv {abs(ssv - s_ref) / max(t_ref, 1e-30):.1e}"
+        d_ssv = abs(ssv - s_ref) / max(t_ref, 1e-30)
+        line += f" | d_total {abs(total / t_ref - 1):.1e} d_ssv {d_ssv:.1e}"
     if a["status"] != "ok":
         line += f" STATUS {a['status']}"
     print(line, flush=True)
@@ -194,19 +206,23 @@ def main() -> None:
     args = parser.parse_args()
     case = CaseB()
     print(f"reduced Case B: {case.n} coordinates, {len(case.films)} films, "
-          f"highest free-free frequency {rad_s_to_hz(case.w_max):.0f} Hz")
-    pos = 1e-4 * case.clearance_min
+          f"highest free-free frequency {rad_s_to_hz(case.w_max):.0f} Hz; CPU times are "
+          f"process times (the machine is shared), wall times as measured")  # fmt: skip
+    pos = TOL * case.clearance_min
+    methods = [Method.ROS34PW2] + ([] if args.no_dopri else [Method.DOPRI5])
     for krpm in args.speeds:
         speed = rpm_to_rad_s(1e3 * krpm)
         system = case.system(speed)
         y0 = case.start(system)
+        for method in methods:  # compile or load the cache outside the timings
+            integrate(system, y0, t1=1e-4, sample_rate=1e5, method=method)
         print(f"{krpm:.0f} krpm ({DURATION * rad_s_to_hz(speed):.0f} revolutions)")
-        atol = case.atol(system, pos)
-        ref = run(case, system, y0, Method.ROS34PW2, 1e-5, case.atol(system, 0.1 * pos))
+        ref = run(case, system, y0, Method.ROS34PW2, 0.1 * TOL, case.atol(system, 0.1 * pos))
         report(case, ref, speed, label="ros34pw2 reference (tol/10)")
-        for method in [Method.ROS34PW2] + ([] if args.no_dopri else [Method.DOPRI5]):
-            r = run(case, system, y0, method, 1e-4, atol)
-            report(case, r, speed, ref, label=f"{method.value} rtol 1e-4 atol {pos:.0e}")
+        for method in methods:
+            r = run(case, system, y0, method, TOL, case.atol(system, pos),
+                    jacobian_age=JACOBIAN_AGE)  # fmt: skip
+            report(case, r, speed, ref, label=f"{method.value} tol {TOL:.0e}")
         if args.old:
             atol_old = np.r_[np.full(system.n, 1e-10), np.full(system.n, 1e-10 * speed)]
             r = run(case, system, y0, Method.ROS34PW2, 1e-6, atol_old)

@@ -4,7 +4,11 @@ A lumped rotor of 19 stations (x, y each; 0.11 kg, neighbour springs) on two ful
 floating rings (2 DOF and a spin state each), inner films journal-ring and outer
 films ring-casing (short bearing, tier (i)), gravity and imbalance, at 240 krpm,
 sampled at 20 samples per revolution. Prints, per integrator, the first call in
-this process (compilation or cache load included) and a second call.
+this process (compilation or cache load included) and a second call, with the
+settings used before (``old``: rtol 1e-6, atol 1e-10 m, a Jacobian every step)
+and the present ones (``new``: rtol and position atol 3e-4 of the smallest
+clearance, velocities atol * 4 Omega, a Jacobian held up to 10 steps), and the
+change of the largest journal excursion in the second half between the two.
 
     PYTHONPATH=src python benchmarks/transient_core.py
 """
@@ -57,27 +61,40 @@ def build() -> tuple[TransientSystem, np.ndarray]:
     return system, y0
 
 
+SETTINGS = {
+    "old": (1e-6, 1e-10, 1e-10 * SPEED, 1),
+    "new": (3e-4, 3e-4 * 7.5e-6, 3e-4 * 7.5e-6 * 4 * SPEED, 10),
+}
+
+
 def main() -> None:
     system, y0 = build()
     n_state = system.n_state
-    atol = np.r_[np.full(system.n, 1e-10), np.full(system.n, 1e-10 * SPEED), np.full(2, 1e-3)]
     rate = 20 * SPEED / (2 * np.pi)
     print(f"{system.n} DOFs, {len(system.films)} films, state {n_state}, 240 krpm, "
           f"0.5 s at {rate:.0f} samples/s")  # fmt: skip
+    excursion = {}
     for method in (Method.ROS34PW2, Method.DOPRI5):
-        for call in ("first", "second"):
-            start = time.perf_counter()
-            r = integrate(system, y0, t1=0.5, sample_rate=rate, rtol=1e-6, atol=atol,
-                          method=method, max_steps=3_000_000)  # fmt: skip
-            total = time.perf_counter() - start
+        for name, (rtol, a_q, a_v, age) in SETTINGS.items():
+            atol = np.r_[np.full(system.n, a_q), np.full(system.n, a_v), np.full(2, 1e-3)]
+            for _call in ("first", "second"):
+                start = time.perf_counter()
+                cpu = time.process_time()
+                r = integrate(system, y0, t1=0.5, sample_rate=rate, rtol=rtol, atol=atol,
+                              method=method, max_steps=3_000_000, jacobian_age=age)  # fmt: skip
+                total = time.perf_counter() - start
+                cpu = time.process_time() - cpu
             a = r.attrs
             nf = a["derivative_evaluations"] * len(system.films)
-            print(f"{method.value:9s} {call:6s} call {total:7.2f} s (loop {a['wall_time']:6.2f} s)"
-                  f" steps {a['steps']} rejected {a['rejected']} failures {a['film_failures']}"
-                  f" f-evals {a['derivative_evaluations']} jac {a['jacobian_evaluations']}"
-                  f" film evals/s {nf / a['wall_time']:.3g} max err {a['max_error']:.2f}"
-                  f" h {a['min_step']:.2e}..{a['max_step']:.2e} status {a['status']}"
-                  f" ring ratio {r.y.values[-1, -1] / SPEED:.3f}")  # fmt: skip
+            keep = r.time.values >= 0.25
+            excursion[method, name] = np.abs(r.y.values[keep, 8:10]).max()
+            print(f"{method.value:9s} {name} second call {total:6.2f} s (cpu {cpu:6.2f} s)"
+                  f" steps {a['steps']} rejected {a['rejected']} f-evals"
+                  f" {a['derivative_evaluations']} jac {a['jacobian_evaluations']}"
+                  f" us/step {1e6 * cpu / a['steps']:.1f} film evals/s {nf / cpu:.3g}"
+                  f" ring ratio {r.y.values[-1, -1] / SPEED:.3f} status {a['status']}")  # fmt: skip
+        change = excursion[method, "new"] / excursion[method, "old"] - 1
+        print(f"{method.value:9s} journal excursion new vs old: {change:+.1e}")
 
 
 if __name__ == "__main__":

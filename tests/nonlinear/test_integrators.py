@@ -117,3 +117,20 @@ def test_imbalance_response_reaches_the_linear_1x_amplitude():
     # the steady 1X response within 1 % (asked); the transient left is ~3e-4
     assert np.allclose(np.abs(Q_fit), np.abs(Q), rtol=1e-2, atol=0)
     assert np.allclose(Q_fit, Q, rtol=0, atol=1e-2 * np.abs(Q).max())
+
+
+def test_column_oriented_lu_solve_matches_the_row_form_and_numpy():
+    from turborotor.nonlinear.integrate.base import lu_factor, lu_solve, lu_solve_t, transpose_into
+
+    rng = np.random.default_rng(3)
+    a = rng.standard_normal((17, 17)) + 4 * np.eye(17)
+    b = rng.standard_normal(17)
+    lu, piv, lut = a.copy(), np.zeros(17, dtype=np.int64), np.empty((17, 17))
+    lu_factor(lu, piv)
+    transpose_into(lu, lut)
+    x_row, x_col = b.copy(), b.copy()
+    lu_solve(lu, piv, x_row)
+    lu_solve_t(lut, piv, x_col)
+    # the same operations in another order: round-off of a well-conditioned solve
+    np.testing.assert_allclose(x_col, np.linalg.solve(a, b), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(x_col, x_row, rtol=1e-13, atol=1e-13)

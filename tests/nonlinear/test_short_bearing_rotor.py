@@ -85,3 +85,19 @@ def test_implicit_and_explicit_agree_on_the_whirl(rotor_on_short_bearings):
     scale = np.abs(a[:, :2] - y_eq[:2]).max()
     # within 1 % (asked) of the largest excursion, and far better at this tolerance
     assert np.abs(a - b)[:, :2].max() < 1e-3 * scale
+
+
+def test_held_jacobian_agrees_with_the_explicit_method_on_the_whirl(rotor_on_short_bearings):
+    # the W-method property: a Jacobian held over up to 20 steps keeps the order, so
+    # the held run agrees with Dormand-Prince as the fresh one does
+    system, y_eq, _, v, _ = _linear(rotor_on_short_bearings, 1500.0)
+    y0 = y_eq + 0.05 * system.films[0].clearance * np.real(v) / np.abs(v[:2]).max()
+    kw = {"t1": 0.05, "sample_rate": 20_000, "rtol": 1e-8, "atol": 1e-15}
+    held = integrate(system, y0, method=Method.ROS34PW2, jacobian_age=20, **kw)
+    fresh = integrate(system, y0, method=Method.ROS34PW2, **kw)
+    rk = integrate(system, y0, method=Method.DOPRI5, **kw)
+    a, b = held.y.values[:, :2], rk.y.values[:, :2]
+    scale = np.abs(b - y_eq[:2]).max()
+    # within 1 % (asked) of the largest excursion, and far better at this tolerance
+    assert np.abs(a - b).max() < 1e-3 * scale
+    assert held.attrs["jacobian_evaluations"] < 0.5 * fresh.attrs["jacobian_evaluations"]

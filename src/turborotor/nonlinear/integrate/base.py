@@ -105,6 +105,8 @@ class Work(NamedTuple):
     lu: np.ndarray  # (m, m)
     piv: np.ndarray  # (m,) int64
     rhs: np.ndarray  # (m,)
+    lut: np.ndarray  # (m, m) the factors transposed (column-oriented solves)
+    jqt: np.ndarray  # (n, m) scaled J_zq transposed (implicit methods)
 
 
 def make_work(n: int, n_state: int, n_stages: int) -> Work:
@@ -123,6 +125,8 @@ def make_work(n: int, n_state: int, n_stages: int) -> Work:
         lu=z((m, m)),
         piv=np.zeros(m, dtype=np.int64),
         rhs=z(m),
+        lut=z((m, m)),
+        jqt=z((n, m)),
     )
 
 
@@ -262,3 +266,38 @@ def lu_solve(a, piv, b):
         for j in range(i + 1, m):
             acc -= a[i, j] * b[j]
         b[i] = acc / a[i, i]
+
+
+@nb.njit(cache=True, nogil=True)
+def transpose_into(a, at):
+    """``at = a^T`` of a square matrix (for the column-oriented :func:`lu_solve_t`)."""
+    m = a.shape[0]
+    for i in range(m):
+        for j in range(m):
+            at[j, i] = a[i, j]
+
+
+@nb.njit(cache=True, nogil=True)
+def lu_solve_t(at, piv, b):
+    """:func:`lu_solve` from the transposed factors ``at`` (:func:`transpose_into`).
+
+    Same result, with both substitutions column by column: each update is a
+    contiguous ``axpy`` that the compiler vectorises (the row form is a chain of
+    dot products, which it may not reorder).
+    """
+    m = at.shape[0]
+    for k in range(m):
+        p = piv[k]
+        if p != k:
+            tmp = b[k]
+            b[k] = b[p]
+            b[p] = tmp
+    for j in range(m):
+        bj = b[j]
+        for i in range(j + 1, m):
+            b[i] -= at[j, i] * bj
+    for j in range(m - 1, -1, -1):
+        b[j] /= at[j, j]
+        bj = b[j]
+        for i in range(j):
+            b[i] -= at[j, i] * bj

@@ -61,11 +61,12 @@ from turborotor.nonlinear.integrate.base import (
     hermite_samples,
     initial_step,
     lu_factor,
-    lu_solve,
+    lu_solve_t,
     next_step,
     record_accept,
     reject_step,
     start_stats,
+    transpose_into,
 )
 
 __all__ = [
@@ -138,23 +139,27 @@ def factor(s, h, w):
             lu[i, j] = -jz[i, n + j]
         lu[i, i] += g
     lu_factor(lu, w.piv)
+    transpose_into(lu, w.lut)
+    for i in range(m):
+        for j in range(n):
+            w.jqt[j, i] = hg * jz[i, j]
 
 
 @nb.njit(cache=True, nogil=True)
 def _solve_stage(s, h, w, r, u):
-    """``u = (I / (h gamma) - J)^-1 r`` with the reduced factorisation."""
+    """``u = (I / (h gamma) - J)^-1 r`` with the reduced factorisation (of this ``h``)."""
     n = s.n
     m = w.lu.shape[0]
     hg = h * _G
-    jz = w.jz
+    jqt = w.jqt
     rhs = w.rhs
     for i in range(m):
         rhs[i] = r[n + i]
     for j in range(n):
-        rj = hg * r[j]
+        rj = r[j]
         for i in range(m):
-            rhs[i] += jz[i, j] * rj
-    lu_solve(w.lu, w.piv, rhs)
+            rhs[i] += jqt[j, i] * rj
+    lu_solve_t(w.lut, w.piv, rhs)
     for i in range(m):
         u[n + i] = rhs[i]
     for i in range(n):
