@@ -1,0 +1,427 @@
+r"""Building force tables: node solves along a path, spline coefficients, a disk cache.
+
+:func:`build_force_table` solves the film (:func:`~.force.film_force`, in one
+compiled loop over the nodes) at every node of :class:`~.force_table.TableAxes` with
+``xi >= 0``, each solve warm-started from the previous node along a serpentine path
+(consecutive nodes differ by one step of one coordinate, so Newton needs one or two
+steps); a solve that fails is repeated from scratch (nested grids) and the loop goes
+on. The nodes at ``xi < 0`` are the same states seen from ``phi + pi``. A film that
+is invariant under a turn of a quarter or half circle (equal, equally spaced grooves
+with uniform clearance and viscosity) is solved over that sector only, and the rest
+of the table follows by turning positions, velocities and forces.
+
+The coefficients of the tensor cubic B-spline are found axis by axis: along each
+non-periodic axis of ``n`` nodes the ``n + 2`` coefficients interpolate the ``n``
+node values and meet the not-a-knot conditions (third derivative continuous at
+the second and the last but one node); along ``phi`` the spline is periodic [1]_.
+
+References
+----------
+.. [1] C. de Boor, *A Practical Guide to Splines*, rev. ed., Springer, 2001, ch. IV, IX.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import math
+import os
+import tempfile
+import time
+from functools import lru_cache
+from pathlib import Path
+
+import numba as nb
+import numpy as np
+
+from turborotor.bearing.film.cavitation import Cavitation
+from turborotor.bearing.film.force import OK as FILM_OK
+from turborotor.bearing.film.force import film_force
+from turborotor.bearing.film.force_table import (
+    FORMAT_VERSION,
+    ForceTable,
+    TableAxes,
+    load_force_table,
+)
+from turborotor.bearing.film.geometry import FilmGeometry
+from turborotor.bearing.film.grid import FilmGrid
+from turborotor.bearing.film.kernel import FilmKernel
+from turborotor.bearing.film.problem import check_viscosity
+
+__all__ = ["ForceTableCache", "build_force_table", "spline_coefficients", "table_fingerprint"]
+
+
+def _reference_speed(omega_journal: float, omega_bearing: float, reference: float | None) -> float:
+    if reference is not None:
+        value = float(reference)
+        if not (math.isfinite(value) and value > 0):
+            raise ValueError(f"reference_speed must be finite and > 0 rad/s, got {reference!r}")
+        return value
+    value = abs(float(omega_journal) + float(omega_bearing))
+    if not value > 0:
+        raise ValueError(
+            "the film does not rotate (omega_journal + omega_bearing = 0): give "
+            "reference_speed, the speed whose c * omega sets the table's velocity unit"
+        )
+    return value
+
+
+def table_fingerprint(
+    geometry: FilmGeometry,
+    *,
+    viscosity: float | np.ndarray,
+    omega_journal: float,
+    omega_bearing: float = 0.0,
+    cavitation: Cavitation = Cavitation.JFO,
+    grid: FilmGrid = FilmGrid(72, 16),  # noqa: B008 - frozen, so a shared default is safe
+    tol: float = 1e-8,
+    max_iter: int = 100,
+    reference_speed: float | None = None,
+    axes: TableAxes = TableAxes(),  # noqa: B008 - frozen
+) -> tuple[str, str]:
+    """SHA-256 of the inputs of :func:`build_force_table`, and the inputs in words (JSON).
+
+    Floats enter exactly (``float.hex``), fields as their bytes, so any change of an
+    input changes the fingerprint.
+    """
+    mu = check_viscosity(viscosity, grid)
+    clearance = geometry.clearance_cells(grid)
+    omega_ref = _reference_speed(omega_journal, omega_bearing, reference_speed)
+    words = {
+        "format": FORMAT_VERSION,
+        "radius": geometry.radius,
+        "length": geometry.length,
+        "clearance": geometry.clearance,
+        "clearance_field": geometry.clearance_field is not None,
+        "grooves": [dataclasses.asdict(g) for g in geometry.grooves],
+        "end_pressures": list(geometry.end_pressures),
+        "cavitation_pressure": geometry.cavitation_pressure,
+        "omega_journal": float(omega_journal),
+        "omega_bearing": float(omega_bearing),
+        "reference_speed": omega_ref,
+        "cavitation": cavitation.name,
+        "grid": [grid.n_theta, grid.n_z, grid.z_fractions],
+        "tol": float(tol),
+        "max_iter": int(max_iter),
+        "axes": dataclasses.asdict(axes),
+        "viscosity_mean": float(mu.mean()),
+        "clearance_mean": float(clearance.mean()),
+    }
+    exact = json.dumps(_exact(words), sort_keys=True).encode()
+    digest = hashlib.sha256(exact)
+    digest.update(np.ascontiguousarray(mu).tobytes())
+    digest.update(np.ascontiguousarray(clearance).tobytes())
+    return digest.hexdigest(), json.dumps(words, sort_keys=True)
+
+
+def _exact(value):
+    """``value`` with every float written exactly."""
+    if isinstance(value, float):
+        return value.hex()
+    if isinstance(value, dict):
+        return {k: _exact(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_exact(v) for v in value]
+    return value
+
+
+@lru_cache(maxsize=32)
+def _not_a_knot(n: int) -> np.ndarray:
+    """Node values (n,) to coefficients (n + 2,) of a uniform cubic B-spline, not-a-knot."""
+    a = np.zeros((n + 2, n + 2))
+    for i in range(n):
+        a[i, i : i + 3] = (1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0)
+    fourth = (1.0, -4.0, 6.0, -4.0, 1.0)  # jump of the third derivative at a knot
+    a[n, 0:5] = fourth
+    a[n + 1, n - 3 : n + 2] = fourth
+    inverse = np.linalg.inv(a)[:, :n]
+    inverse.setflags(write=False)
+    return inverse
+
+
+@lru_cache(maxsize=32)
+def _periodic(n: int) -> np.ndarray:
+    """Node values (n,) to coefficients (n,) of a periodic uniform cubic B-spline."""
+    a = np.zeros((n, n))
+    for i in range(n):
+        a[i, (i - 1) % n] += 1.0 / 6.0
+        a[i, i] += 4.0 / 6.0
+        a[i, (i + 1) % n] += 1.0 / 6.0
+    inverse = np.linalg.inv(a)
+    inverse.setflags(write=False)
+    return inverse
+
+
+def spline_coefficients(values: np.ndarray) -> np.ndarray:
+    """Tensor B-spline coefficients of node values ``(n_xi, n_angle, n_sigma, n_direction, ...)``.
+
+    Axes 1 and 3 are periodic; axes 0 and 2 gain a ghost coefficient at each end.
+    """
+    coef = np.asarray(values, dtype=float)
+    for axis in range(4):
+        n = coef.shape[axis]
+        matrix = _periodic(n) if axis in (1, 3) else _not_a_knot(n)
+        coef = np.moveaxis(np.tensordot(matrix, coef, axes=([1], [axis])), 0, axis)
+    return np.ascontiguousarray(coef)
+
+
+@nb.njit(cache=True, error_model="numpy", nogil=True)
+def _sweep(prob, work, u, states, loads, start, tol, max_iter):
+    """Solve the film at ``states[start:]`` (rows ``(e_x, e_y, v_x, v_y)``) in order,
+    each from the state of the one before; loads into ``loads``.
+
+    Returns ``(index, status)``: the first row whose solve did not succeed (or the
+    number of rows) and its status.
+    """
+    k = np.empty((2, 2))
+    c = np.empty((2, 2))
+    out = np.empty(4)
+    for i in range(start, states.shape[0]):
+        status, _, _ = film_force(
+            prob,
+            work,
+            u,
+            states[i, 0],
+            states[i, 1],
+            states[i, 2],
+            states[i, 3],
+            tol,
+            max_iter,
+            0,
+            out,
+            k,
+            c,
+            False,
+            False,
+            _PATIENCE,
+        )
+        if status != FILM_OK:
+            return i, status
+        for o in range(4):
+            loads[i, o] = out[o]
+    return states.shape[0], FILM_OK
+
+
+#: damped Newton steps of a warm-started node solve before it is solved from scratch
+#: (a damped step moves a cavitation boundary a few cells; a nested-grid solve costs
+#: about four fine-grid steps)
+_PATIENCE = 2
+
+
+def _symmetry(kernel: FilmKernel, axes: TableAxes) -> int:
+    """Largest order ``N`` of the turns ``2 pi / N`` under which the film is invariant
+    and which map the angle and direction nodes onto themselves (1: none)."""
+    prob = kernel.problem
+    n_theta = prob.c_cell.shape[0]
+    fields = (prob.c_cell, prob.mu_cell, prob.groove >= 0, prob.u_fixed, prob.r_thf, prob.r_zf)
+    for order in (12, 8, 6, 4, 3, 2):
+        if n_theta % order or axes.n_angle % order or axes.n_direction % order:
+            continue
+        shift = n_theta // order
+        if all(np.array_equal(np.roll(f, shift, axis=0), f) for f in fields):
+            return order
+    return 1
+
+
+def _path(axes: TableAxes, n_sector: int, clearance: float, v_scale: float, half_omega: float):
+    """Node states in solve order (serpentine) and their table indices ``(i, j, p, q)``.
+
+    Only ``xi >= 0``, ``sigma >= 0`` and the angles of the first sector; at
+    ``sigma = 0`` one direction stands for all.
+    """
+    n_r, n_s, n_psi = axes.n_radius, axes.n_speed, axes.n_direction
+    index = []
+    # along each ray of u outwards and back (a half-Sommerfeld film is self-similar
+    # along a ray, so the warm start is close), then to the next direction
+    for j in range(n_sector):
+        radii = range(n_r) if j % 2 == 0 else range(n_r - 1, -1, -1)
+        for i in radii:
+            index.append((i, j, 0, 0))
+            for q in range(n_psi):
+                speeds = range(1, n_s) if q % 2 == 0 else range(n_s - 1, 0, -1)
+                index.extend((i, j, p, q) for p in speeds)
+    index = np.array(index, dtype=np.int64)
+    eps = np.tanh(axes.xi_nodes()[n_r - 1 :])[index[:, 0]]
+    phi = axes.angle_nodes()[index[:, 1]]
+    rho = axes.rho_max * axes.sigma_nodes()[n_s - 1 :][index[:, 2]] ** 2
+    psi = axes.direction_nodes()[index[:, 3]]
+    ex, ey = eps * clearance * np.cos(phi), eps * clearance * np.sin(phi)
+    ux, uy = rho * v_scale * np.cos(psi), rho * v_scale * np.sin(psi)
+    states = np.stack([ex, ey, ux - half_omega * ey, uy + half_omega * ex], axis=1)
+    return np.ascontiguousarray(states), index
+
+
+def _solve_nodes(kernel: FilmKernel, states: np.ndarray) -> tuple[np.ndarray, int]:
+    """Loads at every state of the path; returns them and the number of cold starts."""
+    loads = np.empty((states.shape[0], 4))
+    start, cold, last_cold = 0, 0, -1
+    kernel.start(states[0, :2], states[0, 2:])
+    while start < states.shape[0]:
+        stop, status = _sweep(
+            kernel.problem,
+            kernel.work,
+            kernel.state,
+            states,
+            loads,
+            start,
+            kernel.tol,
+            kernel.max_iter,
+        )
+        if stop == states.shape[0]:
+            break
+        if last_cold == stop:
+            raise RuntimeError(
+                f"build_force_table: the film solve failed (status {status}) at the node "
+                f"e = ({states[stop, 0]:.4g}, {states[stop, 1]:.4g}) m, "
+                f"v = ({states[stop, 2]:.4g}, {states[stop, 3]:.4g}) m/s, also from scratch"
+            )
+        kernel.start(states[stop, :2], states[stop, 2:])
+        cold += 1
+        last_cold = stop
+        start = stop
+    return loads, cold
+
+
+def _fill(axes: TableAxes, index: np.ndarray, loads: np.ndarray, order: int) -> np.ndarray:
+    """Node loads over the whole table from the solved part (see :func:`_path`)."""
+    n_xi, n_phi, n_sigma, n_psi = axes.shape
+    n_r, n_s = axes.n_radius, axes.n_speed
+    table = np.full((n_xi, n_phi, n_sigma, n_psi, 4), np.nan)
+    i, j, p, q = index.T
+    table[n_r - 1 + i, j, n_s - 1 + p, q] = loads
+    table[:, :, n_s - 1, :] = table[:, :, n_s - 1, :1]  # u = 0: one state
+    sector, turn_psi = n_phi // order, n_psi // order
+    alpha = 2.0 * math.pi / order
+    cos, sin = math.cos(alpha), math.sin(alpha)
+    for turn in range(1, order):
+        # turning the film by alpha turns e, u and F by alpha: phi and psi shift
+        src = np.roll(table[:, (turn - 1) * sector : turn * sector], turn_psi, axis=3)
+        dst = src.copy()
+        dst[..., 0] = cos * src[..., 0] - sin * src[..., 1]
+        dst[..., 1] = sin * src[..., 0] + cos * src[..., 1]
+        table[:, turn * sector : (turn + 1) * sector] = dst
+    # sigma < 0 mirrors sigma > 0 (rho = rho_max sigma^2); xi < 0 is xi > 0 at phi + pi
+    table[:, :, : n_s - 1] = table[:, :, n_s:][:, :, ::-1]
+    table[: n_r - 1] = np.roll(table[n_r:], n_phi // 2, axis=1)[::-1]
+    return table
+
+
+def build_force_table(
+    geometry: FilmGeometry,
+    *,
+    viscosity: float | np.ndarray,
+    omega_journal: float,
+    omega_bearing: float = 0.0,
+    cavitation: Cavitation = Cavitation.JFO,
+    grid: FilmGrid = FilmGrid(72, 16),  # noqa: B008 - frozen, so a shared default is safe
+    tol: float = 1e-8,
+    max_iter: int = 100,
+    reference_speed: float | None = None,
+    axes: TableAxes = TableAxes(),  # noqa: B008 - frozen
+) -> ForceTable:
+    """Tabulate a film's force and torques over its state space.
+
+    Parameters
+    ----------
+    geometry, viscosity, omega_journal, omega_bearing, cavitation, grid, tol, max_iter
+        The film, as for :class:`~.kernel.FilmKernel` (the operating clearance field
+        in ``geometry``, the effective viscosity field, the surface speeds, rad/s).
+    reference_speed : float, optional
+        ``omega_ref`` of the velocity unit ``c omega_ref``, rad/s; default
+        ``|omega_journal + omega_bearing|`` (needed for a film that does not rotate).
+    axes : TableAxes
+
+    Returns
+    -------
+    ForceTable
+
+    Raises
+    ------
+    RuntimeError
+        If a node's film solve fails, warm and from scratch.
+    """
+    t0 = time.perf_counter()
+    fingerprint, words = table_fingerprint(
+        geometry,
+        viscosity=viscosity,
+        omega_journal=omega_journal,
+        omega_bearing=omega_bearing,
+        cavitation=cavitation,
+        grid=grid,
+        tol=tol,
+        max_iter=max_iter,
+        reference_speed=reference_speed,
+        axes=axes,
+    )
+    omega_ref = _reference_speed(omega_journal, omega_bearing, reference_speed)
+    clearance = geometry.min_clearance(grid)
+    v_scale = clearance * omega_ref
+    kernel = FilmKernel(
+        geometry,
+        viscosity=viscosity,
+        omega_journal=omega_journal,
+        omega_bearing=omega_bearing,
+        cavitation=cavitation,
+        grid=grid,
+        tol=tol,
+        max_iter=max_iter,
+        velocity_scale=axes.rho_max * v_scale,
+    )
+    half_omega = 0.5 * (float(omega_journal) + float(omega_bearing))
+    order = _symmetry(kernel, axes)
+    states, index = _path(axes, axes.n_angle // order, clearance, v_scale, half_omega)
+    loads, cold = _solve_nodes(kernel, states)
+    node_loads = _fill(axes, index, loads, order)
+    force_scale = 2.0 * geometry.radius * geometry.length * kernel.problem.p_scale
+    torque_scale = clearance * force_scale
+    eps = np.tanh(axes.xi_nodes())
+    weight = (1.0 - eps**2) ** axes.weight_exponent
+    scaled = node_loads * weight[:, None, None, None, None]
+    scaled[..., :2] /= force_scale
+    scaled[..., 2:] /= torque_scale
+    return ForceTable(
+        axes=axes,
+        node_loads=node_loads,
+        coef=spline_coefficients(scaled),
+        clearance=clearance,
+        velocity_scale=v_scale,
+        half_omega=half_omega,
+        force_scale=force_scale,
+        torque_scale=torque_scale,
+        fingerprint=fingerprint,
+        description=words,
+        build_seconds=time.perf_counter() - t0,
+        cold_starts=cold,
+    )
+
+
+class ForceTableCache:
+    """Force tables kept in a folder, one ``.npz`` file per fingerprint.
+
+    :meth:`get_or_build` loads the table of the given inputs if the folder holds it
+    (its fingerprint checked on load) and otherwise builds and saves it, so a run-up
+    builds each film's table once and later runs reuse it.
+    """
+
+    def __init__(self, folder: str | Path) -> None:
+        self.folder = Path(folder)
+
+    def path(self, fingerprint: str) -> Path:
+        """The file of the table with this fingerprint."""
+        return self.folder / f"force-table-{fingerprint[:24]}.npz"
+
+    def get_or_build(self, geometry: FilmGeometry, **inputs) -> ForceTable:
+        """The table of ``build_force_table(geometry, **inputs)``, from disk if there."""
+        fingerprint, _ = table_fingerprint(geometry, **inputs)
+        path = self.path(fingerprint)
+        if path.exists():
+            return load_force_table(path, fingerprint=fingerprint)
+        table = build_force_table(geometry, **inputs)
+        self.folder.mkdir(parents=True, exist_ok=True)
+        # write then rename, so a reader never meets a half-written file
+        fd, tmp = tempfile.mkstemp(dir=self.folder, suffix=".npz.tmp")
+        os.close(fd)
+        table.save(tmp)
+        Path(tmp).replace(path)
+        return table
