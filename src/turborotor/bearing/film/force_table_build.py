@@ -211,7 +211,7 @@ _PATIENCE = 2
 
 def _symmetry(kernel: FilmKernel, axes: TableAxes) -> int:
     """Largest order ``N`` of the turns ``2 pi / N`` under which the film is invariant
-    and which map the angle and direction nodes onto themselves (1: none)."""
+    (to round-off) and which map the angle and direction nodes onto themselves (1: none)."""
     prob = kernel.problem
     n_theta = prob.c_cell.shape[0]
     fields = (prob.c_cell, prob.mu_cell, prob.groove >= 0, prob.u_fixed, prob.r_thf, prob.r_zf)
@@ -219,7 +219,8 @@ def _symmetry(kernel: FilmKernel, axes: TableAxes) -> int:
         if n_theta % order or axes.n_angle % order or axes.n_direction % order:
             continue
         shift = n_theta // order
-        if all(np.array_equal(np.roll(f, shift, axis=0), f) for f in fields):
+        # the edge ratios of equal grooves differ by round-off from groove to groove
+        if all(np.allclose(np.roll(f, shift, axis=0), f, rtol=1e-12, atol=0) for f in fields):
             return order
     return 1
 
