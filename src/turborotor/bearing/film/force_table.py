@@ -119,6 +119,10 @@ class TableAxes:
         Nodes of the direction ``psi`` of the relative squeeze velocity (>= 8).
     rho_max : float
         Largest relative squeeze speed ``|u| / (c omega_ref)`` of the nodes (> 0).
+    direction_stretch : float
+        ``beta`` of the direction coordinate ``chi``, ``psi - phi = chi + (beta / 2)
+        sin 2 chi``, in [0, 1): nodes ``1 / (1 - beta)`` times denser where ``u`` is
+        tangential to ``e`` than where it is radial.
     weight_exponent : float
         ``k`` of the weight ``(1 - eps^2)^k`` of the tabulated values (>= 0).
     """
@@ -129,6 +133,7 @@ class TableAxes:
     n_speed: int = 5
     n_direction: int = 16
     rho_max: float = 1.0
+    direction_stretch: float = 0.6
     weight_exponent: float = 2.0
 
     def __post_init__(self) -> None:
@@ -136,8 +141,12 @@ class TableAxes:
         _int_at_least("n_angle", self.n_angle, 8)
         _int_at_least("n_speed", self.n_speed, 3)
         _int_at_least("n_direction", self.n_direction, 8)
-        if self.n_angle % 2:
-            raise ValueError(f"TableAxes.n_angle must be even, got {self.n_angle}")
+        for name in ("n_angle", "n_direction"):
+            if getattr(self, name) % 2:
+                raise ValueError(f"TableAxes.{name} must be even, got {getattr(self, name)}")
+        beta = self.direction_stretch
+        if not (isinstance(beta, int | float) and 0.0 <= beta < 1.0):
+            raise ValueError(f"TableAxes.direction_stretch must lie in [0, 1), got {beta!r}")
         for name, low, high in (("eps_max", 0.0, EPS_LIMIT), ("rho_max", 0.0, math.inf)):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and low < value < high):
@@ -164,8 +173,10 @@ class TableAxes:
         return np.linspace(-1.0, 1.0, 2 * self.n_speed - 1)
 
     def direction_nodes(self) -> np.ndarray:
-        """Directions of the relative squeeze velocity, shape (n_direction,), rad."""
-        return np.arange(self.n_direction) * (2.0 * math.pi / self.n_direction)
+        """Directions ``psi - phi`` of the relative squeeze velocity from the position's,
+        shape (n_direction,), rad (the nodes of ``chi`` are uniform)."""
+        chi = np.arange(self.n_direction) * (2.0 * math.pi / self.n_direction)
+        return chi + 0.5 * self.direction_stretch * np.sin(2.0 * chi)
 
     @property
     def shape(self) -> tuple[int, int, int, int]:
@@ -201,6 +212,7 @@ class TableData(NamedTuple):
     xi_max: float
     xi_step: float
     rho_max: float  # largest |u| / V of the nodes
+    direction_stretch: float  # beta of chi
     clearance: float  # c, m
     velocity_scale: float  # V = c omega_ref, m/s
     half_omega: float  # (omega_j + omega_b) / 2, rad/s
@@ -272,6 +284,7 @@ class ForceTable:
             xi_max=a.xi_max,
             xi_step=2.0 * a.xi_max / (2 * a.n_radius - 2),
             rho_max=float(a.rho_max),
+            direction_stretch=float(a.direction_stretch),
             clearance=self.clearance,
             velocity_scale=self.velocity_scale,
             half_omega=self.half_omega,
@@ -495,13 +508,28 @@ def table_force(data, ex, ey, vx, vy, out, J):
     i0, out_xi = _weights((xi + data.xi_max) / data.xi_step, data.coef.shape[0] - 2, w[0], dw[0])
     j0 = _periodic_weights(phi, data.coef.shape[1], w[1], dw[1])
     p0, out_rho = _speed_weights(rho, data, w[2], dw[2])
-    q0 = _periodic_weights(psi, data.coef.shape[3], w[3], dw[3])
+    chi, dchi = _direction(psi - phi, data.direction_stretch)
+    q0 = _periodic_weights(chi, data.coef.shape[3], w[3], dw[3])
+    for d in range(4):
+        dw[3, d] *= dchi  # d / d(psi - phi)
     if status == OK and (out_xi or out_rho):
         status = EXTRAPOLATED
     acc = np.empty((5, 4))
     _contract(data.coef, i0, j0, p0, q0, w, dw, acc)
     _to_physical(data, acc, xi, eps, phi, max(rho, 1e-12), psi, clamped, out, J)
     return status
+
+
+@nb.njit(cache=True, error_model="numpy", nogil=True)
+def _direction(angle, beta):
+    """``chi`` with ``chi + (beta / 2) sin 2 chi = angle`` (Newton), and d chi / d angle."""
+    chi = angle
+    for _ in range(30):
+        g = chi + 0.5 * beta * math.sin(2.0 * chi) - angle
+        chi -= g / (1.0 + beta * math.cos(2.0 * chi))
+        if abs(g) < 1e-15:
+            break
+    return chi, 1.0 / (1.0 + beta * math.cos(2.0 * chi))
 
 
 @nb.njit(cache=True, error_model="numpy", nogil=True)
@@ -520,7 +548,8 @@ def _periodic_weights(angle, n, w, dw):
 def _to_physical(data, acc, xi, eps, phi, rho, psi, clamped, out, J):
     """Undo the weight and the scales; chain rule from table to Cartesian coordinates.
 
-    ``acc`` rows: value, d/d(xi node steps), d/d phi, d/d rho, d/d psi.
+    ``acc`` rows: value, d/d(xi node steps), d/d phi (at fixed ``psi - phi``), d/d rho,
+    d/d(psi - phi).
     """
     k2 = 2.0 * data.weight_exponent
     grow = math.cosh(xi) ** k2  # 1 / (1 - eps^2)^k
@@ -537,9 +566,9 @@ def _to_physical(data, acc, xi, eps, phi, rho, psi, clamped, out, J):
     for o in range(2):
         f = data.force_scale * grow
         d_r = f * (acc[1, o] / data.xi_step + slope * acc[0, o]) * dxi_dr
-        d_phi = f * acc[2, o]
-        d_rho = f * acc[3, o] / v  # per m/s of |u|
         d_psi = f * acc[4, o]
+        d_phi = f * acc[2, o] - d_psi  # at fixed psi
+        d_rho = f * acc[3, o] / v  # per m/s of |u|
         # dF/du (= dF/dv)
         dux = d_rho * cpsi - d_psi * spsi / (rho * v)
         duy = d_rho * spsi + d_psi * cpsi / (rho * v)

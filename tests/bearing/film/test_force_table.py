@@ -1,0 +1,270 @@
+"""The film force table against the film it tabulates, the closed forms, and itself.
+
+Error measure of a force: ``|F_table - F| / max(|F|, F_ref)``, with ``F`` from
+:func:`film_force` on the same grid and ``F_ref`` the larger of the film's wedge force
+(``eps = 0.5``, no velocity) and squeeze force (``eps = 0.5``, radial velocity
+``0.25 c omega_ref``). A relative error alone is undefined where the force passes
+through zero (a journal whirling at half speed, a film that separates); ``F_ref`` is
+the force a journal in mid-clearance meets, the scale on which a rotor's orbit
+responds. The envelope is the one a whirl reaches: ``eps <= 0.9``,
+``|v| <= 0.5 c omega_ref``, drawn uniformly over the disc of each.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from turborotor.bearing.film import (
+    Cavitation,
+    FilmGeometry,
+    FilmGrid,
+    FilmKernel,
+    Groove,
+    long_bearing_force,
+    short_bearing_force,
+)
+from turborotor.bearing.film import force_table_build as build_module
+from turborotor.bearing.film.force_table import (
+    EXTRAPOLATED,
+    INVALID,
+    OK,
+    OUTSIDE_CLEARANCE,
+    TableAxes,
+    load_force_table,
+)
+from turborotor.bearing.film.force_table_build import (
+    ForceTableCache,
+    build_force_table,
+    table_fingerprint,
+)
+from turborotor.units import rpm_to_rad_s
+
+
+def _axial(centres_deg, width_deg, length, fraction, pressure):
+    """Grooves ``width_deg`` wide over the middle ``fraction`` of the film length."""
+    z0, z1 = 0.5 * (1 - fraction) * length, 0.5 * (1 + fraction) * length
+    return tuple(
+        Groove(
+            theta_start=math.radians(c - 0.5 * width_deg),
+            theta_end=math.radians(c + 0.5 * width_deg),
+            z_start=z0,
+            z_end=z1,
+            pressure=pressure,
+        )
+        for c in centres_deg
+    )
+
+
+def case_a_inner() -> FilmGeometry:
+    """Case A's TB inner film (spec page 05): R 3 mm, L 4.3 mm, c 7.5 um; four 20 deg
+    bore grooves over the middle 3/4 of the length (the model's default) at 3 bar."""
+    length = 4.3e-3
+    grooves = _axial((45, 135, 225, 315), 20.0, length, 0.75, 3e5)
+    return FilmGeometry(radius=0.003, length=length, clearance=7.5e-6, grooves=grooves)
+
+
+def case_a_outer() -> FilmGeometry:
+    """Case A's TB outer film: R 5.46 mm, L 7 mm, c 40 um; the 140 deg half-moon casing
+    groove centred at 270 deg over the middle half of the length, at 3 bar."""
+    length = 7e-3
+    grooves = _axial((270,), 140.0, length, 0.5, 3e5)
+    return FilmGeometry(radius=5.46e-3, length=length, clearance=40e-6, grooves=grooves)
+
+
+def _inputs(film: str, rpm: float, grid: FilmGrid) -> dict:
+    """Inputs of a Case A-like film: the inner film sheared by the shaft (the ring of a
+    semi-floating bearing is pinned), the outer one a pure squeeze film, whose velocity
+    unit is ``c omega_shaft``; viscosities of a hot inner and a cooler outer film."""
+    omega = rpm_to_rad_s(rpm)
+    if film == "inner":
+        return dict(geometry=case_a_inner(), viscosity=4e-3, omega_journal=omega, grid=grid)
+    return dict(
+        geometry=case_a_outer(),
+        viscosity=6e-3,
+        omega_journal=0.0,
+        reference_speed=omega,
+        grid=grid,
+    )
+
+
+def _kernel(inputs: dict, v_unit: float) -> FilmKernel:
+    kwargs = {k: v for k, v in inputs.items() if k not in ("geometry", "reference_speed")}
+    return FilmKernel(inputs["geometry"], velocity_scale=v_unit, **kwargs)
+
+
+def _reference(kernel: FilmKernel, e, v) -> np.ndarray:
+    """``film_force`` at a state, solved from scratch (no path dependence)."""
+    kernel.start(e, v)
+    return kernel.force(e, v)
+
+
+def _envelope(rng, n, c, v_unit, eps_max=0.9, v_max=0.5):
+    eps = eps_max * np.sqrt(rng.random(n))
+    speed = v_max * np.sqrt(rng.random(n))
+    a, b = rng.random((2, n)) * 2 * math.pi
+    e = np.stack([eps * c * np.cos(a), eps * c * np.sin(a)], axis=1)
+    v = np.stack([speed * v_unit * np.cos(b), speed * v_unit * np.sin(b)], axis=1)
+    return e, v
+
+
+def _errors(table, kernel, e, v, f_ref):
+    errors = []
+    for ei, vi in zip(e, v, strict=True):
+        exact = _reference(kernel, ei, vi)[:2]
+        loads, _, status = table(ei, vi)
+        assert status == OK
+        errors.append(np.hypot(*(loads[:2] - exact)) / max(np.hypot(*exact), f_ref))
+    return np.array(errors)
+
+
+def _force_reference(kernel, c, v_unit):
+    wedge = _reference(kernel, (0.5 * c, 0.0), (0.0, 0.0))[:2]
+    squeeze = _reference(kernel, (0.5 * c, 0.0), (0.25 * v_unit, 0.0))[:2]
+    return max(np.hypot(*wedge), np.hypot(*squeeze))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("film", ["inner", "outer"])
+@pytest.mark.parametrize("rpm", [60e3, 240e3])
+def test_table_agrees_with_film_force_over_the_envelope(film, rpm):
+    """Within 1 % of ``max(|F|, F_ref)`` at 200 random states of the envelope (the
+    tier check of the transient issue), default axes, JFO, grid 72 x 16."""
+    inputs = _inputs(film, rpm, FilmGrid(72, 16))
+    table = build_force_table(**inputs)
+    c, v_unit = table.clearance, table.velocity_scale
+    kernel = _kernel(inputs, v_unit)
+    f_ref = _force_reference(kernel, c, v_unit)
+    e, v = _envelope(np.random.default_rng(7), 200, c, v_unit)
+    errors = _errors(table, kernel, e, v, f_ref)
+    worst = int(np.argmax(errors))
+    eps = np.hypot(*e[worst]) / c
+    print(
+        f"{film} {rpm:.0f} rpm: worst {errors[worst]:.4f} at eps {eps:.3f}, "
+        f"|v| {np.hypot(*v[worst]) / v_unit:.3f} c omega; median {np.median(errors):.2e}; "
+        f"build {table.build_seconds:.1f} s"
+    )
+    assert errors[worst] < 0.01
+
+
+# a small, coarse film for the fast tests: the properties below hold for any table
+SMALL_GRID = FilmGrid(36, 8)
+SMALL_AXES = TableAxes(n_radius=5, n_angle=12, n_speed=4, n_direction=12)
+
+
+@pytest.fixture(scope="module")
+def small_table():
+    inputs = _inputs("inner", 60e3, SMALL_GRID)
+    return build_force_table(**inputs, axes=SMALL_AXES), inputs
+
+
+def test_table_reproduces_its_nodes(small_table):
+    """At a node the interpolant returns the node's film_force loads (round-off; the
+    centre of the film is evaluated at eps = 1e-9, which moves its force by 1e-9 of
+    the scale)."""
+    table, _ = small_table
+    axes = table.axes
+    xi, phi = axes.xi_nodes(), axes.angle_nodes()
+    sigma, chi = axes.sigma_nodes(), axes.direction_nodes()
+    half_omega, c, v_unit = table.half_omega, table.clearance, table.velocity_scale
+    for i, j, p, q in [(6, 3, 5, 7), (8, 11, 6, 0), (4, 0, 3, 5), (1, 5, 2, 9)]:
+        eps, rho = math.tanh(xi[i]), axes.rho_max * sigma[p] ** 2
+        e = eps * c * np.array([math.cos(phi[j]), math.sin(phi[j])])
+        psi = phi[j] + chi[q]
+        u = rho * v_unit * np.array([math.cos(psi), math.sin(psi)])
+        v = u + half_omega * np.array([-e[1], e[0]])
+        loads, _, _ = table(e, v)
+        node = table.node_loads[i, j, p, q]
+        scale = np.repeat([table.force_scale, table.torque_scale], 2)
+        assert np.allclose(loads, node, rtol=1e-9, atol=1e-9 * scale)
+
+
+def test_jacobian_is_the_derivative_of_the_interpolant(small_table):
+    """J against central differences of the table (steps 1e-6 of c and of c omega: the
+    truncation error, of order step^2 times the third derivative, is below 1e-6)."""
+    table, _ = small_table
+    c, v_unit = table.clearance, table.velocity_scale
+    rng = np.random.default_rng(3)
+    e, v = _envelope(rng, 30, c, v_unit, eps_max=0.93, v_max=0.6)
+    steps = np.array([c, c, v_unit, v_unit]) * 1e-6
+    for ei, vi in zip(e, v, strict=True):
+        state = np.concatenate([ei, vi])
+        _, jac, _ = table(ei, vi)
+        fd = np.empty((2, 4))
+        for a in range(4):
+            dp, dm = state.copy(), state.copy()
+            dp[a] += steps[a]
+            dm[a] -= steps[a]
+            fd[:, a] = (table(dp[:2], dp[2:])[0][:2] - table(dm[:2], dm[2:])[0][:2]) / (
+                2 * steps[a]
+            )
+        scale = np.abs(fd).max(axis=0) + np.abs(table(ei, vi)[0][:2]).max() / np.array(
+            [c, c, v_unit, v_unit]
+        )
+        assert np.all(np.abs(jac - fd) <= 1e-5 * scale)
+
+
+def test_symmetric_film_solved_over_one_sector(small_table, monkeypatch):
+    """Four equal grooves: the table solved over a quarter and turned equals the one
+    solved everywhere (to the Newton tolerance, relative 1e-6 of the largest load)."""
+    table, inputs = small_table
+    assert build_module._symmetry(_kernel(inputs, 1.0), SMALL_AXES) == 4
+    monkeypatch.setattr(build_module, "_symmetry", lambda kernel, axes: 1)
+    full = build_force_table(**inputs, axes=SMALL_AXES)
+    for o, scale in ((slice(0, 2), table.force_scale), (slice(2, 4), table.torque_scale)):
+        diff = np.abs(full.node_loads[..., o] - table.node_loads[..., o]).max()
+        assert diff <= 1e-6 * np.abs(table.node_loads[..., o]).max()
+
+
+def test_save_load_round_trip_and_fingerprint(small_table, tmp_path):
+    table, inputs = small_table
+    path = table.save(tmp_path / "t.npz")
+    back = load_force_table(path, fingerprint=table.fingerprint)
+    assert back.axes == table.axes and back.fingerprint == table.fingerprint
+    for name in ("node_loads", "coef"):
+        assert np.array_equal(getattr(back, name), getattr(table, name))
+    for name in ("clearance", "velocity_scale", "half_omega", "force_scale", "torque_scale"):
+        assert getattr(back, name) == getattr(table, name)
+    e, v = (3e-6, -2e-6), (0.01, 0.02)
+    assert np.array_equal(back(e, v)[0], table(e, v)[0])
+    other, _ = table_fingerprint(**{**inputs, "viscosity": 4.000001e-3}, axes=SMALL_AXES)
+    assert other != table.fingerprint
+    with pytest.raises(ValueError, match="other inputs"):
+        load_force_table(path, fingerprint=other)
+
+
+def test_cache_builds_once(small_table, tmp_path, monkeypatch):
+    table, inputs = small_table
+    cache = ForceTableCache(tmp_path / "tables")
+    first = cache.get_or_build(**inputs, axes=SMALL_AXES)
+    assert cache.path(first.fingerprint).exists()
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("the cache rebuilt a table it holds")
+
+    monkeypatch.setattr(build_module, "build_force_table", refuse)
+    again = cache.get_or_build(**inputs, axes=SMALL_AXES)
+    assert np.array_equal(again.coef, first.coef)
+    assert np.array_equal(first.node_loads, table.node_loads)
+
+
+def test_out_of_table_states_are_flagged(small_table):
+    table, _ = small_table
+    c, v_unit = table.clearance, table.velocity_scale
+    inside, _, status = table((0.9 * c, 0.0), (0.0, 0.0))
+    assert status == OK
+    # just beyond eps_max: continued from the edge, flagged, continuous
+    eps_max = table.axes.eps_max
+    below, _, s0 = table(((eps_max - 1e-9) * c, 0.0), (0.0, 0.0))
+    above, _, s1 = table(((eps_max + 1e-9) * c, 0.0), (0.0, 0.0))
+    assert (s0, s1) == (OK, EXTRAPOLATED)
+    assert np.allclose(below, above, rtol=1e-6)
+    far, jac, status = table((0.0, 0.98 * c), (0.0, 0.0))
+    assert status == EXTRAPOLATED and np.all(np.isfinite(far)) and np.all(np.isfinite(jac))
+    fast, _, status = table((0.2 * c, 0.0), (3.0 * v_unit, 0.0))
+    assert status == EXTRAPOLATED and np.all(np.isfinite(fast))
+    wall, jac, status = table((1.2 * c, 0.0), (0.0, 0.0))
+    assert status == OUTSIDE_CLEARANCE and np.all(np.isfinite(wall)) and np.all(np.isfinite(jac))
+    assert np.hypot(*wall[:2]) > np.hypot(*inside[:2])
+    nan, _, status = table((math.nan, 0.0), (0.0, 0.0))
+    assert status == INVALID and np.all(np.isnan(nan))
