@@ -10,6 +10,7 @@ responds. The envelope is the one a whirl reaches: ``eps <= 0.9``,
 ``|v| <= 0.5 c omega_ref``, drawn uniformly over the disc of each.
 """
 
+import json
 import math
 
 import numpy as np
@@ -268,3 +269,98 @@ def test_out_of_table_states_are_flagged(small_table):
     assert np.hypot(*wall[:2]) > np.hypot(*inside[:2])
     nan, _, status = table((math.nan, 0.0), (0.0, 0.0))
     assert status == INVALID and np.all(np.isnan(nan))
+
+
+def _plain(l_over_d, cavitation, grid, axes):
+    """A plain film (no grooves, no supply): R 10 mm, c 20 um, 10 mPa s, 1000 rad/s."""
+    radius, clearance = 0.01, 20e-6
+    geometry = FilmGeometry(radius=radius, length=l_over_d * 2 * radius, clearance=clearance)
+    return build_force_table(
+        geometry, viscosity=0.01, omega_journal=1000.0, cavitation=cavitation, grid=grid, axes=axes
+    )
+
+
+def test_refinement_error_falls_at_fourth_order():
+    """A full (Sommerfeld) film is smooth in the state, so the tensor cubic spline's
+    error falls as h^4 when every node spacing halves; the observed order of the rms
+    error over 100 states of the envelope must exceed 3 (measured: about 4.5)."""
+    grid = FilmGrid(36, 8)
+    rms = []
+    for n_radius, n_angle in ((3, 12), (5, 24), (9, 48)):
+        axes = TableAxes(n_radius=n_radius, n_angle=n_angle, n_speed=3, n_direction=n_angle)
+        table = _plain(0.5, Cavitation.NONE, grid, axes)
+        kernel = FilmKernel(
+            FilmGeometry(radius=0.01, length=0.01, clearance=20e-6),
+            viscosity=0.01,
+            omega_journal=1000.0,
+            cavitation=Cavitation.NONE,
+            grid=grid,
+        )
+        c, v_unit = table.clearance, table.velocity_scale
+        f_ref = _force_reference(kernel, c, v_unit)
+        e, v = _envelope(np.random.default_rng(5), 100, c, v_unit)
+        rms.append(float(np.sqrt(np.mean(_errors(table, kernel, e, v, f_ref) ** 2))))
+    orders = np.log2(np.array(rms[:-1]) / np.array(rms[1:]))
+    print(f"rms errors {rms}, observed orders {orders}")
+    assert orders[-1] > 3.0
+    assert rms[-1] < 1e-4
+
+
+def _short_error(table, rng, n=40):
+    """Median of ``|F_table - F_short| / max(|F_short|, W_s / 2)`` over ``eps <= 0.8``,
+    ``|v| <= 0.3 c omega``; ``W_s = mu omega R L^3 / c^2`` the short-bearing unit."""
+    radius, c, mu, omega = 0.01, 20e-6, 0.01, 1000.0
+    length = float(json.loads(table.description)["length"])
+    unit = mu * omega * radius * length**3 / c**2
+    e, v = _envelope(rng, n, c, c * omega, eps_max=0.8, v_max=0.3)
+    errors = []
+    for ei, vi in zip(e, v, strict=True):
+        exact = short_bearing_force(
+            radius=radius,
+            length=length,
+            clearance=c,
+            viscosity=mu,
+            omega=omega,
+            eccentricity=tuple(ei),
+            velocity=tuple(vi),
+        )
+        errors.append(np.hypot(*(table(ei, vi)[0][:2] - exact)) / max(np.hypot(*exact), unit / 2))
+    return float(np.median(errors))
+
+
+def test_short_bearing_limit():
+    """Half-Sommerfeld, no grooves: as L/D falls from 1/4 to 1/8 the table approaches the
+    short-bearing (Ocvirk) force with squeeze, whose neglected circumferential flow is
+    of relative order (L/D)^2 (measured medians 4.0 % and 1.3 %; the rest at 1/8 is the
+    120-cell grid's and the table's own error)."""
+    axes = TableAxes(n_radius=6, n_angle=24, n_speed=3, n_direction=24)
+    grid = FilmGrid(120, 8)
+    errors = [
+        _short_error(_plain(ld, Cavitation.HALF_SOMMERFELD, grid, axes), np.random.default_rng(2))
+        for ld in (0.25, 0.125)
+    ]
+    assert errors[1] < 0.5 * errors[0]
+    assert errors[1] < 0.02
+
+
+def test_long_bearing_limit():
+    """Half-Sommerfeld, no grooves, no velocity: the table's radial and tangential force
+    approach the long-bearing (Sommerfeld, Gumbel) force per length times L as L/D
+    grows, the end leakage (relative order D/L) halving the gap per doubling of L/D
+    (measured at eps 0.6: 55 %, 31 %, 15 % radial)."""
+    axes = TableAxes(n_radius=6, n_angle=24, n_speed=3, n_direction=24)
+    grid = FilmGrid.segments(72, breaks=(0.1, 0.9), cells=(5, 6, 5))
+    gaps = []
+    for ld in (1.0, 2.0, 4.0):
+        table = _plain(ld, Cavitation.HALF_SOMMERFELD, grid, axes)
+        radius, c, length = 0.01, 20e-6, ld * 0.02
+        unit = 0.01 * 1000.0 * radius**3 / c**2 * length
+        gap = []
+        for eps in (0.3, 0.6, 0.8):
+            f_r, f_t = long_bearing_force(eps, half=True)
+            force = table((eps * c, 0.0), (0.0, 0.0))[0][:2]  # radial +x, rotation +y
+            gap.append(np.abs(1.0 - force / (unit * np.array([-f_r, f_t]))))
+        gaps.append(np.max(gap))
+    print(f"largest relative gap to the long bearing at L/D 1, 2, 4: {gaps}")
+    assert gaps[1] < 0.7 * gaps[0] and gaps[2] < 0.7 * gaps[1]
+    assert gaps[2] < 0.25

@@ -167,17 +167,17 @@ def spline_coefficients(values: np.ndarray) -> np.ndarray:
 
 
 @nb.njit(cache=True, error_model="numpy", nogil=True)
-def _sweep(prob, work, u, states, loads, start, tol, max_iter):
-    """Solve the film at ``states[start:]`` (rows ``(e_x, e_y, v_x, v_y)``) in order,
-    each from the state of the one before; loads into ``loads``.
+def _sweep(prob, work, u, states, loads, start, stop, tol, max_iter, patience):
+    """Solve the film at ``states[start:stop]`` (rows ``(e_x, e_y, v_x, v_y)``) in
+    order, each from the state of the one before; loads into ``loads``.
 
-    Returns ``(index, status)``: the first row whose solve did not succeed (or the
-    number of rows) and its status.
+    Returns ``(index, status)``: the first row whose solve did not succeed (or
+    ``stop``) and its status.
     """
     k = np.empty((2, 2))
     c = np.empty((2, 2))
     out = np.empty(4)
-    for i in range(start, states.shape[0]):
+    for i in range(start, stop):
         status, _, _ = film_force(
             prob,
             work,
@@ -194,13 +194,13 @@ def _sweep(prob, work, u, states, loads, start, tol, max_iter):
             c,
             False,
             False,
-            _PATIENCE,
+            patience,
         )
         if status != FILM_OK:
             return i, status
         for o in range(4):
             loads[i, o] = out[o]
-    return states.shape[0], FILM_OK
+    return stop, FILM_OK
 
 
 #: damped Newton steps of a warm-started node solve before it is solved from scratch
@@ -254,33 +254,30 @@ def _path(axes: TableAxes, n_sector: int, clearance: float, v_scale: float, half
 
 
 def _solve_nodes(kernel: FilmKernel, states: np.ndarray) -> tuple[np.ndarray, int]:
-    """Loads at every state of the path; returns them and the number of cold starts."""
-    loads = np.empty((states.shape[0], 4))
-    start, cold, last_cold = 0, 0, -1
+    """Loads at every state of the path; returns them and the number of cold starts.
+
+    A node whose warm start stalls is solved from scratch (nested grids), then
+    finished without a limit on damped steps and with four times the steps.
+    """
+    n = states.shape[0]
+    loads = np.empty((n, 4))
+    start, cold = 0, 0
+    args = (kernel.problem, kernel.work, kernel.state, states, loads)
     kernel.start(states[0, :2], states[0, 2:])
-    while start < states.shape[0]:
-        stop, status = _sweep(
-            kernel.problem,
-            kernel.work,
-            kernel.state,
-            states,
-            loads,
-            start,
-            kernel.tol,
-            kernel.max_iter,
-        )
-        if stop == states.shape[0]:
+    while start < n:
+        stop, status = _sweep(*args, start, n, kernel.tol, kernel.max_iter, _PATIENCE)
+        if stop == n:
             break
-        if last_cold == stop:
+        kernel.start(states[stop, :2], states[stop, 2:])
+        cold += 1
+        _, status = _sweep(*args, stop, stop + 1, kernel.tol, 4 * kernel.max_iter, -1)
+        if status != FILM_OK:
             raise RuntimeError(
                 f"build_force_table: the film solve failed (status {status}) at the node "
                 f"e = ({states[stop, 0]:.4g}, {states[stop, 1]:.4g}) m, "
                 f"v = ({states[stop, 2]:.4g}, {states[stop, 3]:.4g}) m/s, also from scratch"
             )
-        kernel.start(states[stop, :2], states[stop, 2:])
-        cold += 1
-        last_cold = stop
-        start = stop
+        start = stop + 1
     return loads, cold
 
 
