@@ -79,14 +79,14 @@ def _inputs(film: str, rpm: float, grid: FilmGrid) -> dict:
     unit is ``c omega_shaft``; viscosities of a hot inner and a cooler outer film."""
     omega = rpm_to_rad_s(rpm)
     if film == "inner":
-        return dict(geometry=case_a_inner(), viscosity=4e-3, omega_journal=omega, grid=grid)
-    return dict(
-        geometry=case_a_outer(),
-        viscosity=6e-3,
-        omega_journal=0.0,
-        reference_speed=omega,
-        grid=grid,
-    )
+        return {"geometry": case_a_inner(), "viscosity": 4e-3, "omega_journal": omega, "grid": grid}
+    return {
+        "geometry": case_a_outer(),
+        "viscosity": 6e-3,
+        "omega_journal": 0.0,
+        "reference_speed": omega,
+        "grid": grid,
+    }
 
 
 def _kernel(inputs: dict, v_unit: float) -> FilmKernel:
@@ -212,7 +212,7 @@ def test_symmetric_film_solved_over_one_sector(small_table, monkeypatch):
     assert build_module._symmetry(_kernel(inputs, 1.0), SMALL_AXES) == 4
     monkeypatch.setattr(build_module, "_symmetry", lambda kernel, axes: 1)
     full = build_force_table(**inputs, axes=SMALL_AXES)
-    for o, scale in ((slice(0, 2), table.force_scale), (slice(2, 4), table.torque_scale)):
+    for o in (slice(0, 2), slice(2, 4)):
         diff = np.abs(full.node_loads[..., o] - table.node_loads[..., o]).max()
         assert diff <= 1e-6 * np.abs(table.node_loads[..., o]).max()
 
@@ -221,7 +221,8 @@ def test_save_load_round_trip_and_fingerprint(small_table, tmp_path):
     table, inputs = small_table
     path = table.save(tmp_path / "t.npz")
     back = load_force_table(path, fingerprint=table.fingerprint)
-    assert back.axes == table.axes and back.fingerprint == table.fingerprint
+    assert back.axes == table.axes
+    assert back.fingerprint == table.fingerprint
     for name in ("node_loads", "coef"):
         assert np.array_equal(getattr(back, name), getattr(table, name))
     for name in ("clearance", "velocity_scale", "half_omega", "force_scale", "torque_scale"):
@@ -261,14 +262,20 @@ def test_out_of_table_states_are_flagged(small_table):
     assert (s0, s1) == (OK, EXTRAPOLATED)
     assert np.allclose(below, above, rtol=1e-6)
     far, jac, status = table((0.0, 0.98 * c), (0.0, 0.0))
-    assert status == EXTRAPOLATED and np.all(np.isfinite(far)) and np.all(np.isfinite(jac))
+    assert status == EXTRAPOLATED
+    assert np.all(np.isfinite(far))
+    assert np.all(np.isfinite(jac))
     fast, _, status = table((0.2 * c, 0.0), (3.0 * v_unit, 0.0))
-    assert status == EXTRAPOLATED and np.all(np.isfinite(fast))
+    assert status == EXTRAPOLATED
+    assert np.all(np.isfinite(fast))
     wall, jac, status = table((1.2 * c, 0.0), (0.0, 0.0))
-    assert status == OUTSIDE_CLEARANCE and np.all(np.isfinite(wall)) and np.all(np.isfinite(jac))
+    assert status == OUTSIDE_CLEARANCE
+    assert np.all(np.isfinite(wall))
+    assert np.all(np.isfinite(jac))
     assert np.hypot(*wall[:2]) > np.hypot(*inside[:2])
     nan, _, status = table((math.nan, 0.0), (0.0, 0.0))
-    assert status == INVALID and np.all(np.isnan(nan))
+    assert status == INVALID
+    assert np.all(np.isnan(nan))
 
 
 def _plain(l_over_d, cavitation, grid, axes):
@@ -362,5 +369,6 @@ def test_long_bearing_limit():
             gap.append(np.abs(1.0 - force / (unit * np.array([-f_r, f_t]))))
         gaps.append(np.max(gap))
     print(f"largest relative gap to the long bearing at L/D 1, 2, 4: {gaps}")
-    assert gaps[1] < 0.7 * gaps[0] and gaps[2] < 0.7 * gaps[1]
+    assert gaps[1] < 0.7 * gaps[0]
+    assert gaps[2] < 0.7 * gaps[1]
     assert gaps[2] < 0.25

@@ -19,6 +19,11 @@ module             contents
                    evaluation (kinematics, Newton, coefficients, loads)
 ``kernel``         :class:`FilmKernel`: warm-started forces and Jacobians for
                    time integration
+``force_table``    :class:`ForceTable`, :class:`TableAxes`, compiled
+                   :func:`table_force`: the film's force, torques and Jacobian
+                   interpolated from a precomputed table (tensor cubic B-splines)
+``force_table_build``  :func:`build_force_table` and :class:`ForceTableCache`:
+                   node solves, spline coefficients, tables cached on disk
 ``reference``      readable NumPy/SciPy version of the scheme, for the tests
 ``closed_form``    short-bearing (Ocvirk) and long-bearing (Sommerfeld) formulas
 =================  ==============================================================
@@ -35,6 +40,14 @@ from turborotor.bearing.film.closed_form import (
 )
 from turborotor.bearing.film.coefficients import line_of_centres_stiffness
 from turborotor.bearing.film.force import film_force, with_speeds
+from turborotor.bearing.film.force_table import (
+    ForceTable,
+    TableAxes,
+    TableData,
+    load_force_table,
+    table_force,
+)
+from turborotor.bearing.film.force_table_build import ForceTableCache, build_force_table
 from turborotor.bearing.film.geometry import FilmGeometry, Groove
 from turborotor.bearing.film.grid import FilmGrid
 from turborotor.bearing.film.kernel import FilmKernel
@@ -48,13 +61,20 @@ __all__ = [
     "FilmGrid",
     "FilmKernel",
     "FilmSolution",
+    "ForceTable",
+    "ForceTableCache",
     "Groove",
+    "TableAxes",
+    "TableData",
+    "build_force_table",
     "film_force",
     "line_of_centres_stiffness",
+    "load_force_table",
     "long_bearing_force",
     "short_bearing_attitude",
     "short_bearing_force",
     "short_bearing_load",
     "solve_film",
+    "table_force",
     "with_speeds",
 ]

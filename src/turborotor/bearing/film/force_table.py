@@ -373,7 +373,7 @@ def _weights(s, n, w, dw):
         shift, s, outside = s, 0.0, True
     elif s > n - 1.0:
         shift, s, outside = s - (n - 1.0), n - 1.0, True
-    i = min(int(math.floor(s)), n - 2)
+    i = min(int(s), n - 2)
     t = s - i
     _basis(t, w, dw)
     if outside:
@@ -409,7 +409,7 @@ def _speed_weights(rho, data, w, dw):
     outside = rho > data.rho_max
     sigma = 1.0 if outside else math.sqrt(rho / data.rho_max)
     s = (sigma + 1.0) / step
-    i = min(int(math.floor(s)), n - 2)
+    i = min(int(s), n - 2)
     _basis(s - i, w, dw)
     dsdrho = 1.0 / (step * 2.0 * sigma * data.rho_max)
     for q in range(4):
@@ -537,7 +537,7 @@ def _periodic_weights(angle, n, w, dw):
     """Weights of a periodic axis of ``n`` nodes at ``angle``, d/d angle; returns the cell."""
     step = 2.0 * math.pi / n
     s = (angle % (2.0 * math.pi)) / step
-    j = int(math.floor(s))
+    j = int(s)
     _basis(s - j, w, dw)
     for q in range(4):
         dw[q] /= step
