@@ -127,13 +127,13 @@ class TableAxes:
         ``k`` of the weight ``(1 - eps^2)^k`` of the tabulated values (>= 0).
     """
 
-    n_radius: int = 8
+    n_radius: int = 7
     eps_max: float = 0.95
-    n_angle: int = 24
-    n_speed: int = 5
-    n_direction: int = 16
+    n_angle: int = 40
+    n_speed: int = 4
+    n_direction: int = 36
     rho_max: float = 1.0
-    direction_stretch: float = 0.6
+    direction_stretch: float = 0.7
     weight_exponent: float = 2.0
 
     def __post_init__(self) -> None:

@@ -253,32 +253,76 @@ def _path(axes: TableAxes, n_sector: int, clearance: float, v_scale: float, half
     return np.ascontiguousarray(states), index
 
 
-def _solve_nodes(kernel: FilmKernel, states: np.ndarray) -> tuple[np.ndarray, int]:
-    """Loads at every state of the path; returns them and the number of cold starts.
+def _anchors(index: np.ndarray) -> np.ndarray:
+    """For each node of the path, the row of the node at its position with ``u = 0``."""
+    anchors = np.empty(len(index), dtype=np.int64)
+    last = -1
+    for row, (_, _, p, _) in enumerate(index):
+        if p == 0:
+            last = row
+        anchors[row] = last
+    return anchors
 
-    A node whose warm start stalls is solved from scratch (nested grids), then
-    finished without a limit on damped steps and with four times the steps.
+
+def _solve_nodes(kernel: FilmKernel, states: np.ndarray, anchors: np.ndarray):
+    """Loads at every state of the path; returns them and the number of rescued nodes.
+
+    A node whose warm start stalls is solved from scratch (nested grids) and finished
+    without a limit on damped steps; if that fails too, it is reached by continuation
+    from the node before it and then from its anchor (``anchors[i]``: the node at the
+    same position with ``u = 0``), in ever smaller steps of the state.
     """
     n = states.shape[0]
     loads = np.empty((n, 4))
-    start, cold = 0, 0
-    args = (kernel.problem, kernel.work, kernel.state, states, loads)
+    start, rescued = 0, 0
     kernel.start(states[0, :2], states[0, 2:])
     while start < n:
-        stop, status = _sweep(*args, start, n, kernel.tol, kernel.max_iter, _PATIENCE)
+        stop, status = _sweep(
+            kernel.problem, kernel.work, kernel.state, states, loads, start, n,
+            kernel.tol, kernel.max_iter, _PATIENCE,
+        )  # fmt: skip
         if stop == n:
             break
-        kernel.start(states[stop, :2], states[stop, 2:])
-        cold += 1
-        _, status = _sweep(*args, stop, stop + 1, kernel.tol, 4 * kernel.max_iter, -1)
-        if status != FILM_OK:
+        rescued += 1
+        if not _rescue(kernel, states, loads, stop, (stop - 1, int(anchors[stop]))):
             raise RuntimeError(
                 f"build_force_table: the film solve failed (status {status}) at the node "
                 f"e = ({states[stop, 0]:.4g}, {states[stop, 1]:.4g}) m, "
-                f"v = ({states[stop, 2]:.4g}, {states[stop, 3]:.4g}) m/s, also from scratch"
+                f"v = ({states[stop, 2]:.4g}, {states[stop, 3]:.4g}) m/s, also from scratch "
+                f"and by continuation from its neighbours"
             )
         start = stop + 1
-    return loads, cold
+    return loads, rescued
+
+
+def _rescue(kernel: FilmKernel, states, loads, i: int, neighbours) -> bool:
+    """Solve node ``i`` from scratch, or by continuation from a neighbour; loads[i]."""
+    kernel.start(states[i, :2], states[i, 2:])
+    if _finish(kernel, states[i : i + 1], loads[i : i + 1]):
+        return True
+    for anchor in neighbours:
+        if anchor < 0 or anchor == i:
+            continue
+        for substeps in (8, 32):
+            kernel.start(states[anchor, :2], states[anchor, 2:])
+            path = states[anchor] + np.linspace(0.0, 1.0, substeps + 1)[1:, None] * (
+                states[i] - states[anchor]
+            )
+            through = np.empty((substeps, 4))
+            if _finish(kernel, np.ascontiguousarray(path), through):
+                loads[i] = through[-1]
+                return True
+    return False
+
+
+def _finish(kernel: FilmKernel, states: np.ndarray, loads: np.ndarray) -> bool:
+    """Solve along ``states`` from the kernel's state, no limit on damped steps."""
+    n = states.shape[0]
+    stop, _ = _sweep(
+        kernel.problem, kernel.work, kernel.state, states, loads, 0, n,
+        kernel.tol, 4 * kernel.max_iter, -1,
+    )  # fmt: skip
+    return stop == n
 
 
 def _fill(axes: TableAxes, index: np.ndarray, loads: np.ndarray, order: int) -> np.ndarray:
@@ -371,7 +415,8 @@ def build_force_table(
     half_omega = 0.5 * (float(omega_journal) + float(omega_bearing))
     order = _symmetry(kernel, axes)
     states, index = _path(axes, axes.n_angle // order, clearance, v_scale, half_omega)
-    loads, cold = _solve_nodes(kernel, states)
+    anchors = _anchors(index)
+    loads, cold = _solve_nodes(kernel, states, anchors)
     node_loads = _fill(axes, index, loads, order)
     force_scale = 2.0 * geometry.radius * geometry.length * kernel.problem.p_scale
     torque_scale = clearance * force_scale
