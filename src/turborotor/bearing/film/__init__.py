@@ -46,6 +46,7 @@ from turborotor.bearing.film.force_table import (
     TableData,
     load_force_table,
     table_force,
+    table_forces,
 )
 from turborotor.bearing.film.force_table_build import ForceTableCache, build_force_table
 from turborotor.bearing.film.geometry import FilmGeometry, Groove
@@ -76,5 +77,6 @@ __all__ = [
     "short_bearing_load",
     "solve_film",
     "table_force",
+    "table_forces",
     "with_speeds",
 ]

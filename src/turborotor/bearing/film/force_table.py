@@ -91,6 +91,7 @@ __all__ = [
     "TableData",
     "load_force_table",
     "table_force",
+    "table_forces",
 ]
 
 #: status codes of :func:`table_force`
@@ -120,9 +121,10 @@ class TableAxes:
     rho_max : float
         Largest relative squeeze speed ``|u| / (c omega_ref)`` of the nodes (> 0).
     direction_stretch : float
-        ``beta`` of the direction coordinate ``chi``, ``psi - phi = chi + (beta / 2)
-        sin 2 chi``, in [0, 1): nodes ``1 / (1 - beta)`` times denser where ``u`` is
-        tangential to ``e`` than where it is radial.
+        ``beta_0`` of the direction coordinate ``chi``,
+        ``psi = chi + (beta / 2) sin 2 (chi - phi)`` with ``beta = beta_0 eps^2``, in
+        [0, 1): towards the wall the nodes are up to ``1 / (1 - beta_0)`` times denser
+        where ``u`` is tangential to ``e`` than where it is radial.
     weight_exponent : float
         ``k`` of the weight ``(1 - eps^2)^k`` of the tabulated values (>= 0).
     """
@@ -173,10 +175,13 @@ class TableAxes:
         return np.linspace(-1.0, 1.0, 2 * self.n_speed - 1)
 
     def direction_nodes(self) -> np.ndarray:
-        """Directions ``psi - phi`` of the relative squeeze velocity from the position's,
-        shape (n_direction,), rad (the nodes of ``chi`` are uniform)."""
-        chi = np.arange(self.n_direction) * (2.0 * math.pi / self.n_direction)
-        return chi + 0.5 * self.direction_stretch * np.sin(2.0 * chi)
+        """Nodes of the direction coordinate ``chi``, shape (n_direction,), rad."""
+        return np.arange(self.n_direction) * (2.0 * math.pi / self.n_direction)
+
+    def direction(self, chi, phi, eps):
+        """Direction ``psi`` of ``u`` at ``chi`` for the position ``(eps, phi)``, rad."""
+        beta = self.direction_stretch * np.asarray(eps) ** 2
+        return chi + 0.5 * beta * np.sin(2.0 * (chi - phi))
 
     @property
     def shape(self) -> tuple[int, int, int, int]:
@@ -508,15 +513,17 @@ def table_force(data, ex, ey, vx, vy, out, J):
     i0, out_xi = _weights((xi + data.xi_max) / data.xi_step, data.coef.shape[0] - 2, w[0], dw[0])
     j0 = _periodic_weights(phi, data.coef.shape[1], w[1], dw[1])
     p0, out_rho = _speed_weights(rho, data, w[2], dw[2])
-    chi, dchi = _direction(psi - phi, data.direction_stretch)
-    q0 = _periodic_weights(chi, data.coef.shape[3], w[3], dw[3])
-    for d in range(4):
-        dw[3, d] *= dchi  # d / d(psi - phi)
+    beta = data.direction_stretch * eps * eps
+    y, dchi = _direction(psi - phi, beta)
+    q0 = _periodic_weights(y + phi, data.coef.shape[3], w[3], dw[3])
+    # d chi / d xi at fixed psi and phi (beta = beta_0 tanh^2 xi)
+    dbeta = 2.0 * data.direction_stretch * eps * (1.0 - eps * eps)
+    chain = (dchi, -0.5 * dbeta * math.sin(2.0 * y) * dchi)
     if status == OK and (out_xi or out_rho):
         status = EXTRAPOLATED
     acc = np.empty((5, 4))
     _contract(data.coef, i0, j0, p0, q0, w, dw, acc)
-    _to_physical(data, acc, xi, eps, phi, max(rho, 1e-12), psi, clamped, out, J)
+    _to_physical(data, acc, chain, xi, eps, phi, max(rho, 1e-12), psi, clamped, out, J)
     return status
 
 
@@ -545,11 +552,12 @@ def _periodic_weights(angle, n, w, dw):
 
 
 @nb.njit(cache=True, error_model="numpy", nogil=True)
-def _to_physical(data, acc, xi, eps, phi, rho, psi, clamped, out, J):
+def _to_physical(data, acc, chain, xi, eps, phi, rho, psi, clamped, out, J):
     """Undo the weight and the scales; chain rule from table to Cartesian coordinates.
 
-    ``acc`` rows: value, d/d(xi node steps), d/d phi (at fixed ``psi - phi``), d/d rho,
-    d/d(psi - phi).
+    ``acc`` rows: value, d/d(xi node steps), d/d phi, d/d rho, d/d chi (each at fixed
+    other table coordinates); ``chain``: ``d chi / d psi`` and ``d chi / d xi`` (and
+    ``d chi / d phi = 1 - d chi / d psi``).
     """
     k2 = 2.0 * data.weight_exponent
     grow = math.cosh(xi) ** k2  # 1 / (1 - eps^2)^k
@@ -565,9 +573,11 @@ def _to_physical(data, acc, xi, eps, phi, rho, psi, clamped, out, J):
     v = data.velocity_scale
     for o in range(2):
         f = data.force_scale * grow
-        d_r = f * (acc[1, o] / data.xi_step + slope * acc[0, o]) * dxi_dr
-        d_psi = f * acc[4, o]
-        d_phi = f * acc[2, o] - d_psi  # at fixed psi
+        d_chi = f * acc[4, o]
+        d_xi = f * (acc[1, o] / data.xi_step + slope * acc[0, o]) + d_chi * chain[1]
+        d_r = d_xi * dxi_dr
+        d_psi = d_chi * chain[0]
+        d_phi = f * acc[2, o] + d_chi * (1.0 - chain[0])  # at fixed psi
         d_rho = f * acc[3, o] / v  # per m/s of |u|
         # dF/du (= dF/dv)
         dux = d_rho * cpsi - d_psi * spsi / (rho * v)
@@ -577,3 +587,16 @@ def _to_physical(data, acc, xi, eps, phi, rho, psi, clamped, out, J):
         # dF/de at fixed v: at fixed u, plus u's dependence on e
         J[o, 0] = d_r * cos - d_phi * sin / r - data.half_omega * duy
         J[o, 1] = d_r * sin + d_phi * cos / r + data.half_omega * dux
+
+
+@nb.njit(cache=True, error_model="numpy", nogil=True)
+def table_forces(data, states, out, J, status):
+    """:func:`table_force` over a batch of states (a sampled orbit, many rotor variants).
+
+    ``states`` (N, 4) rows ``(e_x, e_y, v_x, v_y)``; outputs ``out`` (N, 4), ``J``
+    (N, 2, 4) and ``status`` (N,) int, as :func:`table_force` per row.
+    """
+    for i in range(states.shape[0]):
+        status[i] = table_force(
+            data, states[i, 0], states[i, 1], states[i, 2], states[i, 3], out[i], J[i]
+        )

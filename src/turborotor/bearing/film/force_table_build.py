@@ -211,12 +211,13 @@ _PATIENCE = 2
 
 def _symmetry(kernel: FilmKernel, axes: TableAxes) -> int:
     """Largest order ``N`` of the turns ``2 pi / N`` under which the film is invariant
-    (to round-off) and which map the angle nodes onto themselves (1: none)."""
+    (to round-off) and which map the angle and direction nodes onto themselves (1:
+    none)."""
     prob = kernel.problem
     n_theta = prob.c_cell.shape[0]
     fields = (prob.c_cell, prob.mu_cell, prob.groove >= 0, prob.u_fixed, prob.r_thf, prob.r_zf)
     for order in (12, 8, 6, 4, 3, 2):
-        if n_theta % order or axes.n_angle % order:
+        if n_theta % order or axes.n_angle % order or axes.n_direction % order:
             continue
         shift = n_theta // order
         # the edge ratios of equal grooves differ by round-off from groove to groove
@@ -246,7 +247,7 @@ def _path(axes: TableAxes, n_sector: int, clearance: float, v_scale: float, half
     eps = np.tanh(axes.xi_nodes()[n_r - 1 :])[index[:, 0]]
     phi = axes.angle_nodes()[index[:, 1]]
     rho = axes.rho_max * axes.sigma_nodes()[n_s - 1 :][index[:, 2]] ** 2
-    psi = phi + axes.direction_nodes()[index[:, 3]]
+    psi = axes.direction(axes.direction_nodes()[index[:, 3]], phi, eps)
     ex, ey = eps * clearance * np.cos(phi), eps * clearance * np.sin(phi)
     ux, uy = rho * v_scale * np.cos(psi), rho * v_scale * np.sin(psi)
     states = np.stack([ex, ey, ux - half_omega * ey, uy + half_omega * ex], axis=1)
@@ -333,21 +334,20 @@ def _fill(axes: TableAxes, index: np.ndarray, loads: np.ndarray, order: int) -> 
     i, j, p, q = index.T
     table[n_r - 1 + i, j, n_s - 1 + p, q] = loads
     table[:, :, n_s - 1, :] = table[:, :, n_s - 1, :1]  # u = 0: one state
-    sector = n_phi // order
+    sector, turn_psi = n_phi // order, n_psi // order
     alpha = 2.0 * math.pi / order
     cos, sin = math.cos(alpha), math.sin(alpha)
     for turn in range(1, order):
-        # turning the film by alpha turns e, u and F by alpha: phi shifts (psi - phi stays)
-        src = table[:, (turn - 1) * sector : turn * sector]
+        # turning the film by alpha turns e, u and F by alpha: phi and chi shift
+        src = np.roll(table[:, (turn - 1) * sector : turn * sector], turn_psi, axis=3)
         dst = src.copy()
         dst[..., 0] = cos * src[..., 0] - sin * src[..., 1]
         dst[..., 1] = sin * src[..., 0] + cos * src[..., 1]
         table[:, turn * sector : (turn + 1) * sector] = dst
-    # sigma < 0 mirrors sigma > 0 (rho = rho_max sigma^2); xi < 0 is xi > 0 at phi + pi,
-    # where psi - phi is pi less
+    # sigma < 0 mirrors sigma > 0 (rho = rho_max sigma^2); xi < 0 is xi > 0 at phi + pi
+    # (the stretch of chi has the period pi in phi)
     table[:, :, : n_s - 1] = table[:, :, n_s:][:, :, ::-1]
-    turned = np.roll(np.roll(table[n_r:], -(n_phi // 2), axis=1), n_psi // 2, axis=3)
-    table[: n_r - 1] = turned[::-1]
+    table[: n_r - 1] = np.roll(table[n_r:], -(n_phi // 2), axis=1)[::-1]
     return table
 
 
