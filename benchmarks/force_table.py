@@ -131,14 +131,15 @@ def main() -> None:
         for rpm in (60e3, 240e3):
             inputs = _inputs(film, rpm, GRID)
             table = build_force_table(**inputs)
-            cold = table.build_seconds
-            table = build_force_table(**inputs)
-            label = "first in process" if first else "first"
-            first = False
             print(f"\n{film} film, {rpm / 1e3:.0f} krpm: {table.axes}")
+            if first:  # compilation (with an empty numba cache) is in the first build
+                cold = table.build_seconds
+                table = build_force_table(**inputs)
+                print(f"  build: first in process {cold:.1f} s", end="; ")
+            first = False
             print(
-                f"  build: {label} {cold:.1f} s, warm {table.build_seconds:.1f} s "
-                f"({table.cold_starts} nodes solved from scratch)"
+                f"  build {table.build_seconds:.1f} s ({table.cold_starts} nodes rescued "
+                f"from scratch or by continuation)"
             )
             rate_t, rate_f, rate_fj = _evaluations(table, inputs)
             print(

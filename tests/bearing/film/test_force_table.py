@@ -396,3 +396,20 @@ def test_batch_equals_single_calls(small_table):
         assert np.array_equal(jac[i], j_i)
         assert status[i] == s_i
     assert set(status) >= {OK, EXTRAPOLATED, OUTSIDE_CLEARANCE}
+
+
+def test_jacobian_is_continuous_through_the_centre(small_table):
+    """Approaching the film centre from four directions, the Jacobian tends to one
+    matrix: the position angle drops out of the interpolant at eps = 0 (the direction
+    coordinate is absolute there), so ``dF/dphi / r`` stays finite. Spread within 10 %
+    of the largest entry of each column (measured up to 7 % on this coarse table, the
+    interpolation error of the mixed derivative; the 1/r blow-up it guards against was
+    a factor of 100)."""
+    table, _ = small_table
+    c, v_unit = table.clearance, table.velocity_scale
+    v = (0.1 * v_unit, 0.05 * v_unit)
+    jacs = np.array(
+        [table(1e-4 * c * np.array([math.cos(a), math.sin(a)]), v)[1] for a in (0, 1, 2.5, 4)]
+    )
+    spread = (jacs.max(axis=0) - jacs.min(axis=0)) / np.abs(jacs).max(axis=(0, 1))
+    assert np.all(spread < 0.1)

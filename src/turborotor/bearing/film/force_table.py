@@ -30,7 +30,8 @@ coordinates follow that structure,
     \xi = \operatorname{artanh}\varepsilon, \quad \varepsilon = |e| / c, \qquad
     \phi = \operatorname{atan2}(e_y, e_x), \qquad
     \sigma = \sqrt{\rho / \rho_{max}}, \quad \rho = |\mathbf{u}| / V, \qquad
-    \psi = \operatorname{atan2}(u_y, u_x),
+    \psi = \operatorname{atan2}(u_y, u_x) = \chi + \frac{\beta}{2} \sin 2(\chi - \phi),
+    \quad \beta = \beta_0 \varepsilon^2,
 
 with ``c`` the smallest clearance of the film (every node lies inside the film
 everywhere), ``V = c omega_ref`` and ``omega_ref = |Omega|`` (or a reference speed
@@ -38,19 +39,23 @@ for a film that does not rotate, the pinned ring's outer film). ``xi`` clusters 
 nodes towards the wall as ``1 - eps^2 = 1 / cosh^2 xi``: the forces grow like
 ``(1 - eps^2)^{-k}`` there, which is ``exp(2 k xi)``, smooth in ``xi``. In
 ``(rho, psi)`` the cone is linear along each ray, and ``sigma`` clusters nodes
-towards ``u = 0``, where supply pressure rounds it. The ``xi`` axis runs over the
-whole diameter (the point ``(-xi, phi)`` is ``(xi, phi + pi)``) and the ``sigma`` axis
-over ``[-1, 1]`` (even), so the centre of the film and ``u = 0`` are interior points
-of the table; the mirrored nodes are copies, not solves. ``phi`` and ``psi`` are
-periodic. Grooves, feed pressure and clearance or viscosity fields break the
-rotational symmetry of the film, so the position needs both coordinates.
+towards ``u = 0``, where supply pressure rounds it. Near the wall the force changes
+fastest with the direction of ``u`` where ``u`` is tangential (the pressure zone
+swings across the minimum film): ``chi`` puts up to ``1 / (1 - beta_0)`` times more
+nodes there, and none of this stretch at the centre, where the position angle must
+drop out (so that the Jacobian stays finite through ``e = 0``). The ``xi`` axis runs
+over the whole diameter (the point ``(-xi, phi)`` is ``(xi, phi + pi)``) and the
+``sigma`` axis over ``[-1, 1]`` (even), so the centre of the film and ``u = 0`` are
+interior points of the table; the mirrored nodes are copies, not solves. ``phi`` and
+``chi`` are periodic. Grooves, feed pressure and clearance or viscosity fields break
+the rotational symmetry of the film, so the position needs both coordinates.
 
 Values. The table holds ``g = (F_x / F_s, F_y / F_s, T_j / T_s, T_b / T_s)
 (1 - eps^2)^k`` with ``F_s = 2 R L P_s`` (``P_s`` the film's pressure scale, which
 covers wedge, squeeze and supply pressures), ``T_s = c F_s`` and ``k`` the weight
 exponent (2: the short-bearing radial wedge force and most of the squeeze force
 grow with that power), and interpolates it with a tensor product of uniform cubic
-B-splines (not-a-knot ends, periodic in ``phi`` and ``psi``): fourth order, twice
+B-splines (not-a-knot ends, periodic in ``phi`` and ``chi``): fourth order, twice
 continuously differentiable, so the Jacobian of the interpolant is continuous
 (a Rosenbrock integrator differentiates the force).
 
@@ -135,7 +140,7 @@ class TableAxes:
     n_speed: int = 4
     n_direction: int = 36
     rho_max: float = 1.0
-    direction_stretch: float = 0.7
+    direction_stretch: float = 0.9
     weight_exponent: float = 2.0
 
     def __post_init__(self) -> None:
