@@ -122,13 +122,15 @@ def _accuracy(table, inputs, n=300):
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--no-symmetry", action="store_true")
+    parser.add_argument("--films", nargs="+", default=["inner", "outer"])
+    parser.add_argument("--speeds", nargs="+", type=float, default=[60e3, 240e3], help="rpm")
     args = parser.parse_args()
     if args.no_symmetry:
         build_module._symmetry = lambda kernel, axes: 1
     print(f"film grid {GRID.n_theta} x {GRID.n_z}, default axes")
     first = True
-    for film in ("inner", "outer"):
-        for rpm in (60e3, 240e3):
+    for film in args.films:
+        for rpm in args.speeds:
             inputs = _inputs(film, rpm, GRID)
             table = build_force_table(**inputs)
             print(f"\n{film} film, {rpm / 1e3:.0f} krpm: {table.axes}")

@@ -256,7 +256,8 @@ class ForceTable:
     build_seconds : float
         Wall time of the build.
     cold_starts : int
-        Nodes whose warm-started solve failed and were solved from scratch.
+        Nodes whose warm-started solve stalled and that were solved from scratch or
+        by continuation from a neighbour.
     """
 
     axes: TableAxes

@@ -2,18 +2,21 @@ r"""Building force tables: node solves along a path, spline coefficients, a disk
 
 :func:`build_force_table` solves the film (:func:`~.force.film_force`, in one
 compiled loop over the nodes) at every node of :class:`~.force_table.TableAxes` with
-``xi >= 0``, each solve warm-started from the previous node along a serpentine path
-(consecutive nodes differ by one step of one coordinate, so Newton needs one or two
-steps); a solve that fails is repeated from scratch (nested grids) and the loop goes
-on. The nodes at ``xi < 0`` are the same states seen from ``phi + pi``. A film that
-is invariant under a turn of a quarter or half circle (equal, equally spaced grooves
-with uniform clearance and viscosity) is solved over that sector only, and the rest
-of the table follows by turning positions, velocities and forces.
+``xi >= 0`` and ``sigma >= 0``, each solve warm-started from the previous node
+along a path that runs out and back along the rays of ``u`` (consecutive nodes
+differ by one step of one coordinate); a solve whose warm start stalls is repeated
+from scratch (nested grids), or reached by continuation from a neighbour, and the
+loop goes on. The nodes at ``xi < 0`` are the same states seen from ``phi + pi``,
+those at ``sigma < 0`` mirror ``sigma > 0``. A film that is invariant under a turn of
+``2 pi / N`` (equal, equally spaced grooves with uniform clearance and viscosity)
+is solved over one sector only, and the rest of the table follows by turning
+positions, velocities and forces.
 
 The coefficients of the tensor cubic B-spline are found axis by axis: along each
 non-periodic axis of ``n`` nodes the ``n + 2`` coefficients interpolate the ``n``
 node values and meet the not-a-knot conditions (third derivative continuous at
-the second and the last but one node); along ``phi`` the spline is periodic [1]_.
+the second and the last but one node); along ``phi`` and ``chi`` the spline is
+periodic [1]_.
 
 References
 ----------
@@ -383,7 +386,7 @@ def build_force_table(
     Raises
     ------
     RuntimeError
-        If a node's film solve fails, warm and from scratch.
+        If a node's film solve fails, warm, from scratch and by continuation.
     """
     t0 = time.perf_counter()
     fingerprint, words = table_fingerprint(
