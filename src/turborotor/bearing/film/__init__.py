@@ -18,6 +18,11 @@ module             contents
                    evaluation (kinematics, Newton, coefficients, loads)
 ``kernel``         :class:`FilmKernel`: warm-started forces and Jacobians for
                    time integration
+``force_table``    :class:`ForceTable`, :class:`TableAxes`, compiled
+                   :func:`table_force`: the film's force, torques and Jacobian
+                   interpolated from a precomputed table (tensor cubic B-splines)
+``force_table_build``  :func:`build_force_table` and :class:`ForceTableCache`:
+                   node solves, spline coefficients, tables cached on disk
 ``reference``      readable NumPy/SciPy version of the scheme, for the tests
 ``closed_form``    short-bearing (Ocvirk) and long-bearing (Sommerfeld) formulas
 ``short_bearing``  compiled transient short-bearing (pi-film) force with squeeze,
@@ -63,6 +68,15 @@ from turborotor.bearing.film.closed_form import (
     short_bearing_load,
 )
 from turborotor.bearing.film.force import film_force, with_speeds
+from turborotor.bearing.film.force_table import (
+    ForceTable,
+    TableAxes,
+    TableData,
+    load_force_table,
+    table_force,
+    table_forces,
+)
+from turborotor.bearing.film.force_table_build import ForceTableCache, build_force_table
 from turborotor.bearing.film.geometry import FilmGeometry, Groove
 from turborotor.bearing.film.kernel import FilmKernel
 from turborotor.bearing.film.linearise import line_of_centres_stiffness
@@ -79,9 +93,15 @@ __all__ = [
     "FilmGrid",
     "FilmKernel",
     "FilmSolution",
+    "ForceTable",
+    "ForceTableCache",
     "Groove",
+    "TableAxes",
+    "TableData",
+    "build_force_table",
     "film_force",
     "line_of_centres_stiffness",
+    "load_force_table",
     "long_bearing_force",
     "short_bearing_attitude",
     "short_bearing_batch",
@@ -89,5 +109,7 @@ __all__ = [
     "short_bearing_load",
     "short_bearing_loads",
     "solve_film",
+    "table_force",
+    "table_forces",
     "with_speeds",
 ]
