@@ -38,7 +38,6 @@ from pathlib import Path
 import numba as nb
 import numpy as np
 
-from turborotor.bearing.film.cavitation import Cavitation
 from turborotor.bearing.film.force import OK as FILM_OK
 from turborotor.bearing.film.force import film_force
 from turborotor.bearing.film.force_table import (
@@ -48,9 +47,10 @@ from turborotor.bearing.film.force_table import (
     load_force_table,
 )
 from turborotor.bearing.film.geometry import FilmGeometry
-from turborotor.bearing.film.grid import FilmGrid
 from turborotor.bearing.film.kernel import FilmKernel
 from turborotor.bearing.film.problem import check_viscosity
+from turborotor.model.cavitation import Cavitation
+from turborotor.model.grids import FilmGrid
 
 __all__ = ["ForceTableCache", "build_force_table", "spline_coefficients", "table_fingerprint"]
 
