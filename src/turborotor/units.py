@@ -59,6 +59,7 @@ SI_UNITS: dict[str, str] = {
     "heat_transfer": "W/(m^2*K)",
     "power": "W",
     "velocity": "mm/s",
+    "acceleration": "m/s^2",
     "shear_rate": "1/s",
     "flow": "m^3/s",
     "dimensionless": "",

@@ -182,5 +182,11 @@ def read_analysis(
         sections["balance"] = _balance(sub)
     if (sub := tab.table("calibration", None)) is not None:
         sections["calibration"] = _calibration(sub, system)
+    if (sub := tab.table("transient", None)) is not None:
+        from turborotor.io._transient_section import read_transient
+
+        sections["transient"] = read_transient(
+            sub, bodies, sections.get("unbalance")
+        )
     tab.finish()
     return AnalysisSettings(**sections)

@@ -15,6 +15,7 @@ import numpy as np
 
 from turborotor.model._validate import require_increasing, require_positive
 from turborotor.model.connections import StationRef
+from turborotor.units import rad_s_to_hz
 
 __all__ = [
     "AnalysisSettings",
@@ -23,7 +24,11 @@ __all__ = [
     "CalibrationQuantity",
     "CalibrationSettings",
     "CampbellSettings",
+    "FilmForces",
     "FreeFreeSettings",
+    "TransientMethod",
+    "TransientSettings",
+    "TransientStart",
     "UnbalanceSettings",
 ]
 
@@ -265,9 +270,160 @@ class AnalysisSettings:
     unbalance: UnbalanceSettings | None = None
     balance: BalanceSettings | None = None
     calibration: CalibrationSettings | None = None
+    transient: TransientSettings | None = None
 
     @property
     def requested(self) -> tuple[str, ...]:
         """Names of the analyses asked for, in the order ``run`` performs them."""
-        order = ("free_free", "calibration", "campbell", "unbalance", "balance")
+        order = ("free_free", "calibration", "campbell", "unbalance", "balance", "transient")
         return tuple(name for name in order if getattr(self, name) is not None)
+
+
+class TransientMethod(enum.Enum):
+    """Time integrator of the nonlinear transient."""
+
+    #: linearly implicit Rosenbrock-W ROS34PW2 (stiff films)
+    ROSENBROCK = "rosenbrock"
+    #: explicit Dormand-Prince 5(4)
+    DOPRI5 = "dopri5"
+
+
+class FilmForces(enum.Enum):
+    """Film force model of the transient (the tiers of ``turborotor.nonlinear.films``)."""
+
+    #: short-bearing (Ocvirk) pi-film closed form
+    SHORT = "short"
+    #: precomputed finite-length Reynolds force tables
+    TABLE = "table"
+    #: the full Reynolds film at every evaluation
+    REYNOLDS = "reynolds"
+
+
+class TransientStart(enum.Enum):
+    """Initial state of each speed of a stepped run-up."""
+
+    #: from its own static equilibrium: the speeds are independent (and run in parallel)
+    EQUILIBRIUM = "equilibrium"
+    #: from the end state of the speed before (the first from its equilibrium)
+    PREVIOUS = "previous"
+
+
+#: a shaft frequency must be resolved by more than this many samples per revolution
+MIN_SAMPLES_PER_REVOLUTION = 2.5
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class TransientSettings:
+    """The nonlinear transient: a run-up in constant-speed steps (spec page 04).
+
+    Parameters
+    ----------
+    speeds : ndarray
+        Shaft speeds, rad/s, strictly increasing and positive.
+    duration : float
+        Time integrated at each speed, s.
+    sample_rate : float
+        Output samples per second, Hz; more than 2.5 samples per revolution of the
+        top speed (the source's 0.1 ms at 240 krpm is 2.5, barely above Nyquist).
+    window : float
+        The last part of each history kept for the spectra, s (at most ``duration``).
+    method : TransientMethod
+    rtol, atol : float
+        Relative tolerance and absolute tolerance of the displacements, m (the
+        velocities get ``atol`` times the shaft speed).
+    forces : FilmForces
+    start : TransientStart
+    output_stations : tuple of StationRef
+        Stations whose histories are kept (the film stations are always kept).
+    reduction_modes : int, optional
+        Fixed-interface modes kept per body and plane (``None``: the reduction's
+        defaults).
+    gravity : float
+        Along -y, m/s^2.
+    rub_fraction : float
+        A film rubs where its minimum thickness falls below this fraction of its
+        clearance.
+    allowed_amplitude : float, optional
+        Allowed total motion, 0-pk, m.
+    allowed_station : StationRef, optional
+        Where the allowed amplitude applies.
+    workers : int
+        Processes for independent speeds; 0 picks ``min(cores, speeds)``. It does
+        not change the results.
+    """
+
+    speeds: np.ndarray
+    duration: float = 0.5
+    sample_rate: float = 20480.0
+    window: float = 0.2
+    method: TransientMethod = TransientMethod.ROSENBROCK
+    rtol: float = 1e-6
+    atol: float = 1e-10
+    forces: FilmForces = FilmForces.SHORT
+    start: TransientStart = TransientStart.EQUILIBRIUM
+    output_stations: tuple[StationRef, ...] = ()
+    reduction_modes: int | None = None
+    gravity: float = 9.80665
+    rub_fraction: float = 0.05
+    allowed_amplitude: float | None = None
+    allowed_station: StationRef | None = None
+    workers: int = 0
+
+    def __post_init__(self) -> None:
+        speeds = _speed_array("transient speeds", self.speeds)
+        if speeds[0] <= 0:
+            raise ValueError("transient speeds must be positive")
+        object.__setattr__(self, "speeds", speeds)
+        object.__setattr__(self, "output_stations", tuple(self.output_stations))
+        for name in ("duration", "sample_rate", "window", "atol"):
+            require_positive(f"transient {name}", getattr(self, name))
+        if self.window > self.duration:
+            raise ValueError(
+                f"transient window ({self.window:g} s) must not exceed the duration "
+                f"({self.duration:g} s)"
+            )
+        if self.samples_kept < 64:
+            raise ValueError(
+                f"transient window keeps {self.samples_kept} samples; the spectra need at least 64"
+            )
+        if not 0 < self.rtol < 1:
+            raise ValueError(f"transient rtol must lie in (0, 1), got {self.rtol!r}")
+        if not 0 < self.rub_fraction < 1:
+            raise ValueError(f"transient rub_fraction must lie in (0, 1), got {self.rub_fraction}")
+        if self.sample_rate <= self.min_sample_rate:
+            raise ValueError(self.sample_rate_problem)
+        for name, kind in (("method", TransientMethod), ("forces", FilmForces),
+                           ("start", TransientStart)):  # fmt: skip
+            if not isinstance(getattr(self, name), kind):
+                raise TypeError(f"transient {name} must be a {kind.__name__}")
+        if self.reduction_modes is not None and (
+            isinstance(self.reduction_modes, bool)
+            or not isinstance(self.reduction_modes, int)
+            or self.reduction_modes < 0
+        ):
+            raise ValueError("transient reduction_modes must be an integer >= 0")
+        if not (math.isfinite(self.gravity) and self.gravity >= 0):
+            raise ValueError(f"transient gravity must be finite and >= 0, got {self.gravity!r}")
+        if self.allowed_amplitude is not None:
+            require_positive("transient allowed_amplitude", self.allowed_amplitude)
+        if isinstance(self.workers, bool) or not isinstance(self.workers, int) or self.workers < 0:
+            raise ValueError(f"transient workers must be an integer >= 0, got {self.workers!r}")
+
+    @property
+    def min_sample_rate(self) -> float:
+        """2.5 samples per revolution of the top speed, Hz."""
+        return MIN_SAMPLES_PER_REVOLUTION * float(rad_s_to_hz(self.speeds[-1]))
+
+    @property
+    def sample_rate_problem(self) -> str:
+        """Why ``sample_rate`` is too low (the message of the refusal)."""
+        top = float(rad_s_to_hz(self.speeds[-1]))
+        return (
+            f"sample rate {self.sample_rate:g} Hz must exceed 2.5 x the top shaft frequency "
+            f"({top:.6g} Hz): more than {self.min_sample_rate:.6g} Hz"
+        )
+
+    @property
+    def samples_kept(self) -> int:
+        """Samples of the retained window."""
+        return int(round(self.window * self.sample_rate))

@@ -1,0 +1,112 @@
+"""The ``[analysis.transient]`` section: the nonlinear run-up (spec page 04)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from turborotor.io._reader import Table
+from turborotor.io._stations import BodyIndex, station_ref
+from turborotor.model import (
+    FilmForces,
+    StationRef,
+    TransientMethod,
+    TransientSettings,
+    TransientStart,
+    UnbalanceSettings,
+)
+from turborotor.units import rad_s_to_hz, rpm_to_rad_s
+
+__all__ = ["read_transient"]
+
+#: 30 to 240 krpm by 15 krpm, the source's stepped run-up
+DEFAULT_SPEEDS_RPM = np.arange(30_000.0, 240_001.0, 15_000.0)
+
+
+def _choice(tab: Table, key: str, kind, default):
+    if not tab.has(key):
+        tab.raw(key, None)
+        return default
+    value = tab.string(key)
+    names = [k.value for k in kind]
+    if value not in names:
+        tab.fail(key, f"must be one of {', '.join(repr(n) for n in names)}, got {value!r}")
+    return kind(value)
+
+
+def _stations(tab: Table, key: str, bodies: dict[str, BodyIndex]) -> tuple[StationRef, ...]:
+    return tuple(
+        station_ref(tab, (key, i), v, bodies, ground=False)
+        for i, v in enumerate(tab.array(key, []))
+    )
+
+
+def read_transient(
+    tab: Table,
+    bodies: dict[str, BodyIndex],
+    unbalance: UnbalanceSettings | None,
+) -> TransientSettings:
+    """The transient settings; the allowed amplitude is the unbalance section's unless given."""
+    from turborotor.io._analysis_section import read_speeds
+
+    if tab.has("speeds"):
+        speeds = read_speeds(tab, "speeds")
+    else:
+        tab.raw("speeds", None)
+        # the source's steps, not analysis.speeds: the sweeps' fine speed grids would
+        # cost a transient each
+        speeds = rpm_to_rad_s(DEFAULT_SPEEDS_RPM)
+    if speeds[0] <= 0:
+        tab.fail("speeds", "transient speeds must be positive (a run-up needs rotation)")
+    outputs = _stations(tab, "output_stations", bodies)
+    if not outputs and unbalance is not None:
+        outputs = unbalance.output_stations
+    allowed = tab.quantity("allowed_amplitude", "length", None, sign="positive")
+    station = tab.raw("allowed_station", None)
+    if station is not None:
+        station = station_ref(tab, "allowed_station", station, bodies, ground=False)
+    if allowed is None and unbalance is not None:
+        allowed = unbalance.allowed_amplitude
+        station = station or unbalance.allowed_station
+    if allowed is not None and station is None and outputs:
+        station = outputs[0]
+    values = {
+        "speeds": speeds,
+        "duration": tab.quantity("duration", "time", 0.5, sign="positive"),
+        "sample_rate": tab.quantity("sample_rate", "frequency", 20480.0, sign="positive"),
+        "window": tab.quantity("window", "time", 0.2, sign="positive"),
+        "method": _choice(tab, "method", TransientMethod, TransientMethod.ROSENBROCK),
+        "rtol": tab.number("rtol", 1e-6, positive=True),
+        "atol": tab.quantity("atol", "length", 1e-10, sign="positive"),
+        "forces": _choice(tab, "forces", FilmForces, FilmForces.SHORT),
+        "start": _choice(tab, "start", TransientStart, TransientStart.EQUILIBRIUM),
+        "output_stations": outputs,
+        "reduction_modes": tab.integer("reduction_modes", None, minimum=0),
+        "gravity": tab.quantity("gravity", "acceleration", 9.80665, sign="nonnegative"),
+        "rub_fraction": tab.number("rub_fraction", 0.05, positive=True),
+        "allowed_amplitude": allowed,
+        "allowed_station": station,
+        "workers": tab.integer("workers", 0, minimum=0),
+    }
+    settings = _settings(tab, values)
+    tab.finish()
+    return settings
+
+
+def _settings(tab: Table, values: dict) -> TransientSettings:
+    """The settings, each refusal located at the field it concerns."""
+    checks = [
+        ("sample_rate", values["sample_rate"] <= _min_rate(values["speeds"])),
+        ("window", values["window"] > values["duration"]),
+        ("rtol", not values["rtol"] < 1),
+        ("rub_fraction", not values["rub_fraction"] < 1),
+    ]
+    for key, bad in checks:
+        if bad:
+            tab.sub_error(key, lambda: TransientSettings(**values))
+    return tab.sub_error(None, lambda: TransientSettings(**values))
+
+
+def _min_rate(speeds: np.ndarray) -> float:
+    from turborotor.model.analysis import MIN_SAMPLES_PER_REVOLUTION
+
+    return MIN_SAMPLES_PER_REVOLUTION * float(rad_s_to_hz(speeds[-1]))
