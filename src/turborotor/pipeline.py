@@ -14,6 +14,8 @@ stage            result                                               model for 
 ``campbell``     damped modes versus speed                            unchanged
 ``unbalance``    synchronous imbalance response, allowed amplitude    unchanged
 ``balance``      ISO 1940 permissible imbalance                       unchanged
+``transient``    nonlinear stepped run-up on the THD's films          unchanged
+``spectra``      waterfall, 1X, SSV, total motion, films of it        unchanged
 ===============  ===================================================  ======================
 
 Every result that depends on film coefficients records where they came from
@@ -62,12 +64,14 @@ class Stage(enum.Enum):
     CAMPBELL = "campbell"
     UNBALANCE = "unbalance"
     BALANCE = "balance"
+    TRANSIENT = "transient"
+    SPECTRA = "spectra"
 
 
 ORDER = tuple(Stage)
 
 #: the stages whose results depend on the film coefficients
-_USES_FILMS = (Stage.CAMPBELL, Stage.UNBALANCE)
+_USES_FILMS = (Stage.CAMPBELL, Stage.UNBALANCE, Stage.TRANSIENT, Stage.SPECTRA)
 
 
 class Progress(Protocol):
@@ -107,6 +111,8 @@ def requested(model: Turbocharger) -> tuple[Stage, ...]:
     names = {"free_free", *model.analysis.requested}
     if model.bearing is not None:
         names.add("thd")
+    if "transient" in names:
+        names.add("spectra")
     return tuple(s for s in ORDER if s.value in names)
 
 
@@ -330,6 +336,75 @@ def balance(model: Turbocharger) -> xr.Dataset:
     )
 
 
+def _transient_settings(model: Turbocharger):
+    """The transient settings, or a refusal naming what the model lacks."""
+    from turborotor.model import FilmForces
+
+    settings = model.analysis.transient
+    if settings is None:
+        raise _not_asked(model, "analysis.transient", "transient ([analysis.transient])")
+    if settings.forces is not FilmForces.SHORT:
+        raise ModelFileError(
+            _source_path(model),
+            "analysis.transient.forces",
+            f"film forces {settings.forces.value!r} are not available yet: use forces = "
+            f'"short" (the short-bearing closed form)',
+        )
+    if model.bearing is None:
+        raise ModelFileError(
+            _source_path(model),
+            "bearing",
+            "the transient needs the film geometry and the THD of a [bearing] section: add it",
+        )
+    return settings
+
+
+def transient(
+    model: Turbocharger,
+    thd_result: xr.Dataset | None,
+    *,
+    store: Store | None = None,
+    progress: Progress = _silent,
+) -> xr.Dataset:
+    """The nonlinear stepped run-up on the films of ``thd_result`` (spec page 04)."""
+    from turborotor.nonlinear.runup import run_up
+
+    settings = _transient_settings(model)
+    if thd_result is None:
+        raise ModelFileError(
+            _source_path(model),
+            "bearing",
+            "the transient needs a THD result: run the thd stage (or give thd_result / --thd)",
+        )
+
+    def step(done: int, total: int, note: str = "") -> None:
+        progress(Stage.TRANSIENT, done, total, note)
+
+    try:
+        return run_up(model, thd_result, settings, store=store, progress=step)
+    except ValueError as exc:
+        if "outside the THD result" in str(exc):
+            raise ModelFileError(
+                _source_path(model), "analysis.transient.speeds", str(exc)
+            ) from None
+        raise
+
+
+def spectra(model: Turbocharger, transient_result: xr.Dataset) -> xr.Dataset:
+    """Spectra of a run-up, with the forward modes of the linear model at its speeds."""
+    from turborotor.nonlinear.spectra import forward_mode_frequencies, runup_spectra
+
+    settings = _transient_settings(model)
+    speeds = transient_result["speed_rad_s"].values
+    return runup_spectra(
+        transient_result,
+        forward_modes=forward_mode_frequencies(model, speeds),
+        rub_fraction=settings.rub_fraction,
+        allowed_amplitude=settings.allowed_amplitude,
+        allowed_station=settings.allowed_station,
+    )
+
+
 def _stage_names(analyses: Iterable[Stage | str] | None, model: Turbocharger) -> list[Stage]:
     if analyses is None:
         return list(requested(model))
@@ -361,7 +436,8 @@ def stages(
         The analyses to run (in any order; they run in :data:`ORDER`); by default
         those the model asks for (:func:`requested`).
     store : Store, optional
-        Where the THD sweep keeps each finished speed, so that a rerun resumes.
+        Where the THD sweep and the transient keep each finished speed, so that a
+        rerun resumes.
     thd_result : xarray.Dataset, optional
         A THD result (``thd.nc``) whose film coefficients the rotor analyses use,
         in place of the model file's tables; ignored where ``thd`` runs.
@@ -381,8 +457,15 @@ def stages(
     if thd_result is not None:
         check_thd_result(model, thd_result)
         model = with_thd_coefficients(model, thd_result, allow_unconverged=allow_unconverged)
+    last_transient = None
     for stage in _stage_names(analyses, model):
-        if stage is Stage.THD:
+        if stage is Stage.TRANSIENT:
+            ds = last_transient = transient(model, films_from, store=store, progress=progress)
+        elif stage is Stage.SPECTRA:
+            if last_transient is None:
+                last_transient = transient(model, films_from, store=store, progress=progress)
+            ds = spectra(model, last_transient)
+        elif stage is Stage.THD:
             ds = thd(model, store=store, progress=progress)
             model = with_thd_coefficients(model, ds, allow_unconverged=allow_unconverged)
             films_from = ds

@@ -426,4 +426,4 @@ class TransientSettings:
     @property
     def samples_kept(self) -> int:
         """Samples of the retained window."""
-        return int(round(self.window * self.sample_rate))
+        return round(self.window * self.sample_rate)

@@ -1,0 +1,124 @@
+"""Spectra of a run-up: waterfall, components, total motion, films, forward modes.
+
+:func:`runup_spectra` turns the ``transient`` Dataset of :func:`~.runup.run_up`
+into the ``spectra`` Dataset of spec page 04, "Post-processing", with the
+estimators of :mod:`turborotor.signal`; :func:`forward_mode_frequencies` gives the
+linear analysis's forward whirl frequencies at the same speeds, against which the
+whirl frequency ratio is read.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from turborotor.model import StationRef, Turbocharger
+from turborotor.signal import components, rub_detection, total_motion, waterfall
+
+__all__ = ["forward_mode_frequencies", "runup_spectra"]
+
+
+def forward_mode_frequencies(
+    model: Turbocharger, speeds: np.ndarray, n_modes: int = 8
+) -> xr.DataArray:
+    """Damped natural frequencies (Hz) of the forward whirl modes, per speed.
+
+    ``model`` should carry the film coefficients the transient linearises (the
+    THD's: :func:`~turborotor.pipeline.with_thd_coefficients`). Modes are the
+    lowest ``2 n_modes`` of :func:`~turborotor.linear.damped_modes`, kept where
+    ``whirl = +1``, in ascending frequency; NaN pads.
+
+    Returns
+    -------
+    xarray.DataArray
+        ``forward_mode_frequency`` on (speed, mode), Hz.
+    """
+    from turborotor.linear import damped_modes
+    from turborotor.rotor import assemble
+
+    ds = damped_modes(assemble(model.system), np.asarray(speeds, dtype=float), 2 * n_modes)
+    f = np.where(ds["whirl"].values == 1, ds["natural_frequency"].values, np.nan)
+    out = np.full((f.shape[0], n_modes), np.nan)
+    for s in range(f.shape[0]):
+        row = np.sort(f[s][np.isfinite(f[s]) & (f[s] > 0)])[:n_modes]
+        out[s, : row.size] = row
+    return xr.DataArray(
+        out,
+        dims=("speed", "mode"),
+        coords={"speed": ds["speed"].values, "mode": np.arange(n_modes)},
+        name="forward_mode_frequency",
+        attrs={"units": "Hz", "long_name": "forward whirl natural frequency (linear)"},
+    )
+
+
+def _allowed(ds: xr.Dataset, limit: float | None, where: StationRef | None) -> dict:
+    if limit is None or where is None:
+        return {}
+    hit = np.flatnonzero(
+        (ds["body"].values == where.body) & (ds["station"].values == where.station)
+    )
+    if hit.size != 1:
+        return {}
+    peak = float(ds["total_motion"].isel(node=int(hit[0])).max())
+    return {
+        "allowed_amplitude": limit,
+        "allowed_station": f"{where.body}:{where.station}",
+        "max_total_motion_at_allowed_station": peak,
+        "within_allowed": int(peak <= limit),
+    }
+
+
+def runup_spectra(
+    transient: xr.Dataset,
+    *,
+    forward_modes: xr.DataArray | None = None,
+    rub_fraction: float = 0.05,
+    allowed_amplitude: float | None = None,
+    allowed_station: StationRef | None = None,
+) -> xr.Dataset:
+    """The ``spectra`` Dataset of a stepped run-up.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``amplitude`` (speed, frequency, node, direction), 0-pk, m, and the order
+        lines ``order_frequency``; on (speed, node, direction) ``total_motion``,
+        ``amp_1x``, ``amp_ssv``, ``freq_ssv``, ``whirl_ratio`` (and the other fields
+        of :func:`~turborotor.signal.components`); ``orbit_radius`` on (speed,
+        node); ``min_film``, ``min_film_ratio`` and ``rub`` on (speed, film);
+        ``forward_mode_frequency`` and ``forward_mode_ratio`` on (speed, mode) when
+        given. ``attrs`` hold the allowed-amplitude check.
+    """
+    window = transient[["displacement"]]
+    out = waterfall(window)
+    out = out.merge(total_motion(window), compat="override")
+    comps = components(window)
+    keep = ["amp_1x", "freq_1x", "amp_ssv", "freq_ssv", "whirl_ratio", "has_1x", "has_ssv",
+            "n_ssv", "n_super", "ssv_amplitude", "ssv_frequency", "super_amplitude",
+            "super_frequency", "super_order", "shaft_frequency"]  # fmt: skip
+    out = out.merge(comps[keep], compat="override")
+    rub = rub_detection(
+        transient["clearance"],
+        eccentricity=transient["eccentricity_ratio"],
+        fraction=rub_fraction,
+    )
+    out = out.merge(rub, compat="override")
+    if forward_modes is not None:
+        fm = forward_modes.assign_coords(speed=out["speed"])
+        out["forward_mode_frequency"] = fm
+        ratio = fm / out["shaft_frequency"]
+        out["forward_mode_ratio"] = ratio.assign_attrs(
+            units="1", long_name="forward natural frequency / shaft frequency"
+        )
+    out.attrs = {
+        "analysis": "spectra",
+        "title": "turborotor run-up spectra: waterfall, 1X, SSV, total motion, films",
+        "window": out.attrs.get("window", "hann"),
+        "sample_rate_hz": out.attrs.get("sample_rate_hz"),
+        "bin_width_hz": out.attrs.get("bin_width_hz"),
+        "estimator": comps.attrs.get("estimator", ""),
+        "rub_fraction": rub_fraction,
+        "thd_fingerprint": transient.attrs.get("thd_fingerprint", ""),
+        **_allowed(out, allowed_amplitude, allowed_station),
+    }
+    return out

@@ -1,0 +1,158 @@
+"""Figures of the nonlinear run-up, from its ``spectra`` and ``transient`` Datasets.
+
+=============================  =====================================================
+function                       figure
+=============================  =====================================================
+:func:`plot_waterfall`         spectra over speed at one station and direction, with
+                               the 1X, 1/2X and 1/4X lines
+:func:`plot_total_motion`      total motion 0-pk versus speed, allowed amplitude
+:func:`plot_components`        1X and SSV amplitudes versus speed
+:func:`plot_ssv_ratio`         SSV frequency ratio versus speed, forward-mode ratios
+:func:`plot_orbits`            orbits of rotor and ring stations at chosen speeds
+=============================  =====================================================
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+from matplotlib.figure import Figure
+
+__all__ = [
+    "plot_components",
+    "plot_orbits",
+    "plot_ssv_ratio",
+    "plot_total_motion",
+    "plot_waterfall",
+]
+
+_UM = 1e6
+
+
+def _node(ds: xr.Dataset, body: str, station: int) -> int:
+    hit = np.flatnonzero((ds["body"].values == body) & (ds["station"].values == station))
+    if hit.size == 0:
+        raise ValueError(f"no node {body}:{station} in the result")
+    return int(hit[0])
+
+
+def _label(ds: xr.Dataset, node: int) -> str:
+    return f"{ds['body'].values[node]} {int(ds['station'].values[node])}"
+
+
+def _krpm(ds: xr.Dataset) -> np.ndarray:
+    return np.asarray(ds["speed"].values, dtype=float) / 1e3
+
+
+def plot_waterfall(spectra: xr.Dataset, *, body: str, station: int, direction: str = "y") -> Figure:
+    """Amplitude spectra stacked over speed (a 3-D waterfall) with the order lines."""
+    fig = Figure(figsize=(8.0, 6.0), layout="constrained")
+    ax = fig.add_subplot(projection="3d")
+    node = _node(spectra, body, station)
+    A = spectra["amplitude"].isel(node=node).sel(direction=direction).values * _UM
+    f = spectra["frequency"].values
+    krpm = _krpm(spectra)
+    top = float(np.nanmax(spectra["order_frequency"].values)) * 1.3
+    band = f <= top
+    for s in range(krpm.size):
+        ax.plot(f[band], np.full(band.sum(), krpm[s]), A[s, band], color="C0", lw=0.8)
+    lines = spectra["order_frequency"]
+    for k, order in enumerate(lines["order"].values):
+        ax.plot(lines.values[:, k], krpm, np.zeros(krpm.size), "--", lw=0.9,
+                color=f"C{k + 1}", label=f"{order} X")  # fmt: skip
+    ax.set_xlabel("frequency, Hz")
+    ax.set_ylabel("speed, krpm")
+    ax.set_zlabel("amplitude 0-pk, um")
+    ax.set_title(f"waterfall at {_label(spectra, node)}, {direction}")
+    ax.legend(loc="upper left")
+    ax.view_init(elev=28, azim=-62)
+    return fig
+
+
+def plot_total_motion(
+    spectra: xr.Dataset, *, allowed_amplitude: float | None = None, station=None
+) -> Figure:
+    """Total motion 0-pk (vertical, per station) versus speed, allowed amplitude dashed."""
+    fig = Figure(figsize=(7.0, 4.5), layout="constrained")
+    ax = fig.add_subplot()
+    krpm = _krpm(spectra)
+    for node in range(spectra.sizes["node"]):
+        tm = spectra["total_motion"].isel(node=node).sel(direction="y").values * _UM
+        ax.plot(krpm, tm, "o-", ms=3, label=_label(spectra, node))
+    if allowed_amplitude is not None:
+        where = "" if station is None else f" at {station.body} {station.station}"
+        ax.axhline(allowed_amplitude * _UM, color="k", ls="--", label=f"allowed{where}")
+    ax.set_xlabel("speed, krpm")
+    ax.set_ylabel("total motion 0-pk (y), um")
+    ax.set_title("total motion versus speed")
+    ax.legend(fontsize=8, ncol=2)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def plot_components(spectra: xr.Dataset, *, body: str, station: int) -> Figure:
+    """1X and largest SSV amplitudes (x and y) versus speed at one station."""
+    fig = Figure(figsize=(7.0, 4.5), layout="constrained")
+    ax = fig.add_subplot()
+    node = _node(spectra, body, station)
+    krpm = _krpm(spectra)
+    for d, style in (("x", "--"), ("y", "-")):
+        one = spectra.isel(node=node).sel(direction=d)
+        ax.plot(krpm, one["amp_1x"].values * _UM, "o" + style, ms=3, color="C0",
+                label=f"1X, {d}")  # fmt: skip
+        ax.plot(krpm, one["amp_ssv"].values * _UM, "s" + style, ms=3, color="C3",
+                label=f"SSV, {d}")  # fmt: skip
+    ax.set_xlabel("speed, krpm")
+    ax.set_ylabel("amplitude 0-pk, um")
+    ax.set_title(f"1X and SSV amplitudes at {_label(spectra, node)}")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def plot_ssv_ratio(spectra: xr.Dataset, *, body: str, station: int) -> Figure:
+    """SSV frequency ratio versus speed, with the linear forward-mode ratios overlaid."""
+    fig = Figure(figsize=(7.0, 4.5), layout="constrained")
+    ax = fig.add_subplot()
+    node = _node(spectra, body, station)
+    krpm = _krpm(spectra)
+    if "forward_mode_ratio" in spectra:
+        ratio = spectra["forward_mode_ratio"].values
+        for m in range(ratio.shape[1]):
+            if np.any(np.isfinite(ratio[:, m]) & (ratio[:, m] < 1.2)):
+                ax.plot(krpm, ratio[:, m], "-", color="0.6", lw=1,
+                        label="forward modes (linear)" if m == 0 else None)  # fmt: skip
+    for d, marker in (("x", "^"), ("y", "o")):
+        wr = spectra["whirl_ratio"].isel(node=node).sel(direction=d).values
+        ax.plot(krpm, wr, marker, color="C3", ms=5, label=f"SSV / shaft, {d}")
+    ax.axhline(0.5, color="k", ls=":", lw=0.8)
+    ax.set_ylim(0.0, 1.1)
+    ax.set_xlabel("speed, krpm")
+    ax.set_ylabel("frequency / shaft frequency")
+    ax.set_title(f"whirl frequency ratio at {_label(spectra, node)}")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def plot_orbits(transient: xr.Dataset, speeds_rpm, stations) -> Figure:
+    """Orbits (x, y about the mean) of ``stations`` at each of ``speeds_rpm``."""
+    speeds_rpm = list(speeds_rpm)
+    fig = Figure(figsize=(3.2 * len(speeds_rpm), 3.4), layout="constrained")
+    axes = fig.subplots(1, len(speeds_rpm), squeeze=False)[0]
+    for ax, rpm in zip(axes, speeds_rpm, strict=True):
+        one = transient["displacement"].sel(speed=rpm)
+        for k, ref in enumerate(stations):
+            node = _node(transient, ref.body, ref.station)
+            x = one.isel(node=node).sel(direction="x").values * _UM
+            y = one.isel(node=node).sel(direction="y").values * _UM
+            ax.plot(x - np.nanmean(x), y - np.nanmean(y), lw=0.7, color=f"C{k}",
+                    label=_label(transient, node))  # fmt: skip
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_title(f"{rpm / 1e3:g} krpm")
+        ax.set_xlabel("x, um")
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("y, um")
+    axes[0].legend(fontsize=7)
+    fig.suptitle("orbits about the mean position (retained window)")
+    return fig

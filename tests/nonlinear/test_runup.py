@@ -1,0 +1,101 @@
+"""The stepped run-up: resume from a store bit for bit, statistics, refusals."""
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from turborotor.io import parse_model
+from turborotor.nonlinear.runup import run_up
+from turborotor.nonlinear.spectra import runup_spectra
+from turborotor.store import MemoryStore
+
+ROOT = Path(__file__).parents[2]
+
+SHORT = """
+[analysis.transient]
+speeds = ["60 krpm", "120 krpm", "180 krpm"]
+duration = "0.02 s"
+window = "0.01 s"
+"""
+
+
+class _StopError(Exception):
+    pass
+
+
+@pytest.fixture(scope="module")
+def short_model():
+    text = (ROOT / "examples" / "tc_sfrb.toml").read_text() + SHORT
+    return parse_model(text, path="tc_short.toml")
+
+
+def _measured(ds: xr.Dataset) -> xr.Dataset:
+    # wall times are measurements of this run, not results
+    return ds.drop_vars(["wall_time", "integrate_time"])
+
+
+def test_an_interrupted_run_up_resumes_bit_for_bit(short_model, held_thd):
+    thd = held_thd(short_model, [30e3, 240e3])
+    whole = run_up(short_model, thd, workers=1)
+    store = MemoryStore()
+
+    def stop_after_one(done, total, note=""):
+        if done == 1 and note:
+            raise _StopError
+
+    with pytest.raises(_StopError):
+        run_up(short_model, thd, store=store, progress=stop_after_one, workers=1)
+    assert len(store.keys()) == 1
+    calls = []
+    resumed = run_up(short_model, thd, store=store, workers=1, progress=lambda *a: calls.append(a))
+    assert calls[0][:2] == (1, 3)  # one speed found in the store
+    assert store.saves == 3
+    xr.testing.assert_identical(_measured(resumed), _measured(whole))
+    again = run_up(short_model, thd, store=store, workers=1)
+    xr.testing.assert_identical(again, resumed)  # all from the store, timings included
+
+
+def test_the_result_records_speeds_statistics_and_equilibria(short_model, held_thd):
+    ds = run_up(short_model, held_thd(short_model, [30e3, 240e3]), workers=1)
+    np.testing.assert_array_equal(ds["speed"].values, [60000.0, 120000.0, 180000.0])
+    assert ds.sizes["time"] == short_model.analysis.transient.samples_kept
+    assert list(ds["direction"].values) == ["x", "y"]
+    assert set(ds["body"].values) == {"rotor", "ring"}
+    assert np.all(ds["integrator_ok"].values == 1)
+    assert np.all(ds["equilibrium_converged"].values == 1)
+    assert np.all(ds["steps"].values > 0)
+    # every film keeps a film: 0 < h_min < c
+    assert np.all((ds["min_film"] > 0) & (ds["min_film"] < ds["clearance"]))
+    sp = runup_spectra(ds)
+    assert np.all(np.isfinite(sp["amp_1x"].values))
+    # 1X at the shaft frequency
+    f1x = sp["freq_1x"].values
+    shaft = np.broadcast_to(sp["shaft_frequency"].values[:, None, None], f1x.shape)
+    # the tone estimator's frequency error is a few 1e-3 bin (docs/design/signal.md)
+    np.testing.assert_allclose(f1x, shaft, rtol=1e-3)
+
+
+@pytest.mark.slow
+def test_parallel_speeds_give_the_serial_numbers(short_model, held_thd):
+    thd = held_thd(short_model, [30e3, 240e3])
+    serial = run_up(short_model, thd, workers=1)
+    parallel = run_up(short_model, thd, workers=2)
+    xr.testing.assert_identical(_measured(parallel), _measured(serial))
+
+
+def test_speeds_outside_the_thd_result_are_refused(short_model, held_thd):
+    with pytest.raises(ValueError, match="outside the THD result"):
+        run_up(short_model, held_thd(short_model, [90e3, 240e3]), workers=1)
+
+
+@pytest.mark.slow
+def test_chained_start_runs_from_the_speed_before(short_model, held_thd):
+    settings = dataclasses.replace(
+        short_model.analysis.transient, start=type(short_model.analysis.transient.start)("previous")
+    )
+    ds = run_up(short_model, held_thd(short_model, [30e3, 240e3]), settings, workers=1)
+    assert np.all(ds["integrator_ok"].values == 1)
+    assert ds.attrs["start"] == "previous"
