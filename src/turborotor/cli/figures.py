@@ -76,12 +76,52 @@ def _thd(result: StageResult) -> dict[str, Figure]:
     return {f"thd_{name}": draw(ds) for name, draw in drawn.items()}
 
 
+def _first_station(result: StageResult):
+    """The station the run-up figures show: the first output station (the nose)."""
+    ds = result.dataset
+    return str(ds["body"].values[0]), int(ds["station"].values[0])
+
+
+def _transient(result: StageResult) -> dict[str, Figure]:
+    from turborotor.model import StationRef
+    from turborotor.plots.transient import plot_orbits
+
+    ds = result.dataset
+    rpm = ds["speed"].values
+    chosen = sorted({rpm[0], rpm[rpm.size // 2], rpm[-1]})
+    body, station = _first_station(result)
+    stations = [StationRef(body=body, station=station)]
+    for conn in result.model.system.connections:
+        if conn.kind.value == "inner_film":
+            stations += [conn.a] + ([conn.b] if conn.b is not None else [])
+            break
+    return {"transient_orbits": plot_orbits(ds, chosen, stations)}
+
+
+def _spectra(result: StageResult) -> dict[str, Figure]:
+    from turborotor.plots import transient as p
+
+    ds = result.dataset
+    settings = result.model.analysis.transient
+    body, station = _first_station(result)
+    return {
+        "transient_waterfall": p.plot_waterfall(ds, body=body, station=station),
+        "transient_total_motion": p.plot_total_motion(
+            ds, allowed_amplitude=settings.allowed_amplitude, station=settings.allowed_station
+        ),
+        "transient_components": p.plot_components(ds, body=body, station=station),
+        "transient_ssv_ratio": p.plot_ssv_ratio(ds, body=body, station=station),
+    }
+
+
 _FIGURES: dict[Stage, Callable[[StageResult], dict[str, Figure]]] = {
     Stage.FREE_FREE: _free_free,
     Stage.THD: _thd,
     Stage.CALIBRATION: _calibration,
     Stage.CAMPBELL: _campbell,
     Stage.UNBALANCE: _unbalance,
+    Stage.TRANSIENT: _transient,
+    Stage.SPECTRA: _spectra,
 }
 
 

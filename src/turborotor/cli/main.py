@@ -231,6 +231,54 @@ def calibrate(model: str, out: Path) -> None:
 @main.command()
 @model_argument
 @out_option
+@thd_option
+@click.option(
+    "--forces",
+    "forces",
+    type=click.Choice(["short", "table", "reynolds"]),
+    default=None,
+    help="Film force model (default: the model file's analysis.transient.forces).",
+)
+@click.option(
+    "--workers",
+    "workers",
+    type=click.IntRange(min=0),
+    default=None,
+    help="Processes for independent speeds (0: one per core; 1: none).",
+)
+def transient(
+    model: str, out: Path, thd: Path | None, forces: str | None, workers: int | None
+) -> None:
+    """Nonlinear run-up: DIR/transient.nc, DIR/spectra.nc and transient_*.png.
+
+    Uses the film clearances and viscosities of --thd, or runs the bearing THD first
+    (DIR/thd.nc). Each finished speed is kept in DIR/thd_parts/; run again, it resumes.
+    """
+    import dataclasses
+
+    from turborotor.model import FilmForces
+
+    loaded = _load(model)
+    settings = loaded.analysis.transient
+    if settings is None:
+        _refuse(f"{model}: analysis.transient: the model asks for no transient: add it")
+    changes = {}
+    if forces is not None:
+        changes["forces"] = FilmForces(forces)
+    if workers is not None:
+        changes["workers"] = workers
+    if changes:
+        analysis = dataclasses.replace(
+            loaded.analysis, transient=dataclasses.replace(settings, **changes)
+        )
+        loaded = dataclasses.replace(loaded, analysis=analysis)
+    analyses = ["transient", "spectra"] if thd is not None else ["thd", "transient", "spectra"]
+    _run_stages(loaded, out, analyses, thd)
+
+
+@main.command()
+@model_argument
+@out_option
 @unconverged_option
 def run(model: str, out: Path, allow_unconverged: bool) -> None:
     """Every analysis the model file asks for, in order.

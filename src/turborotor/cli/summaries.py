@@ -189,6 +189,56 @@ def _thd(result: StageResult) -> list[str]:
     return lines
 
 
+def _transient(result: StageResult) -> list[str]:
+    ds = result.dataset
+    bad = int(np.sum(ds["integrator_ok"].values == 0))
+    newton = int(np.sum(ds["equilibrium_converged"].values))
+    return [
+        f"nonlinear run-up at {ds.sizes['speed']} speeds ({ds.attrs.get('method')}, rtol "
+        f"{ds.attrs.get('rtol'):g}, atol {ds.attrs.get('atol_m'):g} m, "
+        f"{ds.attrs.get('duration_s'):g} s each, {ds.attrs.get('forces')} films): "
+        f"{bad} integrations failed, Newton equilibrium at {newton} of {ds.sizes['speed']}",
+        f"  {'krpm':>6} {'steps':>8} {'rejected':>8} {'max err':>7} {'wall, s':>7} equilibrium",
+        *(
+            f"  {krpm:>6.0f} {int(ds['steps'][s]):>8d} {int(ds['rejected'][s]):>8d} "
+            f"{float(ds['max_error'][s]):>7.3f} {float(ds['wall_time'][s]):>7.2f} "
+            f"{str(ds['equilibrium'].values[s])[:40]}"
+            for s, krpm in enumerate(_krpm(ds["speed_rad_s"].values))
+        ),
+        f"  total wall time {float(ds['wall_time'].sum()):.1f} s (summed over speeds)",
+    ]
+
+
+def _spectra(result: StageResult) -> list[str]:
+    ds = result.dataset
+    node = 0
+    label = f"{ds['body'].values[node]} {int(ds['station'].values[node])}"
+    lines = [
+        f"run-up components at {label}, y (total motion 0-pk; 1X, SSV 0-pk; min film "
+        "over all films):",
+        f"  {'krpm':>6} {'total, um':>9} {'1X, um':>8} {'SSV, um':>8} {'SSV/1X f':>8} "
+        f"{'h_min, um':>9} rub",
+    ]
+    one = ds.isel(node=node).sel(direction="y")
+    for s, krpm in enumerate(_krpm(ds["speed_rad_s"].values)):
+        row = one.isel(speed=s)
+        rub = "yes" if bool(ds["rub"].isel(speed=s).any()) else "no"
+        lines.append(
+            f"  {krpm:>6.0f} {float(row['total_motion']) * 1e6:>9.3f} "
+            f"{float(row['amp_1x']) * 1e6:>8.3f} {float(row['amp_ssv']) * 1e6:>8.3f} "
+            f"{float(row['whirl_ratio']):>8.3f} "
+            f"{float(ds['min_film'].isel(speed=s).min()) * 1e6:>9.3f} {rub}"
+        )
+    if "within_allowed" in ds.attrs:
+        verdict = "within" if ds.attrs["within_allowed"] else "EXCEEDS"
+        lines.append(
+            f"  {ds.attrs['allowed_station']}: max total motion "
+            f"{ds.attrs['max_total_motion_at_allowed_station'] * 1e6:.2f} um {verdict} the "
+            f"allowed {ds.attrs['allowed_amplitude'] * 1e6:.1f} um"
+        )
+    return lines
+
+
 _SUMMARIES: dict[Stage, Callable[[StageResult], list[str]]] = {
     Stage.FREE_FREE: _free_free,
     Stage.THD: _thd,
@@ -196,6 +246,8 @@ _SUMMARIES: dict[Stage, Callable[[StageResult], list[str]]] = {
     Stage.CAMPBELL: _campbell,
     Stage.UNBALANCE: _unbalance,
     Stage.BALANCE: _balance,
+    Stage.TRANSIENT: _transient,
+    Stage.SPECTRA: _spectra,
 }
 
 

@@ -1,0 +1,73 @@
+"""``turborotor transient``: results, figures, table; refusals with located messages."""
+
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from turborotor.cli.main import main
+from turborotor.io import load_model, open_dataset
+
+ROOT = Path(__file__).parents[2]
+
+SHORT = """
+[analysis.transient]
+speeds = ["60 krpm", "150 krpm"]
+duration = "0.02 s"
+window = "0.01 s"
+workers = 1
+"""
+
+
+@pytest.fixture(scope="module")
+def short_files(tmp_path_factory, held_thd):
+    folder = tmp_path_factory.mktemp("transient")
+    model = folder / "tc.toml"
+    model.write_text((ROOT / "examples" / "tc_sfrb.toml").read_text() + SHORT)
+    thd = folder / "thd.nc"
+    held_thd(load_model(model), [30e3, 240e3]).to_netcdf(thd)
+    return model, thd
+
+
+def test_transient_writes_results_figures_and_a_table(short_files, tmp_path):
+    model, thd = short_files
+    out = tmp_path / "out"
+    r = CliRunner().invoke(main, ["transient", str(model), "--out", str(out), "--thd", str(thd)])
+    assert r.exit_code == 0, r.output
+    for name in ("transient.nc", "spectra.nc", "transient_waterfall.png", "transient_orbits.png",
+                 "transient_total_motion.png", "transient_components.png",
+                 "transient_ssv_ratio.png"):  # fmt: skip
+        assert (out / name).is_file(), name
+    spectra = open_dataset(out / "spectra.nc")
+    for var in ("amplitude", "total_motion", "amp_1x", "amp_ssv", "freq_ssv", "whirl_ratio",
+                "min_film", "rub", "forward_mode_frequency"):  # fmt: skip
+        assert var in spectra, var
+    assert spectra.attrs["coefficient_source"] == "thd"
+    assert "krpm" in r.output and "steps" in r.output and "h_min" in r.output
+
+
+@pytest.mark.parametrize("forces", ["table", "reynolds"])
+def test_other_film_forces_are_refused_as_not_available_yet(short_files, tmp_path, forces):
+    model, thd = short_files
+    r = CliRunner().invoke(
+        main,
+        ["transient", str(model), "--out", str(tmp_path), "--thd", str(thd), "--forces", forces],
+    )
+    assert r.exit_code == 2
+    assert "analysis.transient.forces" in r.output and "not available yet" in r.output
+
+
+def test_a_model_without_a_transient_section_is_refused(tmp_path):
+    r = CliRunner().invoke(main, ["transient", str(ROOT / "examples" / "tc_sfrb.toml"),
+                                  "--out", str(tmp_path)])  # fmt: skip
+    assert r.exit_code == 2
+    assert "analysis.transient" in r.output
+
+
+def test_a_low_sample_rate_is_refused_where_it_is_written(tmp_path):
+    model = tmp_path / "tc.toml"
+    text = (ROOT / "examples" / "tc_sfrb.toml").read_text()
+    model.write_text(text + '\n[analysis.transient]\nsample_rate = "8 kHz"\n')
+    r = CliRunner().invoke(main, ["transient", str(model), "--out", str(tmp_path / "o")])
+    assert r.exit_code == 2
+    assert "analysis.transient.sample_rate" in r.output and "2.5 x the top shaft" in r.output
