@@ -43,7 +43,8 @@ def test_transient_writes_results_figures_and_a_table(short_files, tmp_path):
                 "min_film", "rub", "forward_mode_frequency"):  # fmt: skip
         assert var in spectra, var
     assert spectra.attrs["coefficient_source"] == "thd"
-    assert "krpm" in r.output and "steps" in r.output and "h_min" in r.output
+    for word in ("krpm", "steps", "h_min"):
+        assert word in r.output
 
 
 @pytest.mark.parametrize("forces", ["table", "reynolds"])
@@ -54,7 +55,8 @@ def test_other_film_forces_are_refused_as_not_available_yet(short_files, tmp_pat
         ["transient", str(model), "--out", str(tmp_path), "--thd", str(thd), "--forces", forces],
     )
     assert r.exit_code == 2
-    assert "analysis.transient.forces" in r.output and "not available yet" in r.output
+    assert "analysis.transient.forces" in r.output
+    assert "not available yet" in r.output
 
 
 def test_a_model_without_a_transient_section_is_refused(tmp_path):
@@ -70,4 +72,5 @@ def test_a_low_sample_rate_is_refused_where_it_is_written(tmp_path):
     model.write_text(text + '\n[analysis.transient]\nsample_rate = "8 kHz"\n')
     r = CliRunner().invoke(main, ["transient", str(model), "--out", str(tmp_path / "o")])
     assert r.exit_code == 2
-    assert "analysis.transient.sample_rate" in r.output and "2.5 x the top shaft" in r.output
+    assert "analysis.transient.sample_rate" in r.output
+    assert "2.5 x the top shaft" in r.output
