@@ -185,6 +185,7 @@ def read_analysis(
     if (sub := tab.table("transient", None)) is not None:
         from turborotor.io._transient_section import read_transient
 
-        sections["transient"] = read_transient(sub, bodies, sections.get("unbalance"))
+        speeds = read_speeds(sub, "speeds", None)
+        sections["transient"] = read_transient(sub, speeds, bodies, sections.get("unbalance"))
     tab.finish()
     return AnalysisSettings(**sections)

@@ -42,16 +42,15 @@ def _stations(tab: Table, key: str, bodies: dict[str, BodyIndex]) -> tuple[Stati
 
 def read_transient(
     tab: Table,
+    speeds: np.ndarray | None,
     bodies: dict[str, BodyIndex],
     unbalance: UnbalanceSettings | None,
 ) -> TransientSettings:
-    """The transient settings; the allowed amplitude is the unbalance section's unless given."""
-    from turborotor.io._analysis_section import read_speeds
+    """The transient settings; ``speeds`` as read from the table (None: the default).
 
-    if tab.has("speeds"):
-        speeds = read_speeds(tab, "speeds")
-    else:
-        tab.raw("speeds", None)
+    The allowed amplitude is the unbalance section's unless given.
+    """
+    if speeds is None:
         # the source's steps, not analysis.speeds: the sweeps' fine speed grids would
         # cost a transient each
         speeds = rpm_to_rad_s(DEFAULT_SPEEDS_RPM)
