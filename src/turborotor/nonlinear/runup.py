@@ -158,6 +158,12 @@ def _equilibrium(job: _Job, tm: TransientModel) -> tuple[np.ndarray, str, int]:
         return p0, f"short-bearing estimate (Newton failed: {exc})", 0
 
 
+#: accepted steps a Rosenbrock-W Jacobian and its factorisation are held for (the W
+#: method keeps its order with any Jacobian): a third of the factorisations at the
+#: default tolerances, total motion within 1e-3 of fresh Jacobians every step
+JACOBIAN_AGE = 10
+
+
 def _atol(tm: TransientModel, settings: TransientSettings) -> np.ndarray:
     n = tm.system.n
     return np.r_[np.full(n, settings.atol), np.full(n, settings.atol * tm.system.speed)]
@@ -186,6 +192,7 @@ def _one_speed(job: _Job) -> xr.Dataset:
         rtol=s.rtol,
         atol=_atol(tm, s),
         method=_METHODS[s.method],
+        jacobian_age=JACOBIAN_AGE,
     )
     keep = s.samples_kept
     y = r["y"].values[-keep:]
