@@ -47,9 +47,8 @@ def main() -> None:
         f"{settings.sample_rate:g} Hz, {settings.method.value}, rtol {settings.rtol:g}, "
         f"atol {settings.atol:g} m: {wall:.1f} s wall"
     )
-    print(
-        f"{'krpm':>6} {'wall, s':>8} {'steps':>8} {'steps/rev':>9} {'rejected':>8} {'film ev/s':>10}"
-    )
+    header = ("krpm", "wall, s", "steps", "steps/rev", "rejected", "film ev/s")
+    print(" ".join(f"{h:>{w}}" for h, w in zip(header, (6, 8, 8, 9, 8, 10), strict=True)))
     for k, w in enumerate(speeds):
         one = ds.isel(speed=k)
         steps = int(one["steps"])
