@@ -331,8 +331,9 @@ class TransientSettings:
     rtol, atol : float
         Relative tolerance and absolute tolerance of the displacements, m (the
         velocities get ``atol`` times the shaft speed). The defaults, 3e-4 and 2e-9 m
-        (3e-4 of a 7.5 um clearance), change total motion by less than 1e-3 against
-        a tenth of them on the reduced Case B rotor at 30-240 krpm.
+        (3e-4 of a 7.5 um clearance), change the total motion of Case B by 5.1e-4 at
+        60 krpm and 5.9e-5 at 240 krpm when halved (SSV amplitude: 1.3e-4), by 1.1e-3
+        and 1.3e-4 against a tenth of them.
     forces : FilmForces
     start : TransientStart
     output_stations : tuple of StationRef
