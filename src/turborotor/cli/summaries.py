@@ -216,17 +216,20 @@ def _spectra(result: StageResult) -> list[str]:
     lines = [
         f"run-up components at {label}, y (total motion 0-pk; 1X, SSV 0-pk; min film "
         "over all films):",
-        f"  {'krpm':>6} {'total, um':>9} {'1X, um':>8} {'SSV, um':>8} {'SSV/1X f':>8} "
+        f"  {'krpm':>6} {'total, um':>9} {'1X, um':>8} {'SSV, um':>8} {'f_SSV/f_s':>9} "
         f"{'h_min, um':>9} rub",
     ]
     one = ds.isel(node=node).sel(direction="y")
     for s, krpm in enumerate(_krpm(ds["speed_rad_s"].values)):
         row = one.isel(speed=s)
         rub = "yes" if bool(ds["rub"].isel(speed=s).any()) else "no"
+        ssv, ratio = float(row["amp_ssv"]), float(row["whirl_ratio"])
+        # NaN marks an absent component here (spectra notes): say so
+        ssv_text = f"{ssv * 1e6:>8.3f}" if np.isfinite(ssv) else f"{'none':>8}"
+        ratio_text = f"{ratio:>9.3f}" if np.isfinite(ratio) else f"{'-':>9}"
         lines.append(
             f"  {krpm:>6.0f} {float(row['total_motion']) * 1e6:>9.3f} "
-            f"{float(row['amp_1x']) * 1e6:>8.3f} {float(row['amp_ssv']) * 1e6:>8.3f} "
-            f"{float(row['whirl_ratio']):>8.3f} "
+            f"{float(row['amp_1x']) * 1e6:>8.3f} {ssv_text} {ratio_text} "
             f"{float(ds['min_film'].isel(speed=s).min()) * 1e6:>9.3f} {rub}"
         )
     if "within_allowed" in ds.attrs:
