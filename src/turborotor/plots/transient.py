@@ -76,16 +76,21 @@ def plot_total_motion(
     fig = Figure(figsize=(7.0, 4.5), layout="constrained")
     ax = fig.add_subplot()
     krpm = _krpm(spectra)
+    top = 0.0
     for node in range(spectra.sizes["node"]):
         tm = spectra["total_motion"].isel(node=node).sel(direction="y").values * _UM
         ax.plot(krpm, tm, "o-", ms=3, label=_label(spectra, node))
+        top = max(top, float(np.nanmax(tm, initial=0.0)))
     if allowed_amplitude is not None:
         where = "" if station is None else f" at {station.body} {station.station}"
         ax.axhline(allowed_amplitude * _UM, color="k", ls="--", label=f"allowed{where}")
+        if top > 0 and allowed_amplitude * _UM > 5 * top:
+            # a linear axis to the limit would squeeze the motions into its bottom tenth
+            ax.set_yscale("log")
     ax.set_xlabel("speed, krpm")
     ax.set_ylabel("total motion 0-pk (y), um")
     ax.set_title("total motion versus speed")
-    ax.legend(fontsize=8, ncol=2)
+    ax.legend(fontsize=8, ncol=2, loc="best")
     ax.grid(alpha=0.3)
     return fig
 
