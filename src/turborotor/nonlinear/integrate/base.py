@@ -214,6 +214,25 @@ def record_accept(stats, e, h):
 
 
 @nb.njit(cache=True, nogil=True)
+def accept(w, stats, t, h, e, t0, dt, j_next, samples):
+    """Take an accepted trial step: its output samples, the committed state and the
+    statistics; returns the index of the next sample."""
+    j_next = hermite_samples(t, h, w, t0, dt, j_next, samples)
+    commit(w)
+    record_accept(stats, e, h)
+    return j_next
+
+
+@nb.njit(cache=True, nogil=True)
+def film_failure_step(stats, h, t, dt):
+    """The step after one whose film evaluation failed: a quarter of it, or 0.0 where
+    that falls below the round-off of ``t`` (the run then stops, ``FILM_FAILURE``)."""
+    stats[I_FAILED] += 1
+    h *= 0.25
+    return h if h >= 1e-14 * max(abs(t), dt) else 0.0
+
+
+@nb.njit(cache=True, nogil=True)
 def start_stats(stats):
     """Reset the statistics record."""
     stats[:] = 0.0

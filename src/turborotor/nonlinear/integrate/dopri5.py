@@ -21,19 +21,17 @@ import numpy as np
 from turborotor.nonlinear.equations import derivative
 from turborotor.nonlinear.integrate.base import (
     FILM_FAILURE,
-    I_FAILED,
     I_NF,
     I_REJECTED,
     I_STATUS,
     I_TEND,
     MAX_STEPS,
     SUCCESS,
-    commit,
+    accept,
     error_norm,
-    hermite_samples,
+    film_failure_step,
     initial_step,
     next_step,
-    record_accept,
     reject_step,
     start_stats,
 )
@@ -127,18 +125,15 @@ def solve(s, t0, t1, dt, rtol, atol, h0, h_max, max_steps, jacobian_age, w, samp
         st = step(s, t, h, w)
         stats[I_NF] += N_STAGES - 1
         if st != 0:
-            stats[I_FAILED] += 1
-            h *= 0.25
+            h = film_failure_step(stats, h, t, dt)
             after_reject = True
-            if h < 1e-14 * max(abs(t), dt):
+            if h == 0.0:
                 status = FILM_FAILURE
                 break
             continue
         e = error_norm(w.y, w.y1, w.err, rtol, atol)
         if e <= 1.0:
-            j_next = hermite_samples(t, h, w, t0, dt, j_next, samples)
-            commit(w)
-            record_accept(stats, e, h)
+            j_next = accept(w, stats, t, h, e, t0, dt, j_next, samples)
             t += h
             h = next_step(h, e, e_prev, ERROR_ORDER, after_reject)
             e_prev = max(e, 1e-4)

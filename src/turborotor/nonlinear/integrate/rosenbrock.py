@@ -47,7 +47,6 @@ import numpy as np
 from turborotor.nonlinear.equations import derivative, jacobian
 from turborotor.nonlinear.integrate.base import (
     FILM_FAILURE,
-    I_FAILED,
     I_NF,
     I_NJ,
     I_NLU,
@@ -56,14 +55,13 @@ from turborotor.nonlinear.integrate.base import (
     I_TEND,
     MAX_STEPS,
     SUCCESS,
-    commit,
+    accept,
     error_norm,
-    hermite_samples,
+    film_failure_step,
     initial_step,
     lu_factor,
     lu_solve_t,
     next_step,
-    record_accept,
     reject_step,
     start_stats,
     transpose_into,
@@ -242,18 +240,15 @@ def solve(s, t0, t1, dt, rtol, atol, h0, h_max, max_steps, jacobian_age, w, samp
         st = step(s, t, h, w)
         stats[I_NF] += N_STAGES
         if st != 0:
-            stats[I_FAILED] += 1
-            h *= 0.25
+            h = film_failure_step(stats, h, t, dt)
             after_reject = True
-            if h < 1e-14 * max(abs(t), dt):
+            if h == 0.0:
                 status = FILM_FAILURE
                 break
             continue
         e = error_norm(w.y, w.y1, w.err, rtol, atol)
         if e <= 1.0:
-            j_next = hermite_samples(t, h, w, t0, dt, j_next, samples)
-            commit(w)
-            record_accept(stats, e, h)
+            j_next = accept(w, stats, t, h, e, t0, dt, j_next, samples)
             t += h
             age += 1
             h_new = next_step(h, e, e_prev, ERROR_ORDER, after_reject)
