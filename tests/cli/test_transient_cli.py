@@ -36,7 +36,7 @@ def test_transient_writes_results_figures_and_a_table(short_files, tmp_path):
     assert r.exit_code == 0, r.output
     for name in ("transient.nc", "spectra.nc", "transient_waterfall.png", "transient_orbits.png",
                  "transient_total_motion.png", "transient_components.png",
-                 "transient_ssv_ratio.png"):  # fmt: skip
+                 "transient_ssv_ratio.png", "transient_ssv_shapes.png"):  # fmt: skip
         assert (out / name).is_file(), name
     spectra = open_dataset(out / "spectra.nc")
     for var in ("amplitude", "total_motion", "amp_1x", "amp_ssv", "freq_ssv", "whirl_ratio",

@@ -76,6 +76,22 @@ def test_the_result_records_speeds_statistics_and_equilibria(short_model, held_t
     shaft = np.broadcast_to(sp["shaft_frequency"].values[:, None, None], f1x.shape)
     # the tone estimator's frequency error is a few 1e-3 bin (docs/design/signal.md)
     np.testing.assert_allclose(f1x, shaft, rtol=1e-3)
+    # the deflected shape at the SSV frequency: at its reference node it is that
+    # node's SSV component (phase zero); a speed without SSV there has no shape. The
+    # shape fits the SSV tone jointly with the 1X tone, the components estimate each
+    # peak alone: their leakage corrections differ (measured 2.3e-6), hence 1e-4
+
+    ref = sp.attrs["ssv_shape_reference"]
+    node = [f"{b}:{s}" for b, s in zip(sp["body"].values, sp["station"].values, strict=True)].index(
+        ref
+    )
+    at_ref = sp.isel(node=node).sel(direction="y")
+    has = at_ref["has_ssv"].values.astype(bool)
+    np.testing.assert_allclose(
+        at_ref["ssv_shape_amplitude"].values[has], at_ref["amp_ssv"].values[has], rtol=1e-4
+    )
+    np.testing.assert_allclose(at_ref["ssv_shape_phase"].values[has], 0.0, atol=1e-9)
+    assert np.all(np.isnan(at_ref["ssv_shape_amplitude"].values[~has]))
 
 
 @pytest.mark.slow

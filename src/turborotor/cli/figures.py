@@ -111,6 +111,7 @@ def _spectra(result: StageResult) -> dict[str, Figure]:
         ),
         "transient_components": p.plot_components(ds, body=body, station=station),
         "transient_ssv_ratio": p.plot_ssv_ratio(ds, body=body, station=station),
+        "transient_ssv_shapes": p.plot_ssv_shapes(ds),
     }
 
 

@@ -13,7 +13,7 @@ import numpy as np
 import xarray as xr
 
 from turborotor.model import StationRef, Turbocharger
-from turborotor.signal import components, rub_detection, total_motion, waterfall
+from turborotor.signal import components, deflected_shape, rub_detection, total_motion, waterfall
 
 __all__ = ["forward_mode_frequencies", "runup_spectra"]
 
@@ -51,6 +51,10 @@ def forward_mode_frequencies(
     )
 
 
+def _label(ds: xr.Dataset, node: int) -> str:
+    return f"{ds['body'].values[node]}:{int(ds['station'].values[node])}"
+
+
 def _allowed(ds: xr.Dataset, limit: float | None, where: StationRef | None) -> dict:
     if limit is None or where is None:
         return {}
@@ -66,6 +70,44 @@ def _allowed(ds: xr.Dataset, limit: float | None, where: StationRef | None) -> d
         "max_total_motion_at_allowed_station": peak,
         "within_allowed": int(peak <= limit),
     }
+
+
+def _reference_node(ds: xr.Dataset, where: StationRef | None) -> int:
+    """Position along ``node`` of ``where``, else of the node with the largest mean SSV."""
+    if where is not None:
+        hit = np.flatnonzero(
+            (ds["body"].values == where.body) & (ds["station"].values == where.station)
+        )
+        if hit.size:
+            return int(hit[0])
+    amp = np.nan_to_num(ds["amp_ssv"].sel(direction="y").values).mean(axis=0)
+    return int(np.argmax(amp))
+
+
+def _ssv_shape(window: xr.Dataset, spectra: xr.Dataset, node: int) -> xr.Dataset:
+    """The deflected shape at the dominant SSV frequency of ``node`` (y), per speed.
+
+    Phases are referred to ``node``'s y motion; a speed without SSV there has a
+    NaN shape.
+    """
+    freq = spectra["freq_ssv"].isel(node=node).sel(direction="y").values
+    shape = deflected_shape(window, freq, reference_node=node)
+    return xr.Dataset(
+        {
+            "ssv_shape_amplitude": shape["amplitude"].assign_attrs(
+                long_name="deflected shape at the SSV frequency, 0-pk amplitude"
+            ),
+            "ssv_shape_phase": shape["phase"].assign_attrs(
+                long_name="deflected shape at the SSV frequency, phase against the reference"
+            ),
+            "ssv_shape_frequency": (
+                ("speed",),
+                freq,
+                {"units": "Hz", "long_name": "SSV frequency of the deflected shape"},
+            ),
+        },
+        attrs={"ssv_shape_reference_node": node},
+    )
 
 
 def runup_spectra(
@@ -87,7 +129,10 @@ def runup_spectra(
         of :func:`~turborotor.signal.components`); ``orbit_radius`` on (speed,
         node); ``min_film``, ``min_film_ratio`` and ``rub`` on (speed, film);
         ``forward_mode_frequency`` and ``forward_mode_ratio`` on (speed, mode) when
-        given. ``attrs`` hold the allowed-amplitude check.
+        given; the deflected shape at the SSV frequency, ``ssv_shape_amplitude``
+        and ``ssv_shape_phase`` on (speed, node, direction) with
+        ``ssv_shape_frequency`` on speed, referred to the allowed station (or the
+        node of the largest SSV). ``attrs`` hold the allowed-amplitude check.
     """
     window = transient[["displacement"]]
     out = waterfall(window)
@@ -103,6 +148,8 @@ def runup_spectra(
         fraction=rub_fraction,
     )
     out = out.merge(rub, compat="override")
+    reference = _reference_node(out, allowed_station)
+    out = out.merge(_ssv_shape(window, out, reference), compat="override")
     if forward_modes is not None:
         fm = forward_modes.assign_coords(speed=out["speed"])
         out["forward_mode_frequency"] = fm
@@ -119,6 +166,7 @@ def runup_spectra(
         "estimator": comps.attrs.get("estimator", ""),
         "rub_fraction": rub_fraction,
         "thd_fingerprint": transient.attrs.get("thd_fingerprint", ""),
+        "ssv_shape_reference": _label(out, reference),
         **_allowed(out, allowed_amplitude, allowed_station),
     }
     return out

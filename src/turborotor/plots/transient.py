@@ -22,11 +22,13 @@ __all__ = [
     "plot_components",
     "plot_orbits",
     "plot_ssv_ratio",
+    "plot_ssv_shapes",
     "plot_total_motion",
     "plot_waterfall",
 ]
 
 _UM = 1e6
+_MARKER_NAMES = {"s": "squares", "o": "circles", "^": "triangles", "D": "diamonds"}
 
 
 def _node(ds: xr.Dataset, body: str, station: int) -> int:
@@ -137,6 +139,54 @@ def plot_ssv_ratio(spectra: xr.Dataset, *, body: str, station: int) -> Figure:
     ax.set_title(f"whirl frequency ratio at {_label(spectra, node)}")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
+    return fig
+
+
+def plot_ssv_shapes(spectra: xr.Dataset, *, max_speeds: int = 4) -> Figure:
+    """Deflected shapes at the SSV frequency along the rotor axis, at up to ``max_speeds``.
+
+    Amplitude (0-pk, y) and phase against the reference station of each retained
+    node, per body, at the speeds with SSV (spread over the SSV range).
+    """
+    fig = Figure(figsize=(8.0, 5.5), layout="constrained")
+    ax_a, ax_p = fig.subplots(2, 1, sharex=True)
+    amp = spectra["ssv_shape_amplitude"].sel(direction="y").values * _UM
+    phase = spectra["ssv_shape_phase"].sel(direction="y").values
+    with_ssv = np.flatnonzero(np.isfinite(spectra["ssv_shape_frequency"].values))
+    chosen = (
+        with_ssv[np.unique(np.linspace(0, with_ssv.size - 1, max_speeds).round().astype(int))]
+        if with_ssv.size
+        else []
+    )
+    z = spectra["z"].values * 1e3
+    bodies = spectra["body"].values
+    markers = dict(zip(sorted(set(bodies)), "so^D", strict=False))
+    krpm = _krpm(spectra)
+    for k, s in enumerate(chosen):
+        f = float(spectra["ssv_shape_frequency"].values[s])
+        for b, marker in markers.items():
+            on = np.flatnonzero(bodies == b)
+            on = on[np.argsort(z[on])]
+            label = f"{krpm[s]:g} krpm, {f:.0f} Hz" if b == bodies[0] else None
+            ax_a.plot(z[on], amp[s, on], marker + "-", color=f"C{k}", ms=4, label=label)
+            ax_p.plot(z[on], phase[s, on], marker, color=f"C{k}", ms=4)
+    if not len(chosen):
+        ax_a.text(0.5, 0.5, "no SSV at any speed", ha="center", transform=ax_a.transAxes)
+    ax_a.set_ylabel("SSV amplitude y, um 0-pk")
+    ax_a.set_title(
+        "deflected shape at the SSV frequency "
+        f"(phase against {spectra.attrs.get('ssv_shape_reference', 'the reference')}; "
+        + ", ".join(f"{_MARKER_NAMES[m]}: {b}" for b, m in markers.items())
+        + ")"
+    )
+    ax_p.set_ylabel("phase, deg")
+    ax_p.set_ylim(-190, 190)
+    ax_p.set_yticks([-180, -90, 0, 90, 180])
+    ax_p.set_xlabel("axial position z, mm")
+    for ax in (ax_a, ax_p):
+        ax.grid(alpha=0.3)
+    if len(chosen):
+        ax_a.legend(fontsize=8)
     return fig
 
 
