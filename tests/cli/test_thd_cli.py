@@ -31,12 +31,15 @@ CONTRACT = [
 
 @pytest.fixture(scope="module")
 def two_speed_model(tmp_path_factory) -> Path:
-    """The shipped example with its THD and Campbell sweeps cut to a few speeds."""
+    """The shipped example with its THD, Campbell and run-up sweeps cut to a few speeds
+    (the THD and the run-up share their speeds line) and short run-up histories."""
     text = (ROOT / "examples" / "tc_sfrb.toml").read_text()
     text = text.replace(
         'speeds = { start = "30 krpm", stop = "240 krpm", count = 15 }',
         'speeds = { start = "60 krpm", stop = "240 krpm", count = 2 }',
     )
+    text = text.replace('duration = "0.5 s"', 'duration = "0.03 s"')
+    text = text.replace('window = "0.2 s"', 'window = "0.01 s"')
     text = text.replace(
         'speeds = { start = "30 krpm", stop = "240 krpm", count = 43 }',
         'speeds = { start = "60 krpm", stop = "240 krpm", count = 4 }',
@@ -66,6 +69,8 @@ def test_run_uses_the_computed_film_coefficients(two_speed_model, tmp_path):
     result = CliRunner().invoke(main, ["run", str(two_speed_model), "--out", str(tmp_path)])
     assert result.exit_code == 0, result.output
     assert "use the computed film coefficients" in result.output
+    # the model file asks for the run-up: `run` runs it on the THD's films
+    assert open_dataset(tmp_path / "spectra.nc").attrs["coefficient_source"] == "thd"
     computed = open_dataset(tmp_path / "campbell.nc")
     placeholder_out = tmp_path / "placeholder"
     result = CliRunner().invoke(

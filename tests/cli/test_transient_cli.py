@@ -19,11 +19,16 @@ workers = 1
 """
 
 
+def _without_transient(text: str) -> str:
+    """The shipped example less its own [analysis.transient] section (the last one)."""
+    return text[: text.index("\n[analysis.transient]")]
+
+
 @pytest.fixture(scope="module")
 def short_files(tmp_path_factory, held_thd):
     folder = tmp_path_factory.mktemp("transient")
     model = folder / "tc.toml"
-    model.write_text((ROOT / "examples" / "tc_sfrb.toml").read_text() + SHORT)
+    model.write_text(_without_transient((ROOT / "examples" / "tc_sfrb.toml").read_text()) + SHORT)
     thd = folder / "thd.nc"
     held_thd(load_model(model), [30e3, 240e3]).to_netcdf(thd)
     return model, thd
@@ -60,15 +65,16 @@ def test_other_film_forces_are_refused_as_not_available_yet(short_files, tmp_pat
 
 
 def test_a_model_without_a_transient_section_is_refused(tmp_path):
-    r = CliRunner().invoke(main, ["transient", str(ROOT / "examples" / "tc_sfrb.toml"),
-                                  "--out", str(tmp_path)])  # fmt: skip
+    model = tmp_path / "tc.toml"
+    model.write_text(_without_transient((ROOT / "examples" / "tc_sfrb.toml").read_text()))
+    r = CliRunner().invoke(main, ["transient", str(model), "--out", str(tmp_path / "o")])
     assert r.exit_code == 2
     assert "analysis.transient" in r.output
 
 
 def test_a_low_sample_rate_is_refused_where_it_is_written(tmp_path):
     model = tmp_path / "tc.toml"
-    text = (ROOT / "examples" / "tc_sfrb.toml").read_text()
+    text = _without_transient((ROOT / "examples" / "tc_sfrb.toml").read_text())
     model.write_text(text + '\n[analysis.transient]\nsample_rate = "8 kHz"\n')
     r = CliRunner().invoke(main, ["transient", str(model), "--out", str(tmp_path / "o")])
     assert r.exit_code == 2

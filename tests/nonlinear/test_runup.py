@@ -22,13 +22,18 @@ window = "0.01 s"
 """
 
 
+def _without_transient(text: str) -> str:
+    """The shipped example less its own [analysis.transient] section (the last one)."""
+    return text[: text.index("\n[analysis.transient]")]
+
+
 class _StopError(Exception):
     pass
 
 
 @pytest.fixture(scope="module")
 def short_model():
-    text = (ROOT / "examples" / "tc_sfrb.toml").read_text() + SHORT
+    text = _without_transient((ROOT / "examples" / "tc_sfrb.toml").read_text()) + SHORT
     return parse_model(text, path="tc_short.toml")
 
 
