@@ -38,7 +38,7 @@ def free_free() -> xr.Dataset:
             "freefree_frequency": ("mode", [1000.0, 4000.0], {"units": "Hz"}),
             "mode_shape": (("mode", "station"), shapes),
         },
-        coords={"mode": [0, 1], "station": np.arange(11), "z": ("station", z, {"units": "m"})},
+        coords={"mode": [1, 2], "station": np.arange(11), "z": ("station", z, {"units": "m"})},
         attrs={"body": "rotor"},
     )
 
@@ -73,7 +73,7 @@ def campbell() -> xr.Dataset:
             "stable": (("speed", "mode"), np.isfinite(freq) & (zeta >= 0)),
             "mode_shape": (("speed", "mode", "node", "direction"), shapes),
         },
-        coords={**speed_coords(rpm), "mode": np.arange(n_modes), **nodes},
+        coords={**speed_coords(rpm), "mode": np.arange(1, n_modes + 1), **nodes},
         attrs={"solver": "test", "status": "ok"},
     )
 

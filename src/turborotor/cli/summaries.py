@@ -30,8 +30,8 @@ def _free_free(result: StageResult) -> list[str]:
         f"{ds.attrs['n_elements']} elements)",
         f"  {'mode':>4}  {'frequency, Hz':>14}",
     ]
-    for mode, frequency in enumerate(ds["freefree_frequency"].values, start=1):
-        lines.append(f"  {mode:>4}  {frequency:>14,.1f}")
+    for mode, frequency in zip(ds["mode"].values, ds["freefree_frequency"].values, strict=True):
+        lines.append(f"  {int(mode):>4}  {frequency:>14,.1f}")
     return lines
 
 
@@ -110,7 +110,7 @@ def _campbell(result: StageResult) -> list[str]:
             # the dataset's criterion, so that console, figures and files agree
             flag = "" if bool(at["stable"].isel(mode=mode)) else "  UNSTABLE"
             lines.append(
-                f"    {mode + 1:>4} {f:>13,.0f}  {zeta:>8.4f}  {whirl:>8}  "
+                f"    {int(at['mode'][mode]):>4} {f:>13,.0f}  {zeta:>8.4f}  {whirl:>8}  "
                 f"{at['shape'].isel(mode=mode).values}{flag}"
             )
     return lines + _coverage(result, result.model.analysis.campbell.speeds) + _films_note(result)

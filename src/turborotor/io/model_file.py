@@ -251,7 +251,14 @@ def _read_body(
     disks = [_read_mass(d, name, index, inertia=True) for d in tab.tables("disks")]
     disks += [_read_mass(d, name, index, inertia=False) for d in tab.tables("point_masses")]
     body = tab.sub_error(
-        None, lambda: Body(name=name, elements=tuple(elements), disks=tuple(disks), z0=z0)
+        None,
+        lambda: Body(
+            name=name,
+            elements=tuple(elements),
+            disks=tuple(disks),
+            z0=z0,
+            station_names=tuple(names.items()),
+        ),
     )
     return body, index
 

@@ -6,6 +6,9 @@ variable ``v`` as two real variables ``v_real`` and ``v_imag`` (marked with the
 attribute ``complex_part``), turns attributes that netCDF cannot hold into
 strings, and records the model file's text, its path and the program version in
 the global attributes, so that every saved result can be traced to its inputs.
+Every file gets the CF-style attributes of :mod:`turborotor.io.conventions`
+(``Conventions``, ``title``, ``source``, ``history``; ``long_name`` and ``units``
+on every variable and coordinate).
 :func:`open_dataset` undoes the split.
 """
 
@@ -19,6 +22,7 @@ import numpy as np
 import xarray as xr
 
 import turborotor
+from turborotor.io.conventions import cf_attributes
 
 if TYPE_CHECKING:
     from turborotor.model import Turbocharger
@@ -81,6 +85,8 @@ def join_complex(ds: xr.Dataset) -> xr.Dataset:
             continue
         joined = ds[name].variable + 1j * ds[imag].variable
         joined.attrs = {k: v for k, v in ds[name].attrs.items() if k != _PART}
+        if str(joined.attrs.get("long_name", "")).endswith(", real part"):
+            joined.attrs["long_name"] = joined.attrs["long_name"][: -len(", real part")]
         is_coord = name in ds.coords
         out = out.drop_vars([name, imag])
         out = out.assign_coords({base: joined}) if is_coord else out.assign({base: joined})
@@ -109,8 +115,6 @@ def save_dataset(ds: xr.Dataset, path: str | Path, model: Turbocharger | None = 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     out = split_complex(ds)
-    for name in out.variables:
-        out[name].attrs = _plain_attrs(out[name].attrs)
     attrs = dict(ds.attrs)
     attrs["turborotor_version"] = turborotor.__version__
     if model is not None:
@@ -118,7 +122,11 @@ def save_dataset(ds: xr.Dataset, path: str | Path, model: Turbocharger | None = 
         if model.source is not None:
             attrs["model_path"] = model.source.path
             attrs["model_file"] = model.source.text
-    out.attrs = _plain_attrs(attrs)
+    out.attrs = attrs
+    out = cf_attributes(out)
+    for name in out.variables:
+        out[name].attrs = _plain_attrs(out[name].attrs)
+    out.attrs = _plain_attrs(out.attrs)
     out.to_netcdf(path, engine=ENGINE)
     return path
 

@@ -37,13 +37,16 @@ def first_peak(mags: np.ndarray) -> np.ndarray:
 
 
 def node_coords(model: AssembledModel) -> dict[str, tuple]:
-    """Coordinates ``body``, ``station``, ``z`` on the dimension ``node``."""
+    """Coordinates ``body``, ``station``, ``station_name`` and ``z`` on the dimension ``node``."""
     dm = model.dof_map
+    bodies = model.system.bodies
+    names = np.concatenate([bodies[b].station_labels for b in dm.bodies])
     return {
         "node": ("node", np.arange(dm.n_nodes)),
         "body": ("node", dm.node_body.astype(str)),
         "station": ("node", dm.node_station.astype(int)),
-        "z": ("node", dm.node_z.astype(float)),
+        "station_name": ("node", names.astype(str)),
+        "z": ("node", dm.node_z.astype(float), {"units": "m"}),
     }
 
 

@@ -356,7 +356,8 @@ def _dataset(model, speeds, result, method, shifts) -> xr.Dataset:
     # undamped modes have Re(lambda) at round-off level: they count as stable
     growing = found & (lam.real > _REAL_TOL * np.abs(lam))
     dims = ("speed", "mode")
-    coords = {**speed_coords(speeds), "mode": np.arange(lam.shape[1])}
+    mode_attrs = {"long_name": "mode number (from 1, by frequency at each speed)", "units": "1"}
+    coords = {**speed_coords(speeds), "mode": ("mode", np.arange(1, lam.shape[1] + 1), mode_attrs)}
     coords.update(node_coords(model))
     coords["direction"] = ("direction", list(DIRECTIONS))
     data = {

@@ -112,6 +112,10 @@ def free_free_modes(
     return _dataset(body, freq, shape, n_rigid, status, theory, shear)
 
 
+#: modes are numbered from 1, lowest elastic mode first, in every result
+_MODE_ATTRS = {"long_name": "mode number (from 1, lowest frequency first)", "units": "1"}
+
+
 def _dataset(body, freq, shape, n_rigid, status, theory, shear) -> xr.Dataset:
     return xr.Dataset(
         {
@@ -119,8 +123,9 @@ def _dataset(body, freq, shape, n_rigid, status, theory, shear) -> xr.Dataset:
             "mode_shape": (("mode", "station"), shape, {"units": "1"}),
         },
         coords={
-            "mode": np.arange(freq.size),
+            "mode": ("mode", np.arange(1, freq.size + 1), _MODE_ATTRS),
             "station": np.arange(body.n_stations),
+            "station_name": ("station", body.station_labels.astype(str)),
             "z": ("station", np.asarray(body.positions, dtype=float), {"units": "m"}),
         },
         attrs={

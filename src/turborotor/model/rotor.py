@@ -161,12 +161,16 @@ class Body:
     z0 : float
         Axial position of station 0 in the machine frame, m (places the ring
         relative to the rotor in drawings).
+    station_names : tuple of (str, int)
+        Names of stations, e.g. ``(("CB", 25), ("TB", 37))``, as the model file
+        declares them; results carry them as the coordinate ``station_name``.
     """
 
     name: str
     elements: tuple[ShaftElement, ...]
     disks: tuple[Disk, ...] = ()
     z0: float = 0.0
+    station_names: tuple[tuple[str, int], ...] = ()
     _positions: np.ndarray = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -180,6 +184,9 @@ class Body:
                     f"body {self.name!r}: disk {disk.name!r} at station {disk.station} is out "
                     f"of range (stations 0 to {len(self.elements)})"
                 )
+        object.__setattr__(self, "station_names", tuple(map(tuple, self.station_names)))
+        for label, station in self.station_names:
+            self.check_station(station, f"station name {label!r}")
         lengths = np.array([e.length for e in self.elements])
         positions = self.z0 + np.concatenate(([0.0], np.cumsum(lengths)))
         positions.setflags(write=False)
@@ -194,6 +201,15 @@ class Body:
     def positions(self) -> np.ndarray:
         """Axial position of each station, m, shape (n_stations,)."""
         return self._positions
+
+    @property
+    def station_labels(self) -> np.ndarray:
+        """The name of each station, ``""`` where it has none (several joined by
+        ``"/"``), shape (n_stations,)."""
+        labels = [""] * self.n_stations
+        for label, station in self.station_names:
+            labels[station] = f"{labels[station]}/{label}" if labels[station] else label
+        return np.array(labels, dtype=str)
 
     @property
     def length(self) -> float:

@@ -252,7 +252,15 @@ def _node_coords(model: Turbocharger, nodes: tuple[StationRef, ...]) -> dict:
         "node": ("node", np.arange(len(nodes))),
         "body": ("node", np.array([r.body for r in nodes])),
         "station": ("node", np.array([r.station for r in nodes], dtype=int)),
-        "z": ("node", np.array([float(bodies[r.body].positions[r.station]) for r in nodes])),
+        "station_name": (
+            "node",
+            np.array([str(bodies[r.body].station_labels[r.station]) for r in nodes], dtype=str),
+        ),
+        "z": (
+            "node",
+            np.array([float(bodies[r.body].positions[r.station]) for r in nodes]),
+            {"units": "m"},
+        ),
     }
 
 

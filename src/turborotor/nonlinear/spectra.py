@@ -45,7 +45,10 @@ def forward_mode_frequencies(
     return xr.DataArray(
         out,
         dims=("speed", "mode"),
-        coords={"speed": ds["speed"].values, "mode": np.arange(n_modes)},
+        coords={
+            "speed": ds["speed"].values,
+            "mode": ("mode", np.arange(1, n_modes + 1), {"long_name": "forward mode number"}),
+        },
         name="forward_mode_frequency",
         attrs={"units": "Hz", "long_name": "forward whirl natural frequency (linear)"},
     )

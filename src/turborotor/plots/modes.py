@@ -42,7 +42,8 @@ def plot_free_free_modes(ds: xr.Dataset) -> Figure:
         if shape[np.argmax(np.abs(shape))] < 0:
             shape = -shape  # show every mode with its peak upwards
         frequency = float(ds["freefree_frequency"].isel(mode=mode))
-        ax.plot(z, shape, marker="o", ms=2.5, label=f"mode {mode + 1}: {frequency:,.0f} Hz")
+        number = int(ds["mode"][mode])
+        ax.plot(z, shape, marker="o", ms=2.5, label=f"mode {number}: {frequency:,.0f} Hz")
     ax.axhline(0.0, color="0.6", lw=0.8)
     ax.set_xlabel("axial position z, mm")
     ax.set_ylabel("deflection (peak = 1)")
@@ -68,7 +69,8 @@ def _mode_title(ds: xr.Dataset, s: int, mode: int) -> str:
     whirl = _WHIRL.get(int(ds["whirl"].isel(speed=s, mode=mode)), "")
     label = str(ds["shape"].isel(speed=s, mode=mode).values) if "shape" in ds else ""
     unstable = "" if bool(ds["stable"].isel(speed=s, mode=mode)) else ", UNSTABLE"
-    return f"{mode + 1}: {frequency:,.0f} Hz, ζ = {zeta:.3f}\n{whirl} {label}{unstable}"
+    number = int(ds["mode"][mode])
+    return f"{number}: {frequency:,.0f} Hz, ζ = {zeta:.3f}\n{whirl} {label}{unstable}"
 
 
 def plot_mode_shapes(
