@@ -92,3 +92,35 @@ def test_speed_conversions_keep_scalars_and_arrays():
     assert rpm_to_rad_s(60.0) == pytest.approx(2 * math.pi, rel=1e-15)
     assert rad_s_to_hz(rpm_to_rad_s(60.0)) == pytest.approx(1.0, rel=1e-15)
     assert np.allclose(rad_s_to_hz(speed), rpm / 60.0, rtol=1e-15, atol=0.0)
+
+
+@pytest.mark.parametrize(
+    ("spellings", "dimension", "expected"),
+    [
+        (["240 rpm", "240 RPM", "240 Rpm", "240 rev/min", "240 r/min", "240 REV/MIN"], "speed",
+         240 * 2 * math.pi / 60),
+        (["240 krpm", "240 kRPM", "240 KRPM"], "speed", 240e3 * 2 * math.pi / 60),
+        (["4 rps", "4 RPS", "4 rev/s", "4 r/s"], "speed", 4 * 2 * math.pi),
+        (["7800 kg/m^3", "7800 kg/m3", "7800 KG/M3", "7800 kg m^-3", "7800 kg/m**3"], "density",
+         7800.0),
+        (["7.8 g/cm3", "7.8 g/cc"], "density", 7800.0),
+        (["120 degC", "120 DEGC", "120 °C", "120 °c", "120 deg C", "120 C", "120 celsius"],
+         "temperature", 120.0),
+        (["90 deg", "90 DEG", "90 degrees", "90 °"], "angle", math.pi / 2),
+        (["28 g*cm^2", "28 g*cm2", "28 g.cm2"], "inertia", 28e-7),
+        (["1.5 N*s/m", "1.5 Ns/m", "1.5 N.s/m"], "damping", 1.5),
+        (["6.39 mPa*s", "6.39 mPa.s", "6.39 mpas"], "viscosity", 6.39e-3),
+        (["3 bar", "3 BAR"], "pressure", 3e5),
+    ],
+)  # fmt: skip
+def test_common_unit_spellings_read_alike(spellings, dimension, expected):
+    """Every spelling an engineer writes for one unit gives the same SI value (the
+    conversion factors are exact: 2 pi / 60 per rpm, 1000 kg/m^3 per g/cm^3)."""
+    for text in spellings:
+        assert parse_quantity(text, dimension) == pytest.approx(expected, rel=1e-12), text
+
+
+@pytest.mark.parametrize(("text", "expected"), [("7 MPa", 7e6), ("7 mPa", 7e-3)])
+def test_si_prefixes_stay_case_sensitive(text, expected):
+    # mega and milli differ only in case: no alias may fold them together
+    assert parse_quantity(text, "pressure") == pytest.approx(expected, rel=1e-12)

@@ -19,7 +19,9 @@ import numpy as np
 
 __all__ = [
     "RAD_S_PER_RPM",
+    "UNIT_ALIASES",
     "UnitError",
+    "normalise_unit",
     "parse_quantity",
     "rad_s_to_hz",
     "rad_s_to_rpm",
@@ -64,6 +66,56 @@ SI_UNITS: dict[str, str] = {
     "flow": "m^3/s",
     "dimensionless": "",
 }
+
+
+#: common spellings of units (compared without case and spaces) -> pint's spelling.
+#: Only whole unit strings are listed whose meaning does not depend on case; SI
+#: prefixes stay case-sensitive elsewhere ("MPa" is not "mPa", "Mg" is not "mg").
+UNIT_ALIASES: dict[str, str] = {
+    **dict.fromkeys(("rpm", "r/min", "rev/min", "revs/min", "revolutions/min", "u/min"), "rpm"),
+    **dict.fromkeys(("krpm", "krev/min", "1000rpm"), "krpm"),
+    **dict.fromkeys(("rps", "r/s", "rev/s", "revs/s", "rev/sec", "revolutions/s"), "rps"),
+    **dict.fromkeys(("rad/s", "rad/sec", "rad*s^-1", "rads^-1"), "rad/s"),
+    "hz": "Hz",
+    "khz": "kHz",
+    **dict.fromkeys(("kg/m3", "kg/m^3", "kg/m**3", "kg*m^-3", "kgm^-3", "kgm-3"), "kg/m^3"),
+    **dict.fromkeys(("g/cm3", "g/cm^3", "g/cc", "g/cm**3"), "g/cm^3"),
+    **dict.fromkeys(("degc", "°c", "degreesc", "degreec", "celsius", "deg_c", "ºc"), "degC"),
+    **dict.fromkeys(("degf", "°f", "degreesf", "fahrenheit", "ºf"), "degF"),
+    **dict.fromkeys(("kelvin", "degk"), "K"),
+    **dict.fromkeys(("deg", "degree", "degrees", "°", "º"), "deg"),
+    **dict.fromkeys(("kpa",), "kPa"),
+    **dict.fromkeys(("gpa",), "GPa"),
+    **dict.fromkeys(("bar", "bars"), "bar"),
+    **dict.fromkeys(("n*s/m", "ns/m", "n.s/m", "n-s/m"), "N*s/m"),
+    **dict.fromkeys(("pa*s", "pas", "pa.s", "pa-s"), "Pa*s"),
+    **dict.fromkeys(("mpa*s", "mpas", "mpa.s"), "mPa*s"),
+    **dict.fromkeys(("micron", "microns", "µm", "μm"), "um"),
+}  # fmt: skip
+
+#: a unit symbol followed directly by an exponent 2 or 3 ("m3", "cm2")
+_BARE_EXPONENT = re.compile(r"(?<=[A-Za-zµμ])([23])(?![\d.])")
+
+
+def normalise_unit(unit: str) -> str:
+    """The spelling pint reads for a common way of writing ``unit``.
+
+    :data:`UNIT_ALIASES` is looked up without case and spaces (``"RPM"``,
+    ``"rev/min"``, ``"kg/m3"``, ``"deg C"``, ``"°C"``); otherwise a bare exponent
+    after a unit symbol gets its caret (``"g*cm2"`` -> ``"g*cm^2"``) and the rest is
+    left to pint, case-sensitive.
+
+    Examples
+    --------
+    >>> normalise_unit("RPM"), normalise_unit("kg/m3"), normalise_unit("deg C")
+    ('rpm', 'kg/m^3', 'degC')
+    >>> normalise_unit("g*cm2")
+    'g*cm^2'
+    """
+    key = "".join(unit.split()).lower()
+    if key in UNIT_ALIASES:
+        return UNIT_ALIASES[key]
+    return _BARE_EXPONENT.sub(r"^\1", unit)
 
 
 class UnitError(ValueError):
@@ -162,7 +214,7 @@ def parse_quantity(text: str | float | int, dimension: str) -> float:
     match = _NUMBER.match(text)
     if match is None:
         raise UnitError(f"cannot read a number at the start of {text!r}")
-    value, unit = float(match.group(1)), match.group(2).strip()
+    value, unit = float(match.group(1)), normalise_unit(match.group(2).strip())
     if dimension == "dimensionless":
         if unit in ("", "-", "1"):
             return value
