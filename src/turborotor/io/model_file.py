@@ -14,6 +14,7 @@ import numpy as np
 
 from turborotor.io._analysis_section import read_analysis
 from turborotor.io._bearing_section import read_bearing
+from turborotor.io._disk_geometry import DISK_GEOMETRY_KEYS, read_disk_geometry
 from turborotor.io._extends import load_toml
 from turborotor.io._reader import Context, ModelFileError, Table, check_speeds
 from turborotor.io._stations import BodyIndex, station_index, station_ref
@@ -215,9 +216,13 @@ def _station_names(tab: Table | None, n_stations: int, body: str) -> dict[str, i
     return names
 
 
-def _read_mass(tab: Table, body: str, index: BodyIndex, *, inertia: bool) -> Disk:
+def _read_mass(
+    tab: Table, body: str, index: BodyIndex, *, inertia: bool, materials: dict[str, Material]
+) -> Disk:
     name = tab.string("name", "")
     station = station_index(tab, "station", tab.raw("station"), index, body)
+    if inertia and any(tab.has(key) for key in DISK_GEOMETRY_KEYS):
+        return read_disk_geometry(tab, station, name, materials)
     mass = tab.quantity("mass", "mass", sign="nonnegative")
     polar = tab.quantity("polar_inertia", "inertia", 0.0, sign="nonnegative") if inertia else 0.0
     trans = tab.quantity("transverse_inertia", "inertia", 0.0, sign="nonnegative") if inertia else 0
@@ -248,8 +253,13 @@ def _read_body(
         elements += _read_segment(seg, materials, default_material)
     names = _station_names(tab.table("stations", None), len(elements) + 1, name)
     index = BodyIndex(n_stations=len(elements) + 1, names=names)
-    disks = [_read_mass(d, name, index, inertia=True) for d in tab.tables("disks")]
-    disks += [_read_mass(d, name, index, inertia=False) for d in tab.tables("point_masses")]
+    disks = [
+        _read_mass(d, name, index, inertia=True, materials=materials) for d in tab.tables("disks")
+    ]
+    disks += [
+        _read_mass(d, name, index, inertia=False, materials=materials)
+        for d in tab.tables("point_masses")
+    ]
     body = tab.sub_error(
         None,
         lambda: Body(

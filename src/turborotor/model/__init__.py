@@ -6,6 +6,8 @@ module             contents
 ``materials``      :class:`Material`
 ``rotor``          :class:`ShaftElement`, :class:`Disk`, :class:`Imbalance`,
                    :class:`Body`
+``disk_geometry``  :func:`cylinder_disk`, :func:`cylinder_properties`: a disk's
+                   mass and inertias from width, diameters and density
 ``connections``    :class:`CoefficientTable`, :class:`Connection`,
                    :class:`ConnectionKind`, :class:`StationRef`
 ``system``         :class:`RotorSystem`, :func:`replace_film_coefficients`
@@ -60,6 +62,7 @@ from turborotor.model.convection import ConvectionModel
 from turborotor.model.grids import FilmGrid, ThrustGrid
 from turborotor.model.lubricant import LUBRICANTS, InfiniteShearLaw, Lubricant
 from turborotor.model.materials import Material
+from turborotor.model.disk_geometry import cylinder_disk, cylinder_properties
 from turborotor.model.rotor import Body, Disk, Imbalance, ShaftElement
 from turborotor.model.system import RotorSystem, replace_film_coefficients
 from turborotor.model.thd_settings import RingGrowth, THDSettings, ThermalModel, ThrustInlet
@@ -109,5 +112,7 @@ __all__ = [
     "TransientStart",
     "Turbocharger",
     "UnbalanceSettings",
+    "cylinder_disk",
+    "cylinder_properties",
     "replace_film_coefficients",
 ]
