@@ -19,9 +19,7 @@ DISK_GEOMETRY_KEYS = ("width", "outer_diameter", "inner_diameter", "density", "m
 _MASS_KEYS = ("mass", "polar_inertia", "transverse_inertia")
 
 
-def read_disk_geometry(
-    tab: Table, station: int, name: str, materials: dict[str, Material]
-) -> Disk:
+def read_disk_geometry(tab: Table, station: int, name: str, materials: dict[str, Material]) -> Disk:
     """The disk of a table holding ``width``, diameters and a density or material."""
     for key in _MASS_KEYS:
         if tab.has(key):

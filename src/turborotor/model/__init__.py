@@ -59,10 +59,10 @@ from turborotor.model.bearing import (
 from turborotor.model.cavitation import Cavitation, CavitationExchange
 from turborotor.model.connections import CoefficientTable, Connection, ConnectionKind, StationRef
 from turborotor.model.convection import ConvectionModel
+from turborotor.model.disk_geometry import cylinder_disk, cylinder_properties
 from turborotor.model.grids import FilmGrid, ThrustGrid
 from turborotor.model.lubricant import LUBRICANTS, InfiniteShearLaw, Lubricant
 from turborotor.model.materials import Material
-from turborotor.model.disk_geometry import cylinder_disk, cylinder_properties
 from turborotor.model.rotor import Body, Disk, Imbalance, ShaftElement
 from turborotor.model.system import RotorSystem, replace_film_coefficients
 from turborotor.model.thd_settings import RingGrowth, THDSettings, ThermalModel, ThrustInlet
