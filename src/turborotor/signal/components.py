@@ -247,8 +247,12 @@ def _to_dataset(comps, computed, transient, da, f_shaft, fs, rules, window) -> x
         "computed": (_DIMS, computed, {"long_name": "segment finite and analysed"}),
         "has_1x": (_DIMS, _field(comps, "has_1x"), {"long_name": "a 1X tone was found"}),
         "has_ssv": (_DIMS, _field(comps, "n_ssv") > 0, {"long_name": "an SSV tone was found"}),
-        "n_ssv": (_DIMS, _field(comps, "n_ssv"), {"long_name": "SSV tones kept"}),
-        "n_super": (_DIMS, _field(comps, "n_super"), {"long_name": "supersync. tones kept"}),
+        "n_ssv": (_DIMS, _field(comps, "n_ssv"), {"units": "1", "long_name": "SSV tones kept"}),
+        "n_super": (
+            _DIMS,
+            _field(comps, "n_super"),
+            {"units": "1", "long_name": "supersync. tones kept"},
+        ),
         "ssv_amplitude": ((*_DIMS, "ssv"), _field(comps, "ssv_amplitude"), amp),
         "ssv_frequency": ((*_DIMS, "ssv"), _field(comps, "ssv_frequency"), hz),
         "super_amplitude": ((*_DIMS, "supersync"), _field(comps, "super_amplitude"), amp),
@@ -261,11 +265,12 @@ def _to_dataset(comps, computed, transient, da, f_shaft, fs, rules, window) -> x
         "shaft_frequency": (("speed",), f_shaft, {**hz, "long_name": "shaft frequency"}),
     }
     coords = {**coords_on(transient, _DIMS)}
-    coords["ssv"] = ("ssv", np.arange(rules.max_ssv), {"long_name": "rank by amplitude"})
+    one = {"units": "1"}
+    coords["ssv"] = ("ssv", np.arange(rules.max_ssv), {"long_name": "rank by amplitude", **one})
     coords["supersync"] = (
         "supersync",
         np.arange(rules.max_super),
-        {"long_name": "rank by amplitude"},
+        {"long_name": "rank by amplitude", **one},
     )
     attrs = {
         "analysis": "components",

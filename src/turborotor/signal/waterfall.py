@@ -68,7 +68,13 @@ def order_lines(speed_rad_s: np.ndarray, orders=ORDERS) -> xr.DataArray:
     return xr.DataArray(
         np.outer(f, orders),
         dims=("speed", "order"),
-        coords={"order": ("order", np.asarray(orders, dtype=float))},
+        coords={
+            "order": (
+                "order",
+                np.asarray(orders, dtype=float),
+                {"units": "1", "long_name": "order (frequency / shaft frequency)"},
+            )
+        },
         attrs={"units": "Hz", "long_name": "order lines (order x shaft frequency)"},
     )
 
