@@ -5,16 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from turborotor.bearing.film import FilmGeometry, FilmGrid, Groove
-
-
-def _line_groove(grid: FilmGrid, length: float, pressure: float = 0.0) -> tuple[Groove, float]:
-    """An axial line held at ``pressure`` through the centre of cell column 0."""
-    theta0 = 0.5 * grid.d_theta
-    groove = Groove(
-        theta_start=theta0, theta_end=theta0, z_start=0.0, z_end=length, pressure=pressure
-    )
-    return groove, theta0
+from turborotor.bearing.film import FilmGeometry, cell_feed_line
+from turborotor.bearing.film import axial_grooves as build_axial_grooves
 
 
 @pytest.fixture
@@ -28,7 +20,7 @@ def top_fed_bearing():
 
     def build(l_over_d, eps, grid, *, radius=0.025, clearance=50e-6, pressure=0.0):
         length = l_over_d * 2 * radius
-        groove, theta0 = _line_groove(grid, length, pressure)
+        groove, theta0 = cell_feed_line(grid, length, pressure)
         geometry = FilmGeometry(
             radius=radius, length=length, clearance=clearance, grooves=(groove,)
         )
@@ -77,17 +69,8 @@ def check_jacobian():
 
 
 def _axial_grooves(centres_deg, width_deg: float, length: float, pressure: float):
-    """Grooves ``width_deg`` wide around each centre, over the whole film length."""
-    return tuple(
-        Groove(
-            theta_start=math.radians(c - 0.5 * width_deg),
-            theta_end=math.radians(c + 0.5 * width_deg),
-            z_start=0.0,
-            z_end=length,
-            pressure=pressure,
-        )
-        for c in centres_deg
-    )
+    """Grooves ``width_deg`` wide around each centre (deg), over the whole film length."""
+    return build_axial_grooves(np.radians(centres_deg), math.radians(width_deg), length, pressure)
 
 
 @pytest.fixture(scope="session")

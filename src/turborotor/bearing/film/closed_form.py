@@ -24,8 +24,10 @@ import numpy as np
 __all__ = [
     "long_bearing_force",
     "short_bearing_attitude",
+    "short_bearing_coefficients",
     "short_bearing_force",
     "short_bearing_load",
+    "short_bearing_sommerfeld",
 ]
 
 
@@ -104,3 +106,65 @@ def short_bearing_force(
     line = np.maximum(line, 0.0)
     weight = radius * 2 * np.pi / n_theta
     return -np.array([np.sum(line * cos), np.sum(line * sin)]) * weight
+
+
+def short_bearing_sommerfeld(eps: float | np.ndarray, l_over_d: float) -> float | np.ndarray:
+    r"""Sommerfeld number ``S = mu N L D (R / c)^2 / W`` of the short bearing, N in rev/s.
+
+    .. math::
+
+        S = \frac{(D / L)^2}{4 \pi\, \bar W(\varepsilon)}, \qquad
+        \bar W = \frac{W c^2}{\mu \omega R L^3} \text{ of } :func:`short_bearing_load`.
+    """
+    return (1.0 / l_over_d) ** 2 / (4.0 * np.pi * short_bearing_load(eps))
+
+
+def short_bearing_coefficients(eps: float) -> tuple[np.ndarray, np.ndarray]:
+    r"""Dimensionless short-bearing stiffness ``k c / W`` and damping ``b c omega / W``.
+
+    In the frame of the load along ``-y`` (x horizontal, y up, rotation from +x to
+    +y: the machine frame under gravity), for the half-Sommerfeld (pi) film [2]_,
+    with :math:`a_0 = 4 / (\pi^2 + (16 - \pi^2)\varepsilon^2)^{3/2}`,
+    :math:`s = \sqrt{1 - \varepsilon^2}`:
+
+    .. math::
+
+        k_{xx} &= a_0 \,[2\pi^2 + (16 - \pi^2)\varepsilon^2] \\
+        k_{xy} &= a_0 \pi \,[\pi^2 - 2\pi^2\varepsilon^2 - (16 - \pi^2)\varepsilon^4]
+                  / (4 \varepsilon s) \\
+        k_{yx} &= -a_0 \pi \,[\pi^2 + (32 + \pi^2)\varepsilon^2 + (32 - 2\pi^2)\varepsilon^4]
+                  / (4 \varepsilon s) \\
+        k_{yy} &= a_0 \,[\pi^2 + (32 + \pi^2)\varepsilon^2 + (32 - 2\pi^2)\varepsilon^4] / s^2 \\
+        b_{xx} &= a_0 \pi s \,[\pi^2 + 2(\pi^2 - 8)\varepsilon^2] / (2 \varepsilon) \\
+        b_{xy} = b_{yx} &= -2 a_0 \,[\pi^2 + 2(\pi^2 - 8)\varepsilon^2] \\
+        b_{yy} &= a_0 \pi \,[\pi^2 + 2(24 - \pi^2)\varepsilon^2 + \pi^2\varepsilon^4]
+                  / (2 \varepsilon s)
+
+    Returns
+    -------
+    k, b : ndarray, shape (2, 2)
+        ``K c / W`` and ``C c omega / W``; ``K[i, j]`` is the force in direction i
+        per displacement in direction j.
+    """
+    e = float(eps)
+    if not 0.0 < e < 1.0:
+        raise ValueError(f"eccentricity ratio must lie in (0, 1), got {eps!r}")
+    pi2, e2 = math.pi**2, e * e
+    a0 = 4.0 / (pi2 + (16.0 - pi2) * e2) ** 1.5
+    s = math.sqrt(1.0 - e2)
+    tangential = pi2 + (32.0 + pi2) * e2 + (32.0 - 2.0 * pi2) * e2 * e2
+    k = a0 * np.array(
+        [
+            [2 * pi2 + (16 - pi2) * e2, math.pi * (pi2 - 2 * pi2 * e2 - (16 - pi2) * e2 * e2)
+             / (4 * e * s)],
+            [-math.pi * tangential / (4 * e * s), tangential / s**2],
+        ]
+    )  # fmt: skip
+    cross = -2.0 * (pi2 + 2.0 * (pi2 - 8.0) * e2)
+    b = a0 * np.array(
+        [
+            [math.pi * s * (pi2 + 2 * (pi2 - 8) * e2) / (2 * e), cross],
+            [cross, math.pi * (pi2 + 2 * (24 - pi2) * e2 + pi2 * e2 * e2) / (2 * e * s)],
+        ]
+    )
+    return k, b
