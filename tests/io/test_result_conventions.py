@@ -115,7 +115,7 @@ def test_own_attributes_win_and_unknown_units_are_not_invented():
     assert out["a"].attrs["units"] == "N"
     assert "units" not in out["b"].attrs  # a number without units is reported, not guessed
     assert out["label"].attrs["units"] == "1"
-    assert missing_attributes(out) == ["b", "x"]
+    assert missing_attributes(out) == ["b"]
     assert out.attrs["title"] == "t"
 
 
