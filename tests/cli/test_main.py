@@ -113,7 +113,10 @@ def test_run_prints_the_key_results(run_out):
     _, output = run_out
     assert "free-free modes of rotor (616.0 g, 20 elements)" in output
     assert "damped modes at 21 speeds" in output
-    assert re.search(r"rotor 0: max [\d.]+ um 0-pk (within|EXCEEDS) the allowed 175.0 um", output)
+    assert re.search(
+        r"compressor_nose \(rotor 0\): max [\d.]+ um 0-pk (within|EXCEEDS) the allowed 175.0 um",
+        output,
+    )
     assert "balance quality G100 at 220 krpm" in output
 
 

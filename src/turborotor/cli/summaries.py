@@ -121,29 +121,37 @@ def _node(ds: xr.Dataset, body: str, station: int) -> int:
     return int(hits[0])
 
 
+def _station_label(ds: xr.Dataset, node: int) -> str:
+    """``"compressor_nose (rotor 3)"`` where the station has a name, else ``"rotor 3"``."""
+    body, station = str(ds["body"].values[node]), int(ds["station"].values[node])
+    name = str(ds["station_name"].values[node]) if "station_name" in ds.coords else ""
+    return f"{name} ({body} {station})" if name else f"{body} {station}"
+
+
 def _unbalance(result: StageResult) -> list[str]:
     ds = result.dataset
     settings = result.model.analysis.unbalance
     lines = [
         f"imbalance response at {ds.sizes['speed']} speeds "
         f"(total imbalance {ds.attrs.get('imbalance_total', 0) * 1e6:.4g} g*mm)",
-        f"  {'station':<18} {'max x, um':>10} {'max y, um':>10} {'at, krpm':>9}",
+        f"  {'station':<26} {'max x, um':>10} {'max y, um':>10} {'at, krpm':>9}",
     ]
     krpm = _krpm(ds["speed_rad_s"].values)
     for ref in settings.output_stations:
-        amp = ds["amplitude"].isel(node=_node(ds, ref.body, ref.station)).values
+        node = _node(ds, ref.body, ref.station)
+        amp = ds["amplitude"].isel(node=node).values
         s = int(np.argmax(amp.max(axis=1)))
         lines.append(
-            f"  {ref.body + ' ' + str(ref.station):<18} {amp[:, 0].max() * 1e6:>10.3f} "
+            f"  {_station_label(ds, node):<26} {amp[:, 0].max() * 1e6:>10.3f} "
             f"{amp[:, 1].max() * 1e6:>10.3f} {krpm[s]:>9.1f}"
         )
     if "within_allowed" in ds.attrs:
         body, station = ds.attrs["allowed_station"].split(":")
+        where = _station_label(ds, _node(ds, body, int(station)))
         peak, limit = ds.attrs["max_amplitude_at_allowed_station"], ds.attrs["allowed_amplitude"]
         verdict = "within" if ds.attrs["within_allowed"] else "EXCEEDS"
         lines.append(
-            f"  {body} {station}: max {peak * 1e6:.2f} um 0-pk {verdict} "
-            f"the allowed {limit * 1e6:.1f} um"
+            f"  {where}: max {peak * 1e6:.2f} um 0-pk {verdict} the allowed {limit * 1e6:.1f} um"
         )
     return lines + _coverage(result, settings.speeds) + _films_note(result)
 
