@@ -7,6 +7,8 @@ module            contents
                   :class:`ModelFileError` (TOML with units -> SI dataclasses)
 ``results``       :func:`save_dataset`, :func:`open_dataset` (netCDF with the
                   model file and program version in the attributes)
+``conventions``   :func:`cf_attributes`: CF-1.10 ``Conventions``, ``long_name``
+                  and ``units`` on every saved variable and coordinate
 ``store``         :class:`DirectoryStore`: a :class:`turborotor.store.Store` of
                   checksummed ``.npz`` files in a folder
 ================  ============================================================
@@ -18,12 +20,14 @@ from turborotor.io._reader import ModelFileError
 from turborotor.io.model_file import load_model, parse_model
 
 if TYPE_CHECKING:
+    from turborotor.io.conventions import cf_attributes
     from turborotor.io.results import open_dataset, save_dataset
     from turborotor.io.store import DirectoryStore
 
 __all__ = [
     "DirectoryStore",
     "ModelFileError",
+    "cf_attributes",
     "load_model",
     "open_dataset",
     "parse_model",
@@ -33,6 +37,7 @@ __all__ = [
 #: names imported on first use: reading a model file needs neither xarray nor the
 #: result files, so a command refuses a bad file before loading them
 _LAZY = {
+    "cf_attributes": "turborotor.io.conventions",
     "open_dataset": "turborotor.io.results",
     "save_dataset": "turborotor.io.results",
     "DirectoryStore": "turborotor.io.store",
