@@ -300,5 +300,13 @@ def run(model: str, out: Path, allow_unconverged: bool) -> None:
     _run_stages(loaded, out, None, allow_unconverged=allow_unconverged)
 
 
+def _add_study_command() -> None:
+    from turborotor.cli.study import study
+
+    main.add_command(study)
+
+
+_add_study_command()
+
 if __name__ == "__main__":
     main()

@@ -10,12 +10,14 @@ module              contents
 ``modes``           :func:`plot_free_free_modes`, :func:`plot_mode_shapes`
 ``campbell``        :func:`plot_campbell` (with damping ratios beneath)
 ``unbalance``       :func:`plot_unbalance_response`, :func:`plot_deflected_shapes`
+``study``           :func:`study_figures` (the variants of a study side by side)
 ==================  ==========================================================
 """
 
 from turborotor.plots.campbell import plot_campbell
 from turborotor.plots.model_drawing import draw_model
 from turborotor.plots.modes import plot_free_free_modes, plot_mode_shapes
+from turborotor.plots.study import study_figures
 from turborotor.plots.unbalance import plot_deflected_shapes, plot_unbalance_response
 
 __all__ = [
@@ -25,4 +27,5 @@ __all__ = [
     "plot_free_free_modes",
     "plot_mode_shapes",
     "plot_unbalance_response",
+    "study_figures",
 ]
