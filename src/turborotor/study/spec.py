@@ -34,6 +34,7 @@ values written as the model file writes them (``docs/design/study.md``)::
     seed = 20261220
     [monte_carlo.fields]
     "bearing.ring_bore" = { distribution = "uniform", low = "6.012 mm", high = "6.018 mm" }
+    "ring.segments[0].inner_diameter" = { same_as = "bearing.ring_bore" }
 
 The case ``base`` (the base with ``[common]``) is always run first. Every case's
 model is built and read here, so an unknown field, a value of the wrong units, an
@@ -341,9 +342,15 @@ def _monte_carlo(reader: _Reader, build: _Builder, common: dict, taken: set[str]
     fields = entry.get("fields")
     if not isinstance(fields, dict) or not fields:
         reader.fail(table, "fields", "give [monte_carlo.fields] with field = {distribution}")
-    distributions, lines = {}, {}
+    distributions, tied, lines = {}, {}, {}
     for field, spec in fields.items():
         lines[field] = reader.line((*table, "fields"), field)
+        if isinstance(spec, dict) and set(spec) == {"same_as"}:
+            if spec["same_as"] not in distributions:
+                reader.fail((*table, "fields"), field,
+                            "same_as names a field sampled above it", group)  # fmt: skip
+            tied[field] = spec["same_as"]
+            continue
         try:
             distributions[field] = Distribution.read(spec)
         except FieldError as exc:
@@ -356,6 +363,7 @@ def _monte_carlo(reader: _Reader, build: _Builder, common: dict, taken: set[str]
         changes = {
             f: (d.written(float(drawn[f][k])), lines[f]) for f, d in distributions.items()
         }
+        changes.update({f: (changes[other][0], lines[f]) for f, other in tied.items()})
         out.append(build.build(name, str(group), {**common, **changes}))
     return out, str(group), seed
 
