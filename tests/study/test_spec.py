@@ -48,13 +48,15 @@ name = "tight"
     base, tight = study.case("base").model, study.case("tight").model
     assert tight.bearing.system.ring_bore == pytest.approx(6.012e-3, rel=1e-12)
     tb, cb = tight.bearing.system.bearings
-    assert (tb.inner_length, cb.inner_length) == (4.3e-3, pytest.approx(5.6e-3))
+    assert tb.inner_length == 4.3e-3
+    assert cb.inner_length == pytest.approx(5.6e-3)
     assert tight.system.imbalances[2].phase == pytest.approx(np.pi)
     # everything not named is the base's
     assert tight.system.imbalances[0] == base.system.imbalances[0]
     assert tight.bearing.lubricant == base.bearing.lubricant
     assert tight.system.rotor == base.system.rotor
-    assert "extends" in tight.source.text and "6.012 mm" in tight.source.text
+    assert "extends" in tight.source.text
+    assert "6.012 mm" in tight.source.text
 
 
 def test_sweeps_grids_and_monte_carlo_expand_into_cases(tmp_path):
@@ -77,7 +79,7 @@ seed = 7
 [monte_carlo.fields]
 "bearing.ring_bore" = { distribution = "uniform", low = "6.012 mm", high = "6.018 mm" }
 "ring.segments[0].inner_diameter" = { same_as = "bearing.ring_bore" }
-"bearing.operating.supply_temperature" = { distribution = "normal", mean = "120 degC", std = "5 degC" }
+"rotor.disks[1].mass" = { distribution = "normal", mean = "54 g", std = "2 g" }
 """,
         tmp_path,
     )
@@ -85,22 +87,24 @@ seed = 7
     assert names[:3] == ["base", "oil_0", "oil_1"]
     assert len([n for n in names if n.startswith("g_")]) == 6  # 2 x 3, full factorial
     mc = [c for c in study.cases if c.group == "mc"]
-    assert len(mc) == 20 and study.monte_carlo == "mc" and study.seed == 7
+    assert len(mc) == 20
+    assert (study.monte_carlo, study.seed) == ("mc", 7)
     bores = np.array([c.model.bearing.system.ring_bore for c in mc])
     assert np.all((bores >= 6.012e-3) & (bores <= 6.018e-3))
     rings = np.array([c.model.system.bodies["ring"].elements[0].inner_diameter for c in mc])
     np.testing.assert_array_equal(rings, bores)  # tied to the sampled bore
-    temps = np.array([c.model.bearing.conditions.supply_temperature for c in mc])
-    # sample mean of 20 normal draws: within 4 standard errors (5 / sqrt 20 = 1.1 K)
-    assert abs(temps.mean() - 120.0) < 4 * 5.0 / np.sqrt(20)
+    masses = np.array([c.model.system.rotor.disks[1].mass for c in mc])
+    # sample mean of 20 normal draws: within 4 standard errors (2 g / sqrt 20)
+    assert abs(masses.mean() - 54e-3) < 4 * 2e-3 / np.sqrt(20)
     again = _parse((tmp_path / "s.toml").read_text()[len(HEAD) :], tmp_path)
     assert [c.changes for c in again.cases] == [c.changes for c in study.cases]  # the seed
 
 
 def test_shipped_studies_read(tmp_path):
     full = load_study(STUDIES / "tc_sfrb_full.toml")
-    assert {"ci_6um", "ci_9um", "oil_5W10", "oil_10W40", "Li_3mm", "Di_8mm",
-            "phase_couples", "imbalance_twice", "recommended"} <= {c.name for c in full.cases}  # fmt: skip
+    names = {c.name for c in full.cases}
+    assert {"ci_6um", "ci_9um", "oil_5W10", "oil_10W40", "Li_3mm", "Di_8mm", "phase_couples",
+            "imbalance_twice", "recommended"} <= names  # fmt: skip
     rec = full.case("recommended").model.bearing.system
     assert (rec.ring_bore - rec.shaft_diameter) / 2 == pytest.approx(6e-6, rel=1e-9)
     assert len(load_study(STUDIES / "tc_sfrb_short.toml").cases) >= 5
@@ -171,4 +175,4 @@ def test_duplicate_names_and_unknown_keys_are_refused(tmp_path):
     body = '[[variants]]\nname = "v"\n"rotor.disks[0].mass" = "21 g"\n'
     assert "used twice" in str(_refused(body + body, tmp_path))
     error = _refused("sweep = 1\n" + body, tmp_path)
-    assert error.field == "sweep" and error.line == _line_of("sweep = 1", tmp_path)
+    assert (error.field, error.line) == ("sweep", _line_of("sweep = 1", tmp_path))

@@ -52,7 +52,7 @@ def summary_lines(ds) -> list[str]:
         row = ds["summary_change"].sel(variant=name).values
         cells = "".join(f"{v:>+13.1f}" if np.isfinite(v) else f"{'-':>13}" for v in row)
         note = "" if status == "ok" else f"  ({status})"
-        lines.append(f"    {str(name):<14}{cells}{note}")
+        lines.append(f"    {name!s:<14}{cells}{note}")
     return lines
 
 

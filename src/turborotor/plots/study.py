@@ -150,9 +150,12 @@ def plot_transient_comparison(ds: xr.Dataset) -> Figure | None:
         return None
     fig = new_figure(11, 7)
     axes = fig.subplots(2, 2).ravel()
-    for ax, (var, label) in zip(axes[:3], (("transient_total_motion", "total motion (um)"),
-                                ("transient_amp_1x", "1X amplitude (um)"),
-                                ("transient_amp_ssv", "SSV amplitude (um)")), strict=True):  # fmt: skip
+    panels = (
+        ("transient_total_motion", "total motion (um)"),
+        ("transient_amp_1x", "1X amplitude (um)"),
+        ("transient_amp_ssv", "SSV amplitude (um)"),
+    )
+    for ax, (var, label) in zip(axes[:3], panels, strict=True):
         if var in ds:
             _lines(ax, ds, var, "transient_speed", 1e6)
         ax.set_ylabel(label)
@@ -179,8 +182,10 @@ def plot_waterfalls(ds: xr.Dataset, max_variants: int = 9) -> Figure | None:
     top = float(np.nanmax(ds["waterfall"].values)) or 1.0
     for ax, name in zip(axes, names, strict=False):
         w = ds["waterfall"].sel(variant=name).values
-        mesh = ax.pcolormesh(f, ds["transient_speed"].values / 1e3, w * 1e6, shading="auto",
-                             vmin=0.0, vmax=top * 1e6, cmap="viridis")  # fmt: skip
+        speed = ds["transient_speed"].values / 1e3
+        mesh = ax.pcolormesh(
+            f, speed, w * 1e6, shading="auto", vmin=0.0, vmax=top * 1e6, cmap="viridis"
+        )
         ax.set_title(name, fontsize="small")
     for ax in axes[len(names) :]:
         ax.set_visible(False)

@@ -43,7 +43,9 @@ def field_coordinate(field: str) -> str:
 
 
 def _written_values(study: Study, field: str) -> list:
-    base_data, _ = load_toml(open(study.base, encoding="utf-8").read(), study.base)
+    from pathlib import Path
+
+    base_data, _ = load_toml(Path(study.base).read_text(encoding="utf-8"), study.base)
     base_value = lookup(base_data, parse_path(field))
     return [dict(case.changes).get(field, base_value) for case in study.cases]
 
@@ -80,7 +82,7 @@ def _case_dataset(study: Study, store, name: str) -> tuple[xr.Dataset, str, str]
         return xr.Dataset(), "not run", ""
     from turborotor.io.store import read_entry
 
-    record, _, fingerprint = read_entry(store.file(key))
+    record, _, _ = read_entry(store.file(key))
     results = {}
     for stage in json.loads(record.attrs["stages"]):
         results[stage], _, _ = read_entry(store.file(f"{name}.{stage}"))
@@ -146,7 +148,7 @@ def assemble(study: Study, store) -> xr.Dataset:
         dim="variant",
         join="outer",
         data_vars="all",
-        coords="different",
+        coords="minimal",
         compat="equals",
         combine_attrs="drop_conflicts",
         fill_value=np.nan,

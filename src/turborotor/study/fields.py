@@ -11,12 +11,13 @@ the changes of a case as a model file that ``extends`` the base.
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import re
 from typing import Any
 
-__all__ = ["FieldError", "format_value", "overlay_text", "parse_path", "quantity", "check_value"]
+__all__ = ["FieldError", "check_value", "format_value", "overlay_text", "parse_path", "quantity"]
 
 _PART = re.compile(r"([A-Za-z_][A-Za-z0-9_-]*)((?:\[\d+\])*)$")
 _INDEX = re.compile(r"\[(\d+)\]")
@@ -152,7 +153,7 @@ def _nest(changes: dict[Path, Any]) -> dict[str, Any]:
     root: dict[str, Any] = {}
     for path, value in changes.items():
         node: Any = root
-        for part, following in zip(path[:-1], path[1:], strict=True):
+        for part, following in itertools.pairwise(path):
             empty: Any = [] if isinstance(following, int) else {}
             if isinstance(part, int):
                 while len(node) <= part:

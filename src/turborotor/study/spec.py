@@ -36,7 +36,8 @@ values written as the model file writes them (``docs/design/study.md``)::
     "bearing.ring_bore" = { distribution = "uniform", low = "6.012 mm", high = "6.018 mm" }
     "ring.segments[0].inner_diameter" = { same_as = "bearing.ring_bore" }
 
-The case ``base`` (the base with ``[common]``) is always run first. Every case's
+The case ``base`` (the base with ``[common]``) is always run first, the others in
+the order the file lists them. Every case's
 model is built and read here, so an unknown field, a value of the wrong units, an
 empty list of variants or values, or a value the model reader refuses stops the
 study with a :class:`StudyError` naming the study file, the line, the case and
@@ -262,16 +263,14 @@ def _list(reader: _Reader, table: tuple, key: str, value: Any, what: str, case=N
 
 def _name(reader: _Reader, table: tuple, value: Any, taken: set[str]) -> str:
     if not isinstance(value, str) or _NAME.fullmatch(value) is None:
-        reader.fail(
-            table, "name", f"a case name is letters, digits, '_' and '-', got {value!r}"
-        )
+        reader.fail(table, "name", f"a case name is letters, digits, '_' and '-', got {value!r}")
     if value in taken:
         reader.fail(table, "name", f"the name {value!r} is used twice", value)
     taken.add(value)
     return value
 
 
-def _variants(reader: _Reader, build: _Builder, common: dict, taken: set[str]) -> list[Case]:
+def _variants(reader: _Reader, build: _Builder, common: dict, taken: set[str]) -> list:
     out = []
     entries = reader.data.get("variants", [])
     if "variants" in reader.data:
@@ -282,11 +281,11 @@ def _variants(reader: _Reader, build: _Builder, common: dict, taken: set[str]) -
         changes = _changes(reader, table, entry, ("name",), name)
         if not changes:
             reader.fail(table, "name", "the variant changes no field", name)
-        out.append(build.build(name, "variants", {**common, **changes}))
+        out.append((reader.line(table), build.build(name, "variants", {**common, **changes})))
     return out
 
 
-def _sweeps(reader: _Reader, build: _Builder, common: dict, taken: set[str]) -> list[Case]:
+def _sweeps(reader: _Reader, build: _Builder, common: dict, taken: set[str]) -> list:
     out = []
     for i, entry in enumerate(reader.data.get("sweeps", [])):
         table = ("sweeps", i)
@@ -303,12 +302,12 @@ def _sweeps(reader: _Reader, build: _Builder, common: dict, taken: set[str]) -> 
         for value, name in zip(values, names, strict=True):
             _name(reader, table, name, taken)
             line = reader.line(table, "values")
-            changes = {f: (value, line) for f in fields}
-            out.append(build.build(name, str(group), {**common, **changes}))
+            changes = dict.fromkeys(fields, (value, line))
+            out.append((reader.line(table), build.build(name, str(group), {**common, **changes})))
     return out
 
 
-def _grids(reader: _Reader, build: _Builder, common: dict, taken: set[str]) -> list[Case]:
+def _grids(reader: _Reader, build: _Builder, common: dict, taken: set[str]) -> list:
     out = []
     for i, entry in enumerate(reader.data.get("grids", [])):
         table = ("grids", i)
@@ -324,7 +323,7 @@ def _grids(reader: _Reader, build: _Builder, common: dict, taken: set[str]) -> l
         for k, combination in enumerate(itertools.product(*columns)):
             name = _name(reader, table, f"{group}_{k:03d}", taken)
             changes = {f: (v, line) for f, v, line in combination}
-            out.append(build.build(name, str(group), {**common, **changes}))
+            out.append((reader.line(table), build.build(name, str(group), {**common, **changes})))
     return out
 
 
@@ -360,11 +359,9 @@ def _monte_carlo(reader: _Reader, build: _Builder, common: dict, taken: set[str]
     out = []
     for k in range(samples):
         name = _name(reader, table, f"{group}_{k:03d}", taken)
-        changes = {
-            f: (d.written(float(drawn[f][k])), lines[f]) for f, d in distributions.items()
-        }
+        changes = {f: (d.written(float(drawn[f][k])), lines[f]) for f, d in distributions.items()}
         changes.update({f: (changes[other][0], lines[f]) for f, other in tied.items()})
-        out.append(build.build(name, str(group), {**common, **changes}))
+        out.append((reader.line(table), build.build(name, str(group), {**common, **changes})))
     return out, str(group), seed
 
 
@@ -412,7 +409,7 @@ def parse_study(text: str, *, path: str = "<string>") -> Study:
             reader.fail((), key, f"unknown key (known: {', '.join(_TOP_ALL)})")
     base_name = reader.data.get("base")
     if not isinstance(base_name, str):
-        reader.fail((), "base", f"give the base model file, e.g. base = 'tc.toml', got {base_name!r}")
+        reader.fail((), "base", f"give the base model file (base = 'tc.toml'), got {base_name!r}")
     build = _Builder(reader, (Path(path).parent / base_name).resolve())
     common_data = reader.data.get("common", {})
     if not isinstance(common_data, dict):
@@ -420,16 +417,18 @@ def parse_study(text: str, *, path: str = "<string>") -> Study:
     common = _changes(reader, ("common",), common_data, (), BASE)
     taken = {BASE}
     base = build.build(BASE, BASE, common)
-    cases = [base]
-    cases += _variants(reader, build, common, taken)
-    cases += _sweeps(reader, build, common, taken)
-    cases += _grids(reader, build, common, taken)
+    listed = _variants(reader, build, common, taken)
+    listed += _sweeps(reader, build, common, taken)
+    listed += _grids(reader, build, common, taken)
     mc, group, seed = _monte_carlo(reader, build, common, taken)
-    cases += mc
+    listed += mc
+    # in the order the study file lists them (a stable sort keeps each set's order)
+    cases = [base] + [case for _, case in sorted(listed, key=lambda item: item[0] or 0)]
     if len(cases) == 1:
         reader.fail(
-            (), "variants", "the study has no variants: add [[variants]], [[sweeps]], "
-            "[[grids]] or [monte_carlo]"
+            (),
+            "variants",
+            "the study has no variants: add [[variants]], [[sweeps]], [[grids]] or [monte_carlo]",
         )
     stages = _stages(reader, base.model)
     _check_stages(reader, stages, cases)
