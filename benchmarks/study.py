@@ -13,6 +13,9 @@ Runs a study (by default the short study of the reference turbocharger,
   same function the workers run), against their time in a worker;
 - the numba kernels each worker loaded per case (nonzero only for its first case).
 
+The compiled kernels are kept in ``--numba-cache`` (set as ``NUMBA_CACHE_DIR`` for
+this process and its workers, so that no other process of another source tree
+prunes it during the run), filled first by one direct call of the base case.
 ``--full`` also runs examples/studies/tc_sfrb_full.toml on 2 workers (hours).
 
     PYTHONPATH=src python benchmarks/study.py [--study FILE] [--cases N] [--direct N] [--full]
@@ -22,13 +25,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import tempfile
 import time
 from pathlib import Path
-
-from turborotor.study import journal, load_study, run_study
-from turborotor.study.case import as_run, run_case
-from turborotor.study.spec import Study
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -45,7 +45,9 @@ def _cluster_start(workers: int) -> float:
         return time.perf_counter() - start
 
 
-def _timed(study: Study, workers: int) -> dict:
+def _timed(study, workers: int) -> dict:
+    from turborotor.study import journal, run_study
+
     with tempfile.TemporaryDirectory() as out:
         start = time.perf_counter()
         run = run_study(study, out, workers=workers, progress=False)
@@ -65,7 +67,13 @@ def main() -> None:
     parser.add_argument("--cases", type=int, default=None, help="only the first N cases")
     parser.add_argument("--direct", type=int, default=1, help="cases to run in this process")
     parser.add_argument("--full", action="store_true", help="also time the full study")
+    parser.add_argument("--numba-cache", default=str(Path(tempfile.gettempdir()) / "tr-numba"))
     args = parser.parse_args()
+    os.environ["NUMBA_CACHE_DIR"] = args.numba_cache  # before turborotor is imported
+
+    from turborotor.study import load_study
+    from turborotor.study.case import as_run, run_case
+    from turborotor.study.spec import Study
 
     study = load_study(args.study)
     if args.cases:
@@ -73,6 +81,9 @@ def main() -> None:
                          "cases": study.cases[: args.cases]})  # fmt: skip
     n = len(study.cases)
     print(f"study {study.name!r}: {n} cases, stages {[s.value for s in study.stages]}")
+    t0 = time.perf_counter()
+    run_case("base", as_run(study.cases[0].model), study.stages, False)
+    print(f"first direct call of 'base' (fills the kernel cache): {time.perf_counter() - t0:.1f} s")
     start = {w: _cluster_start(w) for w in (1, 2)}
     runs = {}
     for workers in (1, 2):

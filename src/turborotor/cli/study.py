@@ -42,15 +42,16 @@ def summary_lines(ds) -> list[str]:
     base = ds["summary_value"].sel(variant="base").values
     width = max(len(m) for m in metrics)
     lines = ["  base:"]
-    lines += [f"    {m:<{width}}  {_format(v, u)}" for m, v, u in zip(metrics, base, units,
-                                                                     strict=True)]  # fmt: skip
-    lines.append("  change against base (%):")
-    lines.append("    " + f"{'variant':<14}" + "".join(f"{m[:12]:>13}" for m in metrics))
+    for k, (m, v, u) in enumerate(zip(metrics, base, units, strict=True), start=1):
+        lines.append(f"    [{k}] {m:<{width}}  {_format(v, u)}")
+    lines.append("  change against base (%), columns as numbered above:")
+    lines.append("    " + f"{'variant':<14}" + "".join(f"{f'[{k}]':>9}" for k in
+                                                      range(1, len(metrics) + 1)))  # fmt: skip
     for name, status in zip(ds["variant"].values, ds["status"].values, strict=True):
         if name == "base":
             continue
         row = ds["summary_change"].sel(variant=name).values
-        cells = "".join(f"{v:>+13.1f}" if np.isfinite(v) else f"{'-':>13}" for v in row)
+        cells = "".join(f"{v:>+9.1f}" if np.isfinite(v) else f"{'-':>9}" for v in row)
         note = "" if status == "ok" else f"  ({status})"
         lines.append(f"    {name!s:<14}{cells}{note}")
     return lines

@@ -72,6 +72,16 @@ def _lines(ax, ds: xr.Dataset, var: str, dim: str, scale: float = 1.0, names=Non
     ax.grid(alpha=0.3)
 
 
+def _bars(ax, ds: xr.Dataset, var: str, scale: float = 1.0) -> None:
+    """One bar per variant (a quantity at a single speed), the base's in black."""
+    names = _variants(ds)
+    values = [float(np.squeeze(ds[var].sel(variant=n).values)) * scale for n in names]
+    colours = ["black" if n == "base" else f"C{k % 10}" for k, n in enumerate(names)]
+    ax.bar(range(len(names)), values, color=colours)
+    ax.set_xticks(range(len(names)), names, rotation=60, ha="right", fontsize="small")
+    ax.grid(alpha=0.3, axis="y")
+
+
 def _legend(fig, ax) -> None:
     handles, labels = ax.get_legend_handles_labels()
     if handles:
@@ -98,14 +108,20 @@ def plot_bearing_comparison(ds: xr.Dataset) -> Figure | None:
     view = ds.assign({f"_{k}": v for k, v in parts.items()})
     labels = {"flow": ("oil flow (L/min)", 6e4), "drag": ("drag power (W)", 1.0),
               "heat": ("heat carried by the oil (W)", 1.0)}  # fmt: skip
+    one_speed = ds.sizes["thd_speed"] == 1
     for ax, key in zip(axes, ("flow", "drag", "heat"), strict=True):
         if key not in parts:
             ax.set_visible(False)
             continue
-        _lines(ax, view, f"_{key}", "thd_speed", labels[key][1])
+        if one_speed:
+            _bars(ax, view, f"_{key}", labels[key][1])
+        else:
+            _lines(ax, view, f"_{key}", "thd_speed", labels[key][1])
         ax.set_ylabel(labels[key][0])
-    fig.suptitle("Bearing consequences per variant (both bearings, inner + outer films)")
-    _legend(fig, axes[0])
+    at = f" at {float(ds['thd_speed'][0]) / 1e3:g} krpm" if one_speed else ""
+    fig.suptitle(f"Bearing consequences per variant{at} (both bearings; drag: films and thrust)")
+    if not one_speed:
+        _legend(fig, axes[0])
     return fig
 
 
