@@ -24,7 +24,7 @@ from click.testing import CliRunner
 from turborotor.cli.main import main
 from turborotor.io.store import DirectoryStore, read_entry
 from turborotor.store import StaleEntryError
-from turborotor.study import Study, journal, load_study, run_study
+from turborotor.study import Study, journal, load_study, open_study, run_study
 
 ROOT = Path(__file__).parents[2]
 SRC = ROOT / "src"
@@ -98,7 +98,7 @@ def _done(out: Path) -> list[str]:
 
 
 def test_study_nc_holds_the_variants_with_their_changed_fields(reference, study_file):
-    with xr.open_dataset(reference / "study.nc", engine="h5netcdf") as ds:  # lazily
+    with open_study(reference) as ds:  # lazily
         assert list(ds["variant"].values) == [c.name for c in load_study(study_file).cases]
         neck = ds["field__rotor.segments.8.outer_diameter"]
         assert neck.attrs["units"] == "mm"
@@ -111,6 +111,10 @@ def test_study_nc_holds_the_variants_with_their_changed_fields(reference, study_
         # the same rotor frequencies: imbalance does not enter the Campbell diagram
         freq = ds["forward_frequency"]
         np.testing.assert_array_equal(freq.sel(variant="heavy_nose"), freq.sel(variant="base"))
+        from turborotor.plots.study import study_figures
+
+        figures = study_figures(ds.load())
+    assert set(figures) == {"study_modes", "study_unbalance", "study_changes"}
 
 
 def test_killed_program_resumes_bitwise_with_no_case_run_twice(reference, study_file, tmp_path):

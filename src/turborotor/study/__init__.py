@@ -16,7 +16,7 @@ module             contents
 =================  ================================================================
 """
 
-from turborotor.study.assemble import assemble
+from turborotor.study.assemble import assemble, open_study
 from turborotor.study.case import CaseOutcome, run_case
 from turborotor.study.execute import StudyRun, journal, run_study
 from turborotor.study.sensitivity import rank_correlation
@@ -32,6 +32,7 @@ __all__ = [
     "assemble",
     "journal",
     "load_study",
+    "open_study",
     "parse_study",
     "rank_correlation",
     "run_case",

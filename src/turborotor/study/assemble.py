@@ -34,7 +34,15 @@ from turborotor.study.fields import lookup, parse_path, quantity
 from turborotor.study.sensitivity import rank_correlation
 from turborotor.study.spec import BASE, Study
 
-__all__ = ["assemble", "field_coordinate"]
+__all__ = ["assemble", "field_coordinate", "open_study"]
+
+
+def open_study(path) -> xr.Dataset:
+    """``study.nc`` (or the study's output folder), opened lazily."""
+    from pathlib import Path
+
+    path = Path(path)
+    return xr.open_dataset(path / "study.nc" if path.is_dir() else path, engine="h5netcdf")
 
 
 def field_coordinate(field: str) -> str:

@@ -127,6 +127,27 @@ def _client(scheduler: str | None, workers: int | None) -> Iterator:
         yield client
 
 
+def _same_version(client, study: Study) -> None:
+    """Refuse a cluster whose workers run another turborotor version than this program."""
+    from turborotor.study.spec import StudyError
+
+    found = client.run(_version)
+    other = {v for v in found.values() if v != turborotor.__version__}
+    if other:
+        raise StudyError(
+            study.path,
+            None,
+            None,
+            "--scheduler",
+            f"the cluster's workers run turborotor {sorted(other)}, this program "
+            f"{turborotor.__version__}: install the same version on them",
+        )
+
+
+def _version() -> str:
+    return turborotor.__version__
+
+
 def _saved(study: Study, store, fingerprints: dict[str, str]) -> list[str]:
     """The cases whose ``.case`` entry is saved (StaleEntryError if from other inputs)."""
     done = []
@@ -197,6 +218,7 @@ def run_study(
                disable=None if progress else True)  # fmt: skip
     if pending:
         with _client(scheduler, workers) as client:
+            _same_version(client, study)
             futures = {}
             for case in pending:
                 log("started", case.name)
