@@ -120,7 +120,8 @@ def _node(ds: xr.Dataset, where: str | None) -> int | None:
     if not where or "body" not in ds or "station" not in ds:
         return None
     body, station = where.split(":", 1)
-    hit = np.flatnonzero((ds["body"].values == body) & (ds["station"].values == station))
+    stations = np.asarray(ds["station"].values).astype(str)  # station indices, as in attrs
+    hit = np.flatnonzero((ds["body"].values == body) & (stations == station))
     return int(hit[0]) if hit.size == 1 else None
 
 
