@@ -25,6 +25,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from turborotor.plots._common import new_figure
+from turborotor.units import rad_s_to_hz, rpm_to_rad_s
 
 if TYPE_CHECKING:
     import xarray as xr
@@ -175,12 +176,20 @@ def plot_transient_comparison(ds: xr.Dataset) -> Figure | None:
         if var in ds:
             _lines(ax, ds, var, "transient_speed", 1e6)
         ax.set_ylabel(label)
+    limit = ds["transient_total_motion"].attrs.get("allowed_amplitude", np.nan)
+    if np.isfinite(limit):
+        axes[0].axhline(limit * 1e6, color="red", ls="--", label="allowed")
+        axes[0].set_yscale("log")
     _lines(axes[3], ds, "transient_freq_ssv", "transient_speed")
+    krpm = ds["transient_speed"].values / 1e3
+    shaft = rad_s_to_hz(rpm_to_rad_s(ds["transient_speed"].values))
+    axes[3].plot(krpm, shaft, color="0.3", ls="--", lw=0.8, label="1X")
     if "transient_forward_mode_frequency" in ds:
         base = ds["transient_forward_mode_frequency"].sel(variant="base")
         for m in range(base.sizes.get("mode", 0)):
-            axes[3].plot(ds["transient_speed"] / 1e3, base.isel(mode=m), color="0.5", ls=":")
-    axes[3].set_ylabel("SSV frequency (Hz); forward modes of the base dotted")
+            axes[3].plot(krpm, base.isel(mode=m), color="0.5", ls=":")
+    axes[3].set_ylim(0.0, 1.1 * float(np.max(shaft)))
+    axes[3].set_ylabel("SSV frequency (Hz); 1X dashed, base forward modes dotted")
     _legend(fig, axes[0])
     return fig
 
@@ -205,6 +214,8 @@ def plot_waterfalls(ds: xr.Dataset, max_variants: int = 9) -> Figure | None:
         ax.set_title(name, fontsize="small")
     for ax in axes[len(names) :]:
         ax.set_visible(False)
+    shaft = rad_s_to_hz(rpm_to_rad_s(float(np.max(ds["transient_speed"].values))))
+    axes[0].set_xlim(0.0, min(1.5 * shaft, float(f[-1])))
     fig.supxlabel("frequency (Hz)")
     fig.supylabel("shaft speed (krpm)")
     fig.colorbar(mesh, ax=axes.tolist(), label="0-pk amplitude (um)")

@@ -150,6 +150,11 @@ def _spectra(ds: xr.Dataset, out: dict) -> None:
         if "direction" in v.dims:
             v = v.isel(direction=0)
         out[f"transient_{name}"] = v.variable
+    if "transient_total_motion" in out:
+        limit = float(ds.attrs.get("allowed_amplitude", np.nan))
+        out["transient_total_motion"].attrs.update(
+            allowed_amplitude=limit, station=str(ds.attrs.get("allowed_station", ""))
+        )
     if "amplitude" in part:
         w = pick(part["amplitude"])
         w = w.isel(direction=0) if "direction" in w.dims else w
