@@ -6,9 +6,11 @@ Runs a study (by default the short study of the reference turbocharger,
 
 - the wall time of each run (cluster start, the cases, saving, study.nc), the
   cluster start alone, and the speed-up from 1 to 2 workers (target >= 1.8x);
-- the Dask overhead per case: the run's wall time less the cluster start and less
-  the time the workers spent in the pipeline (each case's ``wall_s``), per case,
-  against the mean case time (target < 5 %);
+- the Dask overhead per case, on 1 worker: the time between two cases finishing
+  (as the program saw them, after saving) less the second case's time in the
+  pipeline (its ``wall_s``), averaged from the second case on, against the mean case
+  time (target < 5 %); and the fixed cost of a run (cluster start, the workers'
+  first imports, study.nc), the wall time less the cases and their overheads;
 - the time of ``--direct`` cases run by calling the pipeline in this process (the
   same function the workers run), against their time in a worker;
 - the numba kernels each worker loaded per case (nonzero only for its first case).
@@ -55,6 +57,7 @@ def _timed(study, workers: int) -> dict:
         events = [e for e in journal(Path(out)) if e["event"] == "finished"]
     return {
         "wall": wall,
+        "finished": [(e["time"], e["wall_s"]) for e in events],
         "cases": {e["case"]: e["wall_s"] for e in events},
         "kernels": {e["case"]: (e["worker"], e["kernels_loaded"]) for e in events},
         "failed": list(run.failed),
@@ -90,14 +93,18 @@ def main() -> None:
         runs[workers] = _timed(study, workers)
         r = runs[workers]
         in_cases = sum(r["cases"].values())
-        overhead = (r["wall"] - start[workers] - in_cases) / n
         mean_case = in_cases / n
+        done = sorted(r["finished"])
+        gaps = [b[0] - a[0] - b[1] for a, b in zip(done[:-1], done[1:], strict=True)]
+        overhead = sum(gaps) / max(len(gaps), 1)
         print(f"{workers} worker(s): wall {r['wall']:.1f} s (cluster start "
               f"{start[workers]:.1f} s), cases {in_cases:.1f} s in the workers, "
               f"mean case {mean_case:.1f} s")  # fmt: skip
         if workers == 1:
-            print(f"  Dask overhead per case (1 worker): {overhead:.2f} s = "
-                  f"{100 * overhead / mean_case:.2f} % of the mean case")  # fmt: skip
+            fixed = r["wall"] - in_cases - overhead * (n - 1)
+            print(f"  Dask overhead per case (1 worker): {overhead:.3f} s = "
+                  f"{100 * overhead / mean_case:.2f} % of the mean case; fixed cost of "
+                  f"the run {fixed:.1f} s")  # fmt: skip
         print(f"  kernels loaded per case (worker, count): {json.dumps(r['kernels'])}")
         if r["failed"]:
             print(f"  failed cases: {r['failed']}")
