@@ -26,6 +26,7 @@ prunes it during the run), filled first by one direct call of the base case.
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import os
 import tempfile
@@ -95,7 +96,7 @@ def main() -> None:
         in_cases = sum(r["cases"].values())
         mean_case = in_cases / n
         done = sorted(r["finished"])
-        gaps = [b[0] - a[0] - b[1] for a, b in zip(done[:-1], done[1:], strict=True)]
+        gaps = [b[0] - a[0] - b[1] for a, b in itertools.pairwise(done)]
         overhead = sum(gaps) / max(len(gaps), 1)
         print(f"{workers} worker(s): wall {r['wall']:.1f} s (cluster start "
               f"{start[workers]:.1f} s), cases {in_cases:.1f} s in the workers, "
