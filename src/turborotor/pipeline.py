@@ -366,7 +366,8 @@ def transient(
     store: Store | None = None,
     progress: Progress = _silent,
 ) -> xr.Dataset:
-    """The nonlinear stepped run-up on the films of ``thd_result`` (spec page 04)."""
+    """The nonlinear run-up (stepped or continuous) on the films of ``thd_result``."""
+    from turborotor.nonlinear.continuous import continuous_run_up
     from turborotor.nonlinear.runup import run_up
 
     settings = _transient_settings(model)
@@ -380,21 +381,32 @@ def transient(
     def step(done: int, total: int, note: str = "") -> None:
         progress(Stage.TRANSIENT, done, total, note)
 
+    run = continuous_run_up if settings.ramp is not None else run_up
     try:
-        return run_up(model, thd_result, settings, store=store, progress=step)
+        return run(model, thd_result, settings, store=store, progress=step)
     except ValueError as exc:
         if "outside the THD result" in str(exc):
+            key = "end_speed" if settings.ramp is not None else "speeds"
             raise ModelFileError(
-                _source_path(model), "analysis.transient.speeds", str(exc)
+                _source_path(model), f"analysis.transient.{key}", str(exc)
             ) from None
         raise
 
 
 def spectra(model: Turbocharger, transient_result: xr.Dataset) -> xr.Dataset:
     """Spectra of a run-up, with the forward modes of the linear model at its speeds."""
+    from turborotor.nonlinear.spectrogram import continuous_spectra
     from turborotor.nonlinear.spectra import forward_mode_frequencies, runup_spectra
 
     settings = _transient_settings(model)
+    if settings.ramp is not None:
+        return continuous_spectra(
+            transient_result,
+            model=model,
+            rub_fraction=settings.rub_fraction,
+            allowed_amplitude=settings.allowed_amplitude,
+            allowed_station=settings.allowed_station,
+        )
     speeds = transient_result["speed_rad_s"].values
     return runup_spectra(
         transient_result,

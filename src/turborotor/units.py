@@ -43,6 +43,7 @@ SI_UNITS: dict[str, str] = {
     "time": "s",
     "angle": "rad",
     "speed": "rad/s",
+    "angular_acceleration": "rad/s^2",
     "frequency": "Hz",
     "pressure": "Pa",
     "modulus": "Pa",
@@ -187,6 +188,8 @@ def parse_quantity(text: str | float | int, dimension: str) -> float:
             # pint holds the radian dimensionless, so "4 kHz" would become 4,000 rad/s;
             # a shaft speed in Hz means revolutions per second.
             return float(quantity.to("Hz").magnitude) * 2.0 * math.pi
+        if dimension == "angular_acceleration" and not _ROTATIONAL.search(unit):
+            return float(quantity.to("Hz/s").magnitude) * 2.0 * math.pi  # "200 Hz/s" likewise
         return float(quantity.to(SI_UNITS[dimension]).magnitude)
     except KeyError:
         raise ValueError(f"unknown dimension {dimension!r}") from None
@@ -205,6 +208,7 @@ _EXAMPLES = {
     "length": "mm",
     "mass": "g",
     "speed": "krpm",
+    "angular_acceleration": "rpm/s",
     "pressure": "bar",
     "modulus": "GPa",
     "density": "kg/m^3",

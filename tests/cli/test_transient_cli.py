@@ -74,3 +74,36 @@ def test_a_low_sample_rate_is_refused_where_it_is_written(tmp_path):
     assert r.exit_code == 2
     assert "analysis.transient.sample_rate" in r.output
     assert "2.5 x the top shaft" in r.output
+
+
+RAMP = """
+[analysis.transient]
+mode = "continuous"
+start_speed = "60 krpm"
+end_speed = "90 krpm"
+duration = "0.02 s"
+window = "0.005 s"
+chunk = "0.01 s"
+"""
+
+
+def test_a_continuous_run_up_writes_its_history_spectrogram_and_a_table(
+    tmp_path, held_thd, short_files
+):
+    _, thd = short_files
+    model = tmp_path / "ramp.toml"
+    model.write_text((ROOT / "examples" / "tc_sfrb.toml").read_text() + RAMP)
+    out = tmp_path / "out"
+    r = CliRunner().invoke(main, ["transient", str(model), "--out", str(out), "--thd", str(thd)])
+    assert r.exit_code == 0, r.output
+    for name in ("transient.nc", "spectra.nc", "transient_waterfall.png",
+                 "transient_history.png", "transient_components.png"):  # fmt: skip
+        assert (out / name).is_file(), name
+    history = open_dataset(out / "transient.nc")
+    assert history["displacement"].dims == ("time", "node", "direction")
+    assert history.sizes["time"] == round(0.02 * 20480) + 1
+    spectra = open_dataset(out / "spectra.nc")
+    assert spectra["amp_1x"].dims[0] == "speed"  # one entry per window, at its mean speed
+    assert "window_time" in spectra.coords
+    assert spectra.attrs["mode"] == "continuous"
+    assert "continuous run-up" in r.output

@@ -87,6 +87,11 @@ def _transient(result: StageResult) -> dict[str, Figure]:
     from turborotor.plots.transient import plot_orbits
 
     ds = result.dataset
+    if "speed" not in ds.dims:  # a continuous run-up: one history over the ramp
+        from turborotor.plots.transient import plot_runup_history
+
+        body, station = _first_station(result)
+        return {"transient_history": plot_runup_history(ds, body=body, station=station)}
     rpm = ds["speed"].values
     chosen = sorted({rpm[0], rpm[rpm.size // 2], rpm[-1]})
     body, station = _first_station(result)
@@ -104,8 +109,11 @@ def _spectra(result: StageResult) -> dict[str, Figure]:
     ds = result.dataset
     settings = result.model.analysis.transient
     body, station = _first_station(result)
+    drawn = p.plot_waterfall
+    if ds.attrs.get("mode") == "continuous":
+        drawn = p.plot_spectrogram
     return {
-        "transient_waterfall": p.plot_waterfall(ds, body=body, station=station),
+        "transient_waterfall": drawn(ds, body=body, station=station),
         "transient_total_motion": p.plot_total_motion(
             ds, allowed_amplitude=settings.allowed_amplitude, station=settings.allowed_station
         ),

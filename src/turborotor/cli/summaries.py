@@ -189,8 +189,23 @@ def _thd(result: StageResult) -> list[str]:
     return lines
 
 
+def _continuous(ds) -> list[str]:
+    bad = int(np.sum(ds["integrator_ok"].values == 0))
+    a = ds.attrs
+    return [
+        f"continuous run-up {float(_krpm(a['start_speed_rad_s'])):.1f} to "
+        f"{float(_krpm(a['end_speed_rad_s'])):.1f} krpm in {a['duration_s']:g} s ({a['method']}, "
+        f"rtol {a['rtol']:g}, atol {a['atol_m']:g} m, {a['forces']} films): "
+        f"{ds.sizes['time']} samples, {ds.sizes['chunk']} chunks, {bad} failed",
+        f"  {int(ds['steps'].sum())} steps, {int(ds['rejected'].sum())} rejected, "
+        f"total wall time {float(ds['wall_time'].sum()):.1f} s",
+    ]
+
+
 def _transient(result: StageResult) -> list[str]:
     ds = result.dataset
+    if "speed" not in ds.dims:
+        return _continuous(ds)
     bad = int(np.sum(ds["integrator_ok"].values == 0))
     newton = int(np.sum(ds["equilibrium_converged"].values))
     return [
@@ -220,7 +235,10 @@ def _spectra(result: StageResult) -> list[str]:
         f"{'h_min, um':>9} rub",
     ]
     one = ds.isel(node=node).sel(direction="y")
+    every = max(1, ds.sizes["speed"] // 20)  # a continuous run-up has a row per window
     for s, krpm in enumerate(_krpm(ds["speed_rad_s"].values)):
+        if s % every:
+            continue
         row = one.isel(speed=s)
         rub = "yes" if bool(ds["rub"].isel(speed=s).any()) else "no"
         ssv, ratio = float(row["amp_ssv"]), float(row["whirl_ratio"])

@@ -10,6 +10,8 @@ from turborotor.model import (
     FilmForces,
     StationRef,
     TransientMethod,
+    TransientMode,
+    TransientRamp,
     TransientSettings,
     TransientStart,
     UnbalanceSettings,
@@ -50,6 +52,13 @@ def read_transient(
 
     The allowed amplitude is the unbalance section's unless given.
     """
+    mode = _choice(tab, "mode", TransientMode, TransientMode.STEPPED)
+    ramp = None
+    if mode is TransientMode.CONTINUOUS:
+        if speeds is not None:
+            tab.fail("speeds", "a continuous run-up takes start_speed and end_speed, not speeds")
+        ramp = _ramp(tab)
+        speeds = np.array([ramp.start_speed, ramp.end_speed])
     if speeds is None:
         # the source's steps, not analysis.speeds: the sweeps' fine speed grids would
         # cost a transient each
@@ -70,7 +79,9 @@ def read_transient(
         station = outputs[0]
     values = {
         "speeds": speeds,
-        "duration": tab.quantity("duration", "time", 0.5, sign="positive"),
+        "duration": (
+            ramp.duration if ramp else tab.quantity("duration", "time", 0.5, sign="positive")
+        ),
         "sample_rate": tab.quantity("sample_rate", "frequency", 20480.0, sign="positive"),
         "window": tab.quantity("window", "time", 0.2, sign="positive"),
         "method": _choice(tab, "method", TransientMethod, TransientMethod.ROSENBROCK),
@@ -85,10 +96,38 @@ def read_transient(
         "allowed_amplitude": allowed,
         "allowed_station": station,
         "workers": tab.integer("workers", 0, minimum=0),
+        "ramp": ramp,
     }
     settings = _settings(tab, values)
     tab.finish()
     return settings
+
+
+def _ramp(tab: Table) -> TransientRamp:
+    """The ramp of a continuous run-up: start and end speeds, acceleration or duration."""
+    start = tab.quantity("start_speed", "speed", sign="positive")
+    end = tab.quantity("end_speed", "speed", sign="positive")
+    if end <= start:
+        tab.fail("end_speed", "must exceed start_speed (a run-up accelerates)")
+    given = [k for k in ("acceleration", "duration") if tab.has(k)]
+    if len(given) != 1:
+        tab.fail(
+            None,
+            "a continuous run-up needs exactly one of acceleration (e.g. '12000 rpm/s') "
+            f"and duration (the ramp's time), got {' and '.join(given) or 'neither'}",
+        )
+    if given[0] == "acceleration":
+        alpha = tab.quantity("acceleration", "angular_acceleration", sign="positive")
+    else:
+        alpha = (end - start) / tab.quantity("duration", "time", sign="positive")
+    overlap = tab.number("overlap", 0.5)
+    chunk = tab.quantity("chunk", "time", 0.1, sign="positive")
+    return tab.sub_error(
+        "chunk" if chunk > (end - start) / alpha else "overlap",
+        lambda: TransientRamp(
+            start_speed=start, end_speed=end, acceleration=alpha, overlap=overlap, chunk=chunk
+        ),
+    )
 
 
 def _settings(tab: Table, values: dict) -> TransientSettings:

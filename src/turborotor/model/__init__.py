@@ -24,6 +24,7 @@ module             contents
 ``thd_settings``   :class:`THDSettings`, :class:`ThermalModel`,
                    :class:`RingGrowth`, :class:`ThrustInlet`
 ``turbocharger``   :class:`Turbocharger`, :class:`ModelSource`
+``ramp``           :class:`TransientRamp` (continuous run-up), :class:`TransientMode`
 =================  ===========================================================
 
 Nothing here imports the solvers: the input types of the bearing analysis live
@@ -60,6 +61,7 @@ from turborotor.model.convection import ConvectionModel
 from turborotor.model.grids import FilmGrid, ThrustGrid
 from turborotor.model.lubricant import LUBRICANTS, InfiniteShearLaw, Lubricant
 from turborotor.model.materials import Material
+from turborotor.model.ramp import TransientMode, TransientRamp
 from turborotor.model.rotor import Body, Disk, Imbalance, ShaftElement
 from turborotor.model.system import RotorSystem, replace_film_coefficients
 from turborotor.model.thd_settings import RingGrowth, THDSettings, ThermalModel, ThrustInlet
@@ -105,6 +107,8 @@ __all__ = [
     "ThrustGrid",
     "ThrustInlet",
     "TransientMethod",
+    "TransientMode",
+    "TransientRamp",
     "TransientSettings",
     "TransientStart",
     "Turbocharger",

@@ -15,6 +15,7 @@ import numpy as np
 
 from turborotor.model._validate import require_increasing, require_positive
 from turborotor.model.connections import StationRef
+from turborotor.model.ramp import TransientMode, TransientRamp
 from turborotor.units import rad_s_to_hz
 
 __all__ = [
@@ -314,19 +315,21 @@ MIN_SAMPLES_PER_REVOLUTION = 2.5
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class TransientSettings:
-    """The nonlinear transient: a run-up in constant-speed steps (spec page 04).
+    """The nonlinear transient: a run-up in constant-speed steps, or a ramp (spec page 04).
 
     Parameters
     ----------
     speeds : ndarray
-        Shaft speeds, rad/s, strictly increasing and positive.
+        Shaft speeds, rad/s, strictly increasing and positive; with a ``ramp``, its
+        start and end speeds (given or not).
     duration : float
-        Time integrated at each speed, s.
+        Time integrated at each speed, s; with a ``ramp``, its duration.
     sample_rate : float
         Output samples per second, Hz; more than 2.5 samples per revolution of the
         top speed (the source's 0.1 ms at 240 krpm is 2.5, barely above Nyquist).
     window : float
-        The last part of each history kept for the spectra, s (at most ``duration``).
+        The last part of each history kept for the spectra, s (at most ``duration``);
+        with a ``ramp``, the length of the spectrogram's windows.
     method : TransientMethod
     rtol, atol : float
         Relative tolerance and absolute tolerance of the displacements, m (the
@@ -353,9 +356,11 @@ class TransientSettings:
     workers : int
         Processes for independent speeds; 0 picks ``min(cores, speeds)``. It does
         not change the results.
+    ramp : TransientRamp, optional
+        A continuous run-up at constant acceleration instead of speed steps.
     """
 
-    speeds: np.ndarray
+    speeds: np.ndarray | None = None
     duration: float = 0.5
     sample_rate: float = 20480.0
     window: float = 0.2
@@ -371,8 +376,10 @@ class TransientSettings:
     allowed_amplitude: float | None = None
     allowed_station: StationRef | None = None
     workers: int = 0
+    ramp: TransientRamp | None = None
 
     def __post_init__(self) -> None:
+        self._follow_ramp()
         speeds = _speed_array("transient speeds", self.speeds)
         if speeds[0] <= 0:
             raise ValueError("transient speeds must be positive")
@@ -411,6 +418,22 @@ class TransientSettings:
             require_positive("transient allowed_amplitude", self.allowed_amplitude)
         if isinstance(self.workers, bool) or not isinstance(self.workers, int) or self.workers < 0:
             raise ValueError(f"transient workers must be an integer >= 0, got {self.workers!r}")
+
+    def _follow_ramp(self) -> None:
+        """Speeds and duration of a ramp; refuse a stepped run-up without speeds."""
+        if self.ramp is None:
+            if self.speeds is None:
+                raise ValueError("transient speeds are required for a stepped run-up")
+            return
+        if not isinstance(self.ramp, TransientRamp):
+            raise TypeError("transient ramp must be a TransientRamp")
+        object.__setattr__(self, "speeds", [self.ramp.start_speed, self.ramp.end_speed])
+        object.__setattr__(self, "duration", self.ramp.duration)
+
+    @property
+    def mode(self) -> TransientMode:
+        """Stepped or continuous (a ramp)."""
+        return TransientMode.STEPPED if self.ramp is None else TransientMode.CONTINUOUS
 
     @property
     def min_sample_rate(self) -> float:

@@ -15,6 +15,10 @@ module               contents
                      linearised :func:`state_matrix`
 ``integrate/``       integrators (Dormand-Prince 5(4), Rosenbrock-W ROS34PW2) and the driver
                      :func:`integrate`
+``continuous``       :func:`~.continuous.continuous_run_up`: one integration over a speed ramp
+                     of constant acceleration, in chunks kept in a store (resumable)
+``spectrogram``      :func:`~.spectrogram.continuous_spectra`: the spectra of a continuous
+                     run-up from sliding Hann windows, each at its mean speed
 ===================  ===========================================================================
 """
 

@@ -15,7 +15,18 @@ equivalent spin ratio of the pin (``[bearing] ring_spin_ratio`` with
 ``ring_support = "equivalent_spin"``; the outer film of a pinned ring is otherwise
 a pure squeeze film without static load capacity, spec page 02); a floating ring
 turning at ``r Omega`` (the THD's ring speed ratio, held) has ``(1, r)`` and
-``(r, 0)``, and its gyroscopic block turns with it.
+``(r, 0)``, and its gyroscopic block turns with it. A free floating ring
+(``free_ring``) has instead its own spin state ``omega_r`` (the films' ring surfaces
+turn at ``omega_r``, its gyroscopic block is ``omega_r G_ring``), driven by the
+torques of its two films on it,
+
+.. math::
+
+    J_p\, \dot\omega_r = T_{b,\mathrm{inner}} + T_{j,\mathrm{outer}},
+
+with ``J_p`` the ring body's polar moment of inertia (:func:`polar_inertia`: its
+elements and disks) and the torques positive in the direction of rotation
+(:func:`~turborotor.nonlinear.films.film_loads`).
 
 Loads: gravity ``g`` along -y as the consistent load ``f_0 = -g\, T^T M r_y`` of a
 unit y translation ``r_y`` of every node, and the imbalances as
@@ -50,6 +61,7 @@ __all__ = [
     "build_transient",
     "film_connections",
     "pin_spin_ratio",
+    "polar_inertia",
     "thd_films",
 ]
 
@@ -70,6 +82,19 @@ def pin_spin_ratio(model: Turbocharger) -> float:
     if b.system.ring_support is RingSupport.EQUIVALENT_SPIN:
         return float(b.system.ring_spin_ratio)
     return 0.0
+
+
+def polar_inertia(body) -> float:
+    r"""Polar moment of inertia of a body about its axis, kg m^2.
+
+    .. math::
+
+        J_p = \sum_e \rho_e L_e \frac{\pi}{32} (D_e^4 - d_e^4) + \sum_d I_{p,d}
+
+    over its shaft elements (hollow cylinders) and disks.
+    """
+    tubes = sum(e.rho * e.length * 2.0 * e.second_moment for e in body.elements)
+    return float(tubes + sum(d.polar_inertia for d in body.disks))
 
 
 def _geometry(model: Turbocharger) -> dict[str, tuple[float, float]]:
@@ -186,10 +211,25 @@ def _station_rows(reduced: ReducedModel, ref: StationRef, n: int) -> np.ndarray:
     return rows
 
 
-def _film_element(conn, film: ShortFilm, reduced, ratio: float, pin: float) -> FilmElement:
+def _film_element(
+    conn, film: ShortFilm, reduced, ratio: float, pin: float, free: bool
+) -> FilmElement:
     n = reduced.n_dof
     inner = conn.kind is ConnectionKind.INNER_FILM
     outer_map = None if conn.b is None else _station_rows(reduced, conn.b, n)
+    if free:  # the ring's surfaces turn with spin state 0
+        return FilmElement(
+            inner_map=_station_rows(reduced, conn.a, n),
+            outer_map=outer_map,
+            radius=film.radius,
+            length=film.length,
+            clearance=film.clearance,
+            viscosity=film.viscosity,
+            inner_speed_ratio=1.0 if inner else 0.0,
+            outer_speed_ratio=0.0,
+            inner_spin=-1 if inner else 0,
+            outer_spin=0 if inner else -1,
+        )
     return FilmElement(
         inner_map=_station_rows(reduced, conn.a, n),
         outer_map=outer_map,
@@ -214,6 +254,17 @@ def _nodes(model: Turbocharger, outputs: tuple[StationRef, ...]) -> tuple[Statio
     return tuple(out)
 
 
+def _ring_spin(model: Turbocharger, reduced: ReducedModel) -> dict:
+    """The ring's spin state: its reduced gyroscopic matrix per unit spin and ``J_p``."""
+    ring = model.system.ring
+    G1 = assemble(model.system, ring_speed_ratio=1.0).G
+    G0 = assemble(model.system, ring_speed_ratio=0.0).G
+    T = reduced.T
+    G_ring = T.T @ ((G1 - G0) @ T)
+    G_ring = G_ring.toarray() if hasattr(G_ring, "toarray") else np.asarray(G_ring)
+    return {"ring_gyroscopic": (G_ring,), "spin_inertia": (polar_inertia(ring),)}
+
+
 def build_transient(
     model: Turbocharger,
     films: Mapping[str, ShortFilm],
@@ -224,6 +275,7 @@ def build_transient(
     reduction_modes: int | None = None,
     gravity: float = STANDARD_GRAVITY,
     linear_films: bool = False,
+    free_ring: bool = False,
 ) -> TransientModel:
     """The transient system of ``model`` at shaft ``speed`` (rad/s).
 
@@ -244,6 +296,9 @@ def build_transient(
     linear_films : bool
         Keep the films as the model's linear coefficient tables (no
         :class:`FilmElement`): the linear limit of the same reduced model.
+    free_ring : bool
+        Give the ring its own spin state (a full floating ring; module notes);
+        ``ring_speed_ratio`` is then its start, not held.
 
     Returns
     -------
@@ -251,7 +306,9 @@ def build_transient(
     """
     if not (np.isfinite(speed) and speed > 0):
         raise ValueError(f"speed must be positive and finite (rad/s), got {speed!r}")
-    floating = ring_speed_ratio > 0
+    floating = ring_speed_ratio > 0 and not free_ring
+    if free_ring and model.system.ring is None:
+        raise ValueError("free_ring needs a ring body in the model")
     assembled = assemble(model.system, ring_speed_ratio=ring_speed_ratio if floating else 0.0)
     nodes = _nodes(model, tuple(output_stations))
     reduced = reduce_model(assembled, Reduction(n_modes=reduction_modes, output_stations=nodes))
@@ -266,7 +323,9 @@ def build_transient(
         C_conn[0, c] = 0.0
         if conn.name not in films:
             raise ValueError(f"no operating film given for {conn.name!r}")
-        elements.append(_film_element(conn, films[conn.name], reduced, ring_speed_ratio, pin))
+        elements.append(
+            _film_element(conn, films[conn.name], reduced, ring_speed_ratio, pin, free_ring)
+        )
         names.append(conn.name)
     T = reduced.T
     r_y = np.zeros(reduced.n_full)
@@ -282,6 +341,7 @@ def build_transient(
         static_force=np.asarray(f0, dtype=float),
         imbalance=np.asarray(u, dtype=complex),
         films=tuple(elements),
+        **(_ring_spin(model, reduced) if free_ring else {}),
     )
     rows = np.array([[reduced.dof(r.body, r.station, d) for d in ("x", "y")] for r in nodes])
     return TransientModel(

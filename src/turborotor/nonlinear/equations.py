@@ -31,11 +31,12 @@ __all__ = ["derivative", "jacobian"]
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
-def _evaluate_films(s, y, want_jac):
+def _evaluate_films(s, shaft, y, want_jac):
     """All films at ``y`` into ``s.film_out`` (and ``s.film_jac``); first failure code.
 
     Each film's relative position and velocity ``e = D_f q + d_f``, ``v = D_f q'``
-    from the sparse columns of ``D_f``, and its surface speeds. (The arrays are
+    from the sparse columns of ``D_f``, and its surface speeds at the shaft speed
+    ``shaft`` (rad/s). (The arrays are
     taken out of ``s`` once: attribute access inside the loop costs reference
     counting per film.)
     """
@@ -57,8 +58,8 @@ def _evaluate_films(s, y, want_jac):
             ey += dy * y[i]
             vx += dx * y[n + i]
             vy += dy * y[n + i]
-        wj = ratio[f, 0] * s.speed
-        wb = ratio[f, 1] * s.speed
+        wj = ratio[f, 0] * shaft
+        wb = ratio[f, 1] * shaft
         if spin[f, 0] >= 0:
             wj += y[2 * n + spin[f, 0]]
         if spin[f, 1] >= 0:
@@ -76,22 +77,27 @@ def derivative(t, y, s, out):
     Parameters
     ----------
     t : float
-        Time, s (the imbalance angle is ``Omega t``).
+        Time, s (the imbalance angle is ``Omega t``, or ``Omega_0 t + alpha t^2 / 2``
+        under acceleration).
     y : ndarray, shape (N,)
     s : SystemArrays
     out : ndarray, shape (N,)
         Must not share memory with ``y``.
     """
     n = s.n
-    status = _evaluate_films(s, y, False)
+    alpha = s.acceleration
+    status = _evaluate_films(s, s.speed + alpha * t, y, False)
     if status != 0:
         return status
-    ct = math.cos(s.speed * t)
-    st = math.sin(s.speed * t)
-    b0, b1, b2 = s.b_static, s.b_cos, s.b_sin
-    for i in range(n):
-        out[i] = y[n + i]
-        out[n + i] = b0[i] + b1[i] * ct + b2[i] * st
+    if alpha == 0.0:
+        ct = math.cos(s.speed * t)
+        st = math.sin(s.speed * t)
+        b0, b1, b2 = s.b_static, s.b_cos, s.b_sin
+        for i in range(n):
+            out[i] = y[n + i]
+            out[n + i] = b0[i] + b1[i] * ct + b2[i] * st
+    else:
+        _ramp_forcing(s, t, y, out)
     lin = s.lin_t
     for j in range(2 * n):
         yj = y[j]
@@ -120,14 +126,47 @@ def derivative(t, y, s, out):
     return 0
 
 
+@nb.njit(cache=True, nogil=True, inline="always")
+def _ramp_forcing(s, t, y, out):
+    """Rows of ``out`` under acceleration: velocities, static load, imbalance, ``alpha t G``.
+
+    ``Re(u (Omega^2 - i alpha) e^{i phi})`` with ``phi = Omega_0 t + alpha t^2 / 2``
+    (:mod:`.system`); ``lin_t`` holds ``Omega_0 G``, the rest of ``Omega(t) G`` is added
+    here.
+    """
+    n = s.n
+    alpha = s.acceleration
+    w = s.speed + alpha * t
+    phi = (s.speed + 0.5 * alpha * t) * t
+    ct = math.cos(phi)
+    st = math.sin(phi)
+    w2 = w * w
+    uc, us, b0 = s.u_cos, s.u_sin, s.b_static
+    for i in range(n):
+        out[i] = y[n + i]
+        out[n + i] = b0[i] + (w2 * uc[i] - alpha * us[i]) * ct + (w2 * us[i] + alpha * uc[i]) * st
+    g = s.gyro_shaft_t
+    dw = alpha * t
+    for j in range(n):
+        vj = -dw * y[n + j]
+        for i in range(n):
+            out[n + i] += g[j, i] * vj
+
+
 @nb.njit(cache=True, nogil=True)
 def jacobian(t, y, s, jz):
     """Rows ``n..N-1`` of ``df/dy`` into ``jz`` (shape (n + r, N)); returns the status."""
     n = s.n
-    status = _evaluate_films(s, y, True)
+    status = _evaluate_films(s, s.speed + s.acceleration * t, y, True)
     if status != 0:
         return status
     jz[:, :] = s.jz_lin
+    if s.acceleration != 0.0:
+        dw = s.acceleration * t
+        g = s.gyro_shaft_t
+        for j in range(n):
+            for i in range(n):
+                jz[i, n + j] -= dw * g[j, i]
     gyro = s.gyro_t
     for k in range(s.n_spin):
         if not s.g_active[k]:

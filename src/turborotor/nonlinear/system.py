@@ -3,17 +3,23 @@ r"""The transient system: a (reduced) linear rotor-ring model plus a map of nonl
 .. math::
 
     M \ddot q + \Big(C + \Omega G + \sum_k \omega_k G_k\Big) \dot q + K q
-    = f_0 + \Omega^2 \operatorname{Re}\!\left(u\, e^{i \Omega t}\right)
+    = f_0 + \operatorname{Re}\!\left(u\,(\Omega^2 - i \alpha)\, e^{i \varphi}\right)
     + \sum_f D_f^T F_f(D_f q + d_f,\; D_f \dot q,\; \omega_{j,f}, \omega_{b,f}),
 
     J_k \dot\omega_k = \sum_f \left(T_{j,f}\,[\,j_f = k\,] + T_{b,f}\,[\,b_f = k\,]\right),
 
 with ``q`` the generalised coordinates (physical DOFs, or modal / Craig-Bampton
-ones), ``Omega`` the shaft speed, ``omega_k`` the spin speeds of the full
+ones), ``Omega`` the shaft speed, constant or a ramp of constant acceleration
+``alpha`` (``Omega(t) = Omega_0 + alpha t``, shaft angle
+``phi(t) = Omega_0 t + alpha t^2 / 2``; ``alpha = 0``: ``phi = Omega t``),
+``omega_k`` the spin speeds of the full
 floating rings (first order: their inertia ``J_k`` driven by the film torques),
 ``u`` the complex imbalance per unit ``Omega^2`` (a force ``m e Omega^2`` at phase
-``phi`` is ``u_x = m e e^{i phi}``, ``u_y = -i m e e^{i phi}`` on its station, as in
-:func:`~turborotor.linear.unbalance.imbalance_forces`). Each film ``f`` acts
+``phi_0`` is ``u_x = m e e^{i phi_0}``, ``u_y = -i m e e^{i phi_0}`` on its station, as
+in :func:`~turborotor.linear.unbalance.imbalance_forces`). Under acceleration the
+mass ``m`` at ``e [cos, sin](phi + phi_0)`` pushes the shaft with
+``m e (Omega^2 [cos, sin] - alpha [-sin, cos])``: the centrifugal force and the
+reaction to its tangential acceleration (the ``- i alpha`` above) [1]_. Each film ``f`` acts
 between an inner member and an outer member: ``D_f`` (2 x n) is the difference
 of the rows of the station map that pick the physical ``x, y`` of the inner
 member and of the outer one (the casing is ground: no rows), so
@@ -23,6 +29,11 @@ Each surface of a film turns at ``ratio * Omega`` plus, if it belongs to a spin
 state ``k``, ``omega_k``.
 
 The state is ``y = [q, q', omega_1..omega_r]``.
+
+References
+----------
+.. [1] T. Yamamoto, Y. Ishida, *Linear and Nonlinear Rotordynamics*, Wiley, 2001,
+   ch. 3 (passage through the critical speed at constant acceleration).
 """
 
 from __future__ import annotations
@@ -122,6 +133,10 @@ class SystemArrays(NamedTuple):
     b_static: np.ndarray  # (n,) M^-1 f_0
     b_cos: np.ndarray  # (n,) Omega^2 M^-1 Re(u)
     b_sin: np.ndarray  # (n,) -Omega^2 M^-1 Im(u)
+    acceleration: float  # alpha, rad/s^2: Omega(t) = speed + alpha t (0: constant speed)
+    gyro_shaft_t: np.ndarray  # (n, n) M^-1 G transposed (the ramp's term alpha t G)
+    u_cos: np.ndarray  # (n,) M^-1 Re(u) (per unit Omega^2)
+    u_sin: np.ndarray  # (n,) -M^-1 Im(u)
     jz_lin: np.ndarray  # (n + r, N) rows n.. of df/dy of the linear part (no G_k)
     film_tier: np.ndarray  # (m,) int64
     film_params: np.ndarray  # (m, 4) mu, R, L, c
@@ -161,7 +176,9 @@ class TransientSystem:
         Inertia, damping, stiffness and gyroscopic matrices in ``q`` (``G`` per unit
         shaft speed).
     speed : float
-        Shaft speed ``Omega``, rad/s.
+        Shaft speed ``Omega``, rad/s (at ``t = 0`` under acceleration).
+    acceleration : float
+        ``alpha``, rad/s^2: ``Omega(t) = speed + alpha t`` (0: constant speed).
     static_force : ndarray, shape (n,)
         ``f_0`` (gravity, static loads), N.
     imbalance : ndarray of complex, shape (n,)
@@ -178,6 +195,7 @@ class TransientSystem:
     K: np.ndarray = field(repr=False)
     G: np.ndarray = field(repr=False)
     speed: float
+    acceleration: float = 0.0
     static_force: np.ndarray | None = field(default=None, repr=False)
     imbalance: np.ndarray | None = field(default=None, repr=False)
     films: tuple[FilmElement, ...] = ()
@@ -190,6 +208,8 @@ class TransientSystem:
             _matrix(name, getattr(self, name), (n, n))
         if not np.isfinite(self.speed):
             raise ValueError(f"speed must be finite, got {self.speed!r}")
+        if not np.isfinite(self.acceleration):
+            raise ValueError(f"acceleration must be finite, got {self.acceleration!r}")
         if len(self.ring_gyroscopic) != len(self.spin_inertia):
             raise ValueError("give one ring_gyroscopic matrix per spin_inertia")
         if any(not (np.isfinite(j) and j > 0) for j in self.spin_inertia):
@@ -239,6 +259,10 @@ class TransientSystem:
             b_static=m_inv @ f0,
             b_cos=w2 * (m_inv @ u.real),
             b_sin=-w2 * (m_inv @ u.imag),
+            acceleration=float(self.acceleration),
+            gyro_shaft_t=c((m_inv @ np.asarray(self.G, dtype=float)).T),
+            u_cos=m_inv @ u.real,
+            u_sin=-(m_inv @ u.imag),
             jz_lin=jz_lin,
             film_tier=np.array([f.tier.value for f in films], dtype=np.int64),
             film_params=np.array(

@@ -9,6 +9,11 @@ function                       figure
 :func:`plot_components`        1X and SSV amplitudes versus speed
 :func:`plot_ssv_ratio`         SSV frequency ratio versus speed, forward-mode ratios
 :func:`plot_orbits`            orbits of rotor and ring stations at chosen speeds
+:func:`plot_spectrogram`       continuous run-up: amplitude over frequency and the
+                               windows' mean speed (a waterfall seen from above),
+                               with the order lines
+:func:`plot_runup_history`     continuous run-up: displacement and ring speed
+                               ratio versus shaft speed
 =============================  =====================================================
 """
 
@@ -21,6 +26,8 @@ from matplotlib.figure import Figure
 __all__ = [
     "plot_components",
     "plot_orbits",
+    "plot_runup_history",
+    "plot_spectrogram",
     "plot_ssv_ratio",
     "plot_total_motion",
     "plot_waterfall",
@@ -160,4 +167,52 @@ def plot_orbits(transient: xr.Dataset, speeds_rpm, stations) -> Figure:
     axes[0].set_ylabel("y, um")
     axes[0].legend(fontsize=7)
     fig.suptitle("orbits about the mean position (retained window)")
+    return fig
+
+
+def plot_spectrogram(
+    spectra: xr.Dataset, *, body: str, station: int, direction: str = "y"
+) -> Figure:
+    """Amplitude (log colour) over frequency and speed, one row per window, order lines."""
+    fig = Figure(figsize=(7.5, 5.5), layout="constrained")
+    ax = fig.add_subplot()
+    node = _node(spectra, body, station)
+    A = spectra["amplitude"].isel(node=node).sel(direction=direction).values * _UM
+    f = spectra["frequency"].values
+    krpm = _krpm(spectra)
+    top = float(np.nanmax(spectra["order_frequency"].values)) * 1.3
+    band = f <= top
+    floor = max(float(np.nanmax(A)) * 1e-4, 1e-12)
+    mesh = ax.pcolormesh(f[band], krpm, np.log10(np.maximum(A[:, band], floor)),
+                         shading="nearest", cmap="viridis")  # fmt: skip
+    fig.colorbar(mesh, ax=ax, label="log10 amplitude 0-pk, um")
+    lines = spectra["order_frequency"]
+    for k, order in enumerate(lines["order"].values):
+        ax.plot(lines.values[:, k], krpm, "--", lw=0.9, color="w", alpha=0.8 - 0.2 * k,
+                label=f"{order} X")  # fmt: skip
+    ax.set_xlim(0.0, top)
+    ax.set_xlabel("frequency, Hz")
+    ax.set_ylabel("mean speed of the window, krpm")
+    ax.set_title(f"run-up spectrogram at {_label(spectra, node)}, {direction}")
+    ax.legend(loc="lower right", fontsize=8)
+    return fig
+
+
+def plot_runup_history(transient: xr.Dataset, *, body: str, station: int) -> Figure:
+    """Displacement (x, y) of one station and the ring speed ratio versus shaft speed."""
+    fig = Figure(figsize=(7.5, 5.5), layout="constrained")
+    ax, ax_ring = fig.subplots(2, 1, sharex=True, height_ratios=(3, 1))
+    node = _node(transient, body, station)
+    krpm = np.asarray(transient["speed"].values, dtype=float) / 1e3
+    one = transient["displacement"].isel(node=node)
+    for d in ("x", "y"):
+        ax.plot(krpm, one.sel(direction=d).values * _UM, lw=0.4, label=d)
+    ax.set_ylabel("displacement, um")
+    ax.set_title(f"continuous run-up at {_label(transient, node)}")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    ax_ring.plot(krpm, transient["ring_speed_ratio"].values, lw=0.8, color="C2")
+    ax_ring.set_ylabel("ring / shaft")
+    ax_ring.set_xlabel("shaft speed, krpm")
+    ax_ring.grid(alpha=0.3)
     return fig
