@@ -19,6 +19,8 @@ module               contents
                      of constant acceleration, in chunks kept in a store (resumable)
 ``spectrogram``      :func:`~.spectrogram.continuous_spectra`: the spectra of a continuous
                      run-up from sliding Hann windows, each at its mean speed
+``held_films``       :func:`~.held_films.held_films`: a film state held at given clearances
+                     and viscosities (in a THD result's layout); the Petroff ring ratio
 ===================  ===========================================================================
 """
 
