@@ -395,8 +395,8 @@ def transient(
 
 def spectra(model: Turbocharger, transient_result: xr.Dataset) -> xr.Dataset:
     """Spectra of a run-up, with the forward modes of the linear model at its speeds."""
-    from turborotor.nonlinear.spectrogram import continuous_spectra
     from turborotor.nonlinear.spectra import forward_mode_frequencies, runup_spectra
+    from turborotor.nonlinear.spectrogram import continuous_spectra
 
     settings = _transient_settings(model)
     if settings.ramp is not None:
