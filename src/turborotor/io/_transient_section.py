@@ -123,7 +123,7 @@ def _ramp(tab: Table) -> TransientRamp:
     overlap = tab.number("overlap", 0.5)
     chunk = tab.quantity("chunk", "time", 0.1, sign="positive")
     return tab.sub_error(
-        "chunk" if chunk > (end - start) / alpha else "overlap",
+        "overlap",
         lambda: TransientRamp(
             start_speed=start, end_speed=end, acceleration=alpha, overlap=overlap, chunk=chunk
         ),

@@ -40,7 +40,8 @@ class TransientRamp:
     chunk : float
         Time integrated between two saves to the store, s; the films' operating
         state (the THD's clearances, viscosities and held ring speed ratio) and the
-        linear connections are taken at each chunk's mean speed.
+        linear connections are taken at each chunk's mean speed (one chunk where it
+        exceeds the ramp).
     """
 
     start_speed: float
@@ -59,11 +60,6 @@ class TransientRamp:
             )
         if not (math.isfinite(self.overlap) and 0.0 <= self.overlap < 1.0):
             raise ValueError(f"transient overlap must lie in [0, 1), got {self.overlap!r}")
-        if self.chunk > self.duration:
-            raise ValueError(
-                f"transient chunk ({self.chunk:g} s) must not exceed the ramp's duration "
-                f"({self.duration:g} s)"
-            )
 
     @property
     def duration(self) -> float:

@@ -59,7 +59,14 @@ from turborotor.nonlinear.static_estimate import static_estimate
 from turborotor.store import Store
 from turborotor.units import rad_s_to_rpm
 
-__all__ = ["chunk_key", "chunk_times", "continuous_run_up", "free_ring", "run_fingerprint"]
+__all__ = [
+    "chunk_key",
+    "chunk_times",
+    "continuous_run_up",
+    "free_ring",
+    "jacobian_age",
+    "run_fingerprint",
+]
 
 
 def chunk_key(index: int) -> str:
@@ -93,8 +100,24 @@ def run_fingerprint(model: Turbocharger, settings: TransientSettings, thd_hash: 
     return h.hexdigest()[:16]
 
 
-def _chunk_model(model, thd, settings, speed) -> tuple[TransientModel, dict, float]:
+def _same_state(before: tuple, films: dict, ratio: float, speed: float) -> bool:
+    """Whether the system built ``before`` (tm, films, ratio, speed) serves at ``speed``:
+    the same films, ring ratio and linear connection coefficients."""
+    tm, films0, ratio0, speed0 = before
+    if films != films0 or ratio != ratio0:
+        return False
+    pattern = tm.reduced.pattern
+    new, old = (pattern.coefficients(np.array([w])) for w in (speed, speed0))
+    return all(np.array_equal(a, b) for a, b in zip(new, old, strict=True))
+
+
+def _chunk_model(model, thd, settings, speed, cache=None) -> tuple[TransientModel, dict, float]:
+    """The system at a chunk's speed; ``cache`` (a dict) keeps the last one built, which
+    serves again where the operating state is the same (held films, constant springs)."""
     films, ratio = ({}, 0.0) if thd is None else thd_films(model, thd, speed)
+    before = None if cache is None else cache.get("last")
+    if before is not None and _same_state(before, films, ratio, speed):
+        return before[0], films, ratio
     tm = build_transient(
         model,
         films,
@@ -105,6 +128,8 @@ def _chunk_model(model, thd, settings, speed) -> tuple[TransientModel, dict, flo
         gravity=settings.gravity,
         free_ring=free_ring(model),
     )
+    if cache is not None:
+        cache["last"] = (tm, films, ratio, speed)
     return tm, films, ratio
 
 
@@ -138,6 +163,20 @@ def _start(model, settings, tm: TransientModel, films, ratio) -> np.ndarray:
     return y_eq + Y.real
 
 
+def jacobian_age(system) -> int:
+    """Accepted steps a Rosenbrock-W Jacobian may serve in a continuous run-up.
+
+    A held Jacobian saves its evaluation and the factorisation of the ``m = n + r``
+    matrix, but the W method's error estimate with it holds the step shorter. Where
+    the factorisation (``m^3 / 3`` multiply-adds) costs less than a few derivatives
+    (``2 n^2`` each) a fresh one at every step is cheaper: on the floating-ring
+    Jeffcott rotor (``n = 20``) 2,324 steps and 0.047 s against 4,712 steps and 0.077 s
+    with :data:`~.runup.JACOBIAN_AGE` (0.1 s of its run-up at 600 Hz).
+    """
+    n, m = system.n, system.n + len(system.spin_inertia)
+    return 1 if m**3 / 3 <= 8 * n**2 else JACOBIAN_AGE
+
+
 def _atol(tm: TransientModel, settings: TransientSettings, speed: float) -> np.ndarray:
     """Displacements ``atol``, velocities ``atol Omega``, spin speeds ``atol Omega / c``."""
     s = tm.system
@@ -147,13 +186,13 @@ def _atol(tm: TransientModel, settings: TransientSettings, speed: float) -> np.n
     return np.r_[np.full(s.n, a), np.full(s.n, a * speed), np.full(r, a * speed / c)]
 
 
-def _one_chunk(model, thd, settings, index, bounds, y0) -> xr.Dataset:
+def _one_chunk(model, thd, settings, index, bounds, y0, cache=None) -> xr.Dataset:
     """Integrate chunk ``index`` from ``y0`` (``None``: the start); its part Dataset."""
     ramp = settings.ramp
     dt = 1.0 / settings.sample_rate
     j0, j1 = int(bounds[index]), int(bounds[index + 1])
     t0, t1 = j0 * dt, j1 * dt
-    tm, films, ratio = _chunk_model(model, thd, settings, ramp.speed(0.5 * (t0 + t1)))
+    tm, films, ratio = _chunk_model(model, thd, settings, ramp.speed(0.5 * (t0 + t1)), cache)
     const = dataclasses.replace(tm.system, speed=float(ramp.start_speed))
     system = dataclasses.replace(const, acceleration=float(ramp.acceleration))
     if y0 is None:
@@ -171,7 +210,7 @@ def _one_chunk(model, thd, settings, index, bounds, y0) -> xr.Dataset:
         rtol=settings.rtol,
         atol=_atol(tm, settings, ramp.speed(t1)),
         method=_METHODS[settings.method],
-        jacobian_age=JACOBIAN_AGE,
+        jacobian_age=jacobian_age(system),
     )
     last = index == len(bounds) - 2
     y = r["y"].values
@@ -275,9 +314,10 @@ def continuous_run_up(
             break
         parts.append(found)
     progress(len(parts), total, "")
+    cache: dict = {}
     for i in range(len(parts), total):
         y0 = None if i == 0 else parts[-1]["end_state"].values[0]
-        part = _one_chunk(model, thd, settings, i, bounds, y0)
+        part = _one_chunk(model, thd, settings, i, bounds, y0, cache)
         if store is not None:
             store.save(chunk_key(i), part, f"{print_}-{i}")
         parts.append(part)

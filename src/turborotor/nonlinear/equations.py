@@ -147,7 +147,7 @@ def _ramp_forcing(s, t, y, out):
         out[n + i] = b0[i] + (w2 * uc[i] - alpha * us[i]) * ct + (w2 * us[i] + alpha * uc[i]) * st
     g = s.gyro_shaft_t
     dw = alpha * t
-    for j in range(n):
+    for j in range(g.shape[0]):
         vj = -dw * y[n + j]
         for i in range(n):
             out[n + i] += g[j, i] * vj
@@ -164,7 +164,7 @@ def jacobian(t, y, s, jz):
     if s.acceleration != 0.0:
         dw = s.acceleration * t
         g = s.gyro_shaft_t
-        for j in range(n):
+        for j in range(g.shape[0]):
             for i in range(n):
                 jz[i, n + j] -= dw * g[j, i]
     gyro = s.gyro_t

@@ -25,7 +25,7 @@ from turborotor.signal import sliding_windows
 from turborotor.signal._dataset import sample_rate
 from turborotor.signal.waterfall import window_starts
 
-__all__ = ["continuous_spectra", "continuous_windows"]
+__all__ = ["continuous_spectra", "continuous_windows", "whirl_onset"]
 
 
 def continuous_windows(
@@ -105,3 +105,26 @@ def continuous_spectra(
         hop=int(windows.attrs["hop"]),
     )
     return out
+
+
+def whirl_onset(
+    spectra: xr.Dataset, *, node: int, direction: str = "y", threshold: float = 5e-6
+) -> tuple[float, float]:
+    """Speeds (rad/s) of the first and last windows in large subsynchronous whirl.
+
+    A window whirls where its largest SSV component exceeds both its 1X component
+    and ``threshold`` (m, 0-pk) at ``node`` and ``direction``.
+
+    Returns
+    -------
+    onset, end : float
+        NaN, NaN where no window whirls.
+    """
+    one = spectra.isel(node=node).sel(direction=direction)
+    ssv = np.asarray(one["amp_ssv"].values, dtype=float)
+    one_x = np.asarray(one["amp_1x"].values, dtype=float)
+    whirl = np.flatnonzero(np.isfinite(ssv) & (ssv > np.nan_to_num(one_x)) & (ssv > threshold))
+    if whirl.size == 0:
+        return float("nan"), float("nan")
+    w = np.asarray(spectra["speed_rad_s"].values, dtype=float)
+    return float(w[whirl[0]]), float(w[whirl[-1]])

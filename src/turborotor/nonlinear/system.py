@@ -134,7 +134,7 @@ class SystemArrays(NamedTuple):
     b_cos: np.ndarray  # (n,) Omega^2 M^-1 Re(u)
     b_sin: np.ndarray  # (n,) -Omega^2 M^-1 Im(u)
     acceleration: float  # alpha, rad/s^2: Omega(t) = speed + alpha t (0: constant speed)
-    gyro_shaft_t: np.ndarray  # (n, n) M^-1 G transposed (the ramp's term alpha t G)
+    gyro_shaft_t: np.ndarray  # (n, n) M^-1 G transposed (the ramp's alpha t G); (0, n) if G = 0
     u_cos: np.ndarray  # (n,) M^-1 Re(u) (per unit Omega^2)
     u_sin: np.ndarray  # (n,) -M^-1 Im(u)
     jz_lin: np.ndarray  # (n + r, N) rows n.. of df/dy of the linear part (no G_k)
@@ -260,7 +260,9 @@ class TransientSystem:
             b_cos=w2 * (m_inv @ u.real),
             b_sin=-w2 * (m_inv @ u.imag),
             acceleration=float(self.acceleration),
-            gyro_shaft_t=c((m_inv @ np.asarray(self.G, dtype=float)).T),
+            gyro_shaft_t=c((m_inv @ np.asarray(self.G, dtype=float)).T)
+            if np.any(self.G)
+            else np.zeros((0, n)),
             u_cos=m_inv @ u.real,
             u_sin=-(m_inv @ u.imag),
             jz_lin=jz_lin,
