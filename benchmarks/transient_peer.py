@@ -12,7 +12,8 @@ windows at the disc). Where ``TURBOROTOR_PEER`` names a checkout of the peer (e.
 repository), its script ``run_Jeffcott_journal_bearing_floating_ring_short.py``
 runs in the same session with ``TURBOROTOR_PEER_PYTHON`` (a separate environment
 with numpy, scipy, numba and matplotlib), and the speed-up is printed: the peer's
-own timing of its integration (it prints it) over ours, both after compilation.
+own timing of its integration (it prints it; here read in CPU time, as ours, so that
+other load on a shared machine does not enter) over ours after compilation.
 """
 
 from __future__ import annotations
@@ -48,8 +49,8 @@ def _films(model):
     )  # fmt: skip
 
 
-def ours(rtol: float | None) -> float:
-    """Run the turborotor run-up (compiled first); its wall time, s."""
+def ours(rtol: float | None) -> tuple[float, float]:
+    """Run the turborotor run-up (compiled first); its wall and CPU times, s."""
     model = load_model(ROOT / "examples" / "frb_jeffcott_peer.toml")
     settings = model.analysis.transient
     if rtol is not None:
@@ -74,23 +75,35 @@ def ours(rtol: float | None) -> float:
         f"  ring speed ratio 1000-2000 Hz {ratio:.4f} (peer 0.147); whirl at the disc "
         f"{onset:.0f}-{end:.0f} Hz (peer onset 376 Hz at its tolerance, 394 Hz converged)"
     )
-    return wall
+    return wall, cpu
+
+
+#: runs the peer's script unchanged, its clock read as this process's CPU time: on a
+#: shared machine the CPU time of its integration compares with ours
+_PEER_CPU = (
+    "import runpy, sys, time; time.time = time.process_time; "
+    "runpy.run_path(sys.argv[1], run_name='__main__')"
+)
 
 
 def peer(checkout: Path, python: str) -> float | None:
-    """Run the peer's script; its own timing of the integration, s (None if absent)."""
+    """Run the peer's script; the CPU time of its integration, s (None if it failed)."""
     env = {**os.environ, "MPLBACKEND": "Agg"}
     start = time.perf_counter()
     done = subprocess.run(
-        [python, PEER_SCRIPT], cwd=checkout, env=env, capture_output=True, text=True, check=False
-    )
+        [python, "-c", _PEER_CPU, PEER_SCRIPT], cwd=checkout, env=env,
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
     total = time.perf_counter() - start
     found = re.search(r"elapsed time:\s*([0-9.eE+-]+)", done.stdout)
     if done.returncode != 0 or found is None:
         print(f"peer failed (exit {done.returncode}):\n{done.stdout[-2000:]}{done.stderr[-2000:]}")
         return None
     elapsed = float(found.group(1))
-    print(f"peer: integration {elapsed:.2f} s (its timing), {total:.1f} s with start and compile")
+    print(
+        f"peer: integration {elapsed:.2f} s CPU (its own timing, its numba compile within), "
+        f"{total:.1f} s wall for the whole script"
+    )
     return elapsed
 
 
@@ -98,14 +111,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rtol", type=float, default=None, help="default: the model file's")
     args = parser.parse_args()
-    wall = ours(args.rtol)
+    _, cpu = ours(args.rtol)
     checkout = os.environ.get("TURBOROTOR_PEER")
     if not checkout:
         print("TURBOROTOR_PEER not set: the peer was not run")
         return
     elapsed = peer(Path(checkout), os.environ.get("TURBOROTOR_PEER_PYTHON", sys.executable))
     if elapsed is not None:
-        print(f"speed-up: {elapsed / wall:.1f}x (target 20x)")
+        print(f"speed-up in CPU time: {elapsed / cpu:.1f}x (target 20x)")
 
 
 if __name__ == "__main__":
