@@ -268,19 +268,30 @@ def calibration(model: Turbocharger) -> tuple[xr.Dataset, Turbocharger]:
 
 def campbell(model: Turbocharger, *, progress: Progress = _silent) -> xr.Dataset:
     """Damped natural frequencies, damping and whirl versus speed."""
-    from turborotor.linear import damped_modes
+    from turborotor.linear import damped_modes, track_modes
     from turborotor.rotor import assemble
 
     settings = model.analysis.campbell
     if settings is None:
         raise _not_asked(model, "analysis.campbell", "Campbell diagram ([analysis.campbell])")
     assembled = assemble(model.system)
-    return _chunked(
+    ds = _chunked(
         lambda s: damped_modes(assembled, s, settings.n_modes),
         settings.speeds,
         Stage.CAMPBELL,
         progress,
     )
+    return _with_critical_speeds(track_modes(ds))
+
+
+def _with_critical_speeds(ds: xr.Dataset) -> xr.Dataset:
+    """The 1X critical speeds (dimension ``critical``) added to a tracked Campbell diagram."""
+    from turborotor.linear import critical_speeds
+
+    critical = critical_speeds(ds, orders=(1.0,))
+    out = xr.merge([ds, critical], combine_attrs="override")
+    out.attrs.update(critical.attrs)
+    return out
 
 
 def unbalance(model: Turbocharger, *, progress: Progress = _silent) -> xr.Dataset:

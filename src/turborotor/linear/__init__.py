@@ -6,6 +6,10 @@ module             contents
 ``freefree``       :func:`free_free_modes`: elastic modes of one body alone
 ``eigen``          :func:`damped_modes`, :func:`campbell`: complex modes,
                    damping and stability versus speed (:class:`EigenMethod`)
+``tracking``       :func:`track_modes`: one mode index per mode along speed
+                   (MAC of the shapes); :func:`mac_matrix`
+``critical``       :func:`critical_speeds`: order-line crossings with amplification
+                   factor and separation margin (API 684)
 ``unbalance``      :func:`unbalance_response`: synchronous response to the
                    imbalances; :func:`imbalance_forces`
 ``classify``       whirl direction and shape labels of modes
@@ -17,8 +21,10 @@ module             contents
 
 from turborotor.linear.balance import BalanceQuality, balance_quality
 from turborotor.linear.classify import ModeClassifier, whirl_direction
+from turborotor.linear.critical import critical_speeds, separation_margin
 from turborotor.linear.eigen import EigenMethod, campbell, damped_modes
 from turborotor.linear.freefree import free_free_modes
+from turborotor.linear.tracking import mac_matrix, track_modes
 from turborotor.linear.unbalance import imbalance_forces, unbalance_response
 
 __all__ = [
@@ -27,9 +33,13 @@ __all__ = [
     "ModeClassifier",
     "balance_quality",
     "campbell",
+    "critical_speeds",
     "damped_modes",
     "free_free_modes",
     "imbalance_forces",
+    "mac_matrix",
+    "separation_margin",
+    "track_modes",
     "unbalance_response",
     "whirl_direction",
 ]
