@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -68,17 +69,84 @@ def _mode_title(ds: xr.Dataset, s: int, mode: int) -> str:
     whirl = _WHIRL.get(int(ds["whirl"].isel(speed=s, mode=mode)), "")
     label = str(ds["shape"].isel(speed=s, mode=mode).values) if "shape" in ds else ""
     unstable = "" if bool(ds["stable"].isel(speed=s, mode=mode)) else ", UNSTABLE"
-    return f"{mode + 1}: {frequency:,.0f} Hz, ζ = {zeta:.3f}\n{whirl} {label}{unstable}"
+    return f"mode {mode + 1}: {frequency:,.0f} Hz, ζ = {zeta:.3f}\n{whirl} {label}{unstable}"
+
+
+def _orbit_nodes(ds: xr.Dataset, bearings: Mapping[str, float]) -> list[int]:
+    """Nodes whose orbits are drawn: the rotor's two ends and, at each bearing, the
+    rotor node and the ring node nearest it."""
+    body = np.asarray(ds["body"].values)
+    z = np.asarray(ds["z"].values)
+    rotor = np.flatnonzero(body == body[0])
+    nodes = [int(rotor[0]), int(rotor[-1])]
+    for zb in bearings.values():
+        for b in dict.fromkeys(body.tolist()):
+            on = np.flatnonzero(body == b)
+            near = on[np.argmin(np.abs(z[on] - zb))]
+            if abs(z[near] - zb) < 1e-3:
+                nodes.append(int(near))
+    return list(dict.fromkeys(nodes))
+
+
+def _draw_orbits(ax, ds: xr.Dataset, s: int, mode: int, nodes: list[int], scale: float) -> None:
+    """Each node's orbit ``Re((u, v) e^{i t})`` about its axial position, equal axes (mm).
+
+    The open circle is the position at t = 0 and the arrow the direction of travel;
+    with x to the right and y up the view is from the turbine end (+z towards the
+    reader): a forward orbit turns counter-clockwise, with the shaft.
+    """
+    shape = ds["mode_shape"].isel(speed=s, mode=mode)
+    u = np.asarray(shape.sel(direction="x").values)
+    v = np.asarray(shape.sel(direction="y").values)
+    body = np.asarray(ds["body"].values)
+    bodies = list(dict.fromkeys(body.tolist()))
+    peak = float(np.nanmax(np.sqrt(np.abs(u[nodes]) ** 2 + np.abs(v[nodes]) ** 2)))
+    if not np.isfinite(peak) or peak == 0:
+        return
+    t = np.linspace(0.0, 2.0 * np.pi, 73)
+    z = np.asarray(ds["z"].values) * _MM
+    for n in nodes:
+        x = np.real(u[n] * np.exp(1j * t)) / peak * scale
+        y = np.real(v[n] * np.exp(1j * t)) / peak * scale
+        colour = BODY_COLOURS.get(bodies.index(body[n]), "k")
+        ax.plot(z[n] + x, y, color=colour, lw=1.0)
+        ax.plot(z[n] + x[0], y[0], "o", mfc="white", mec=colour, ms=3)
+        ax.annotate(
+            "",
+            xy=(z[n] + x[6], y[6]),
+            xytext=(z[n] + x[3], y[3]),
+            arrowprops={"arrowstyle": "-|>", "color": colour, "lw": 0.8, "mutation_scale": 7},
+        )
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_yticks([])
+    ax.axhline(0.0, color="0.85", lw=0.6, zorder=0)
+
+
+def _mark_bearings(ax, bearings: Mapping[str, float], text: bool) -> None:
+    for name, zb in bearings.items():
+        ax.axvline(zb * _MM, color="0.45", ls=":", lw=1.0, zorder=0)
+        if text:
+            ax.text(
+                zb * _MM, 1.12, name, ha="center", va="top", fontsize=7, color="0.3",
+                bbox={"fc": "white", "ec": "none", "pad": 0.5},
+            )  # fmt: skip
 
 
 def plot_mode_shapes(
-    ds: xr.Dataset, speed_rad_s: float | None = None, *, max_modes: int = 6
+    ds: xr.Dataset,
+    speed_rad_s: float | None = None,
+    *,
+    max_modes: int = 6,
+    bearings: Mapping[str, float] | None = None,
 ) -> Figure:
-    """Damped mode shapes at one speed, rotor and ring drawn together.
+    """Damped mode shapes at one speed: deflected line and whirl orbits of each mode.
 
-    Each panel shows the real deflected shape at the instant of largest motion
-    (see :func:`turborotor.plots._common.snapshot`) of every body against the
-    axial position, compressor end on the left.
+    Each mode has two panels: the real deflected shape of every body at the instant
+    of largest motion (see :func:`turborotor.plots._common.snapshot`) against the
+    axial position, compressor end on the left, with the bearings marked; beneath
+    it the whirl orbits of the rotor's ends and of the rotor and the ring at each
+    bearing, drawn about their axial positions to one scale (the largest orbit of
+    the mode), start point and direction marked.
 
     Parameters
     ----------
@@ -89,25 +157,37 @@ def plot_mode_shapes(
         The speed to show (nearest computed one); the middle speed by default.
     max_modes : int
         Show at most this many modes (the lowest found).
+    bearings : mapping of str to float, optional
+        Bearing names and axial positions (m), marked on every panel.
 
     Returns
     -------
     matplotlib.figure.Figure
     """
+    bearings = dict(bearings or {})
     s = nearest_speed_index(ds, speed_rad_s)
-    found = np.isfinite(np.asarray(ds["natural_frequency"].isel(speed=s).values))
-    modes = [int(m) for m in np.flatnonzero(found)[:max_modes]]
+    freq = np.asarray(ds["natural_frequency"].isel(speed=s).values)
+    found = np.flatnonzero(np.isfinite(freq))
+    modes = [int(m) for m in found[np.argsort(freq[found])][:max_modes]]
     ncols = min(3, max(1, len(modes)))
     nrows = max(1, int(np.ceil(len(modes) / ncols)))
-    fig = new_figure(3.2 * ncols + 0.6, 2.6 * nrows + 0.6)
-    axes = np.atleast_1d(fig.subplots(nrows, ncols, sharex=True, sharey=True, squeeze=False))
+    fig = new_figure(3.3 * ncols + 0.6, 3.9 * nrows + 0.8)
+    axes = fig.subplots(
+        2 * nrows, ncols, squeeze=False, sharex=True, height_ratios=[2.0, 1.4] * nrows
+    )
     bodies = list(dict.fromkeys(np.asarray(ds["body"].values).tolist()))
     z_all = np.asarray(ds["z"].values) * _MM
-    for ax, mode in zip(axes.flat, modes, strict=False):
+    nodes = _orbit_nodes(ds, bearings)
+    # the largest orbit's radius: under half the gap between neighbouring orbits
+    gaps = np.diff(np.unique(np.round(z_all[nodes], 6)))
+    span = z_all.max() - z_all.min()
+    orbit_scale = min(0.45 * gaps.min(), 0.12 * span) if gaps.size else 0.12 * span
+    for k, mode in enumerate(modes):
+        ax, orbit_ax = axes[2 * (k // ncols), k % ncols], axes[2 * (k // ncols) + 1, k % ncols]
         shape = ds["mode_shape"].isel(speed=s, mode=mode)
-        u = np.asarray(shape.sel(direction="x").values)
-        v = np.asarray(shape.sel(direction="y").values)
-        deflection = snapshot(u, v)
+        deflection = snapshot(
+            np.asarray(shape.sel(direction="x").values), np.asarray(shape.sel(direction="y").values)
+        )
         for b, body in enumerate(bodies):
             on_body = np.asarray(ds["body"].values) == body
             ax.plot(
@@ -119,19 +199,25 @@ def plot_mode_shapes(
                 label=body,
             )
         ax.axhline(0.0, color="0.6", lw=0.8)
+        _mark_bearings(ax, bearings, text=True)
+        _mark_bearings(orbit_ax, bearings, text=False)
         ax.set_title(_mode_title(ds, s, mode), fontsize=8)
         ax.set_ylim(-1.15, 1.15)
-    for ax in axes.flat[len(modes) :]:
+        ax.set_ylabel("deflection (peak = 1)", fontsize=7)
+        _draw_orbits(orbit_ax, ds, s, mode, nodes, orbit_scale)
+        orbit_ax.set_ylabel("orbits", fontsize=7)
+        orbit_ax.set_xlabel("z, mm", fontsize=7)
+    for ax in axes.flat[2 * len(modes) :]:
         ax.set_visible(False)
-    for ax in axes[-1]:
-        ax.set_xlabel("z, mm")
-    for ax in axes[:, 0]:
-        ax.set_ylabel("deflection (peak = 1)")
-    handles, labels = axes.flat[0].get_legend_handles_labels()
+    for k in range(len(modes), nrows * ncols):
+        axes[2 * (k // ncols), k % ncols].set_visible(False)
+        axes[2 * (k // ncols) + 1, k % ncols].set_visible(False)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside lower center", ncols=len(bodies), fontsize=8)
     speed_krpm = rad_s_to_rpm(float(ds["speed_rad_s"].isel(speed=s))) / 1e3
     fig.suptitle(
-        f"Mode shapes at {speed_krpm:,.0f} krpm (compressor end left, turbine end right)",
-        fontsize=10,
+        f"Mode shapes at {speed_krpm:,.0f} krpm (compressor end left); orbits viewed from "
+        "the turbine end, ○ start, arrow: direction (forward = counter-clockwise)",
+        fontsize=9,
     )
     return fig
