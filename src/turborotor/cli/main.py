@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 import click
 
 from turborotor import __version__
+from turborotor.cli.figure_options import figure_options
 
 if TYPE_CHECKING:
     from turborotor.model import Turbocharger
@@ -118,7 +119,7 @@ def _run_stages(
     allow_unconverged: bool = False,
 ) -> None:
     """Run the pipeline's stages, and save, draw and print each as it finishes."""
-    from turborotor.cli.figures import figures
+    from turborotor.cli.figures import save_figures
     from turborotor.cli.summaries import summary
     from turborotor.io import DirectoryStore, save_dataset
     from turborotor.pipeline import stages
@@ -139,9 +140,7 @@ def _run_stages(
             return
         stem = _FILES.get(result.stage.value, result.stage.value)
         files = [save_dataset(result.dataset, out / f"{stem}.nc", model)]
-        for name, figure in figures(result).items():
-            figure.savefig(out / f"{name}.png")
-            files.append(out / f"{name}.png")
+        files += save_figures(result, out)
         for line in summary(result):
             click.echo(line)
         for path in files:
@@ -187,6 +186,7 @@ def main() -> None:
 
 
 @main.command()
+@figure_options()
 @model_argument
 @out_option
 def modes(model: str, out: Path) -> None:
@@ -195,6 +195,7 @@ def modes(model: str, out: Path) -> None:
 
 
 @main.command()
+@figure_options(campbell=True)
 @model_argument
 @out_option
 @thd_option
@@ -205,6 +206,7 @@ def campbell(model: str, out: Path, thd: Path | None, allow_unconverged: bool) -
 
 
 @main.command()
+@figure_options()
 @model_argument
 @out_option
 @thd_option
@@ -215,6 +217,7 @@ def unbalance(model: str, out: Path, thd: Path | None, allow_unconverged: bool) 
 
 
 @main.command()
+@figure_options()
 @model_argument
 @out_option
 def thd(model: str, out: Path) -> None:
@@ -227,6 +230,7 @@ def thd(model: str, out: Path) -> None:
 
 
 @main.command()
+@figure_options()
 @model_argument
 @out_option
 def calibrate(model: str, out: Path) -> None:
@@ -235,6 +239,7 @@ def calibrate(model: str, out: Path) -> None:
 
 
 @main.command()
+@figure_options()
 @model_argument
 @out_option
 @thd_option
@@ -283,6 +288,7 @@ def transient(
 
 
 @main.command()
+@figure_options(campbell=True)
 @model_argument
 @out_option
 @unconverged_option

@@ -77,12 +77,8 @@ def _films_note(result: StageResult) -> list[str]:
 
 
 def _campbell(result: StageResult) -> list[str]:
-    """The modes at the first and the last speed, each with its own whirl and shape.
-
-    Modes are ordered by frequency at each speed (not tracked across speeds), so a
-    row per mode index would mix modes where Campbell curves cross: each speed is
-    listed on its own instead.
-    """
+    """The modes at the first and the last speed, each with its own whirl and shape,
+    and the 1X critical speeds (mode numbers: the tracked modes of the Dataset)."""
     ds = result.dataset
     unstable = int(ds.attrs.get("unstable_modes", 0))
     verdict = (
@@ -113,7 +109,36 @@ def _campbell(result: StageResult) -> list[str]:
                 f"    {mode + 1:>4} {f:>13,.0f}  {zeta:>8.4f}  {whirl:>8}  "
                 f"{at['shape'].isel(mode=mode).values}{flag}"
             )
+    lines += _critical_speeds(ds)
     return lines + _coverage(result, result.model.analysis.campbell.speeds) + _films_note(result)
+
+
+def _critical_speeds(ds: xr.Dataset) -> list[str]:
+    """The 1X critical-speed table: AF = 1/(2 zeta) of the damped eigenvalue, and the
+    API 684 separation margin from the operating range (negative: inside it)."""
+    if "critical_speed" not in ds:
+        return []
+    low, high = _krpm([ds.attrs["operating_speed_min"], ds.attrs["operating_speed_max"]])
+    lines = [
+        f"  1X critical speeds (AF = 1/(2 zeta) from the damped eigenvalue; separation "
+        f"margin from the operating range {low:,.0f}-{high:,.0f} krpm, < 0 inside it):",
+        f"    {'no.':>3} {'krpm':>7} {'f, Hz':>8} {'mode':>4} {'whirl':>8} {'zeta':>8} "
+        f"{'AF':>7} {'SM, %':>7}  shape",
+    ]
+    if ds.sizes.get("critical", 0) == 0:
+        return [*lines, "    none: no mode crosses the 1X line in the speed range"]
+    for k in range(ds.sizes["critical"]):
+        c = ds.isel(critical=k)
+        af = float(c["amplification_factor"])
+        lines.append(
+            f"    {'C' + str(k + 1):>3} {float(c['critical_speed_rpm']) / 1e3:>7,.1f} "
+            f"{float(c['critical_frequency']):>8,.0f} {int(c['critical_mode']) + 1:>4} "
+            f"{_WHIRL.get(int(c['critical_whirl']), ''):>8} "
+            f"{float(c['critical_damping_ratio']):>8.4f} "
+            f"{(f'{af:7.2f}' if np.isfinite(af) else '    inf')} "
+            f"{float(c['separation_margin']):>7.1f}  {c['critical_shape'].values}"
+        )
+    return lines
 
 
 def _node(ds: xr.Dataset, body: str, station: int) -> int:
