@@ -23,7 +23,8 @@ __all__ = ["figures", "save_figures"]
 
 def _stamp(fig: Figure, name: str) -> None:
     """The model's name above the figure (with the figure's own title beneath)."""
-    if not name:
+    titles = [fig.get_suptitle()] + [ax.get_title() for ax in fig.axes]
+    if not name or any(name in t for t in titles):
         return
     own = fig.get_suptitle()
     fig.suptitle(f"{name}\n{own}" if own else name, fontsize=10)
@@ -72,7 +73,10 @@ def _critical_csv(ds, path: Path) -> Path:
 def _free_free(result: StageResult, options: FigureOptions) -> dict[str, Figure]:
     from turborotor.plots import draw_model, plot_free_free_modes
 
-    return {"model": draw_model(result.model), "modes": plot_free_free_modes(result.dataset)}
+    return {
+        "model": draw_model(result.model, station_names(result.model)),
+        "modes": plot_free_free_modes(result.dataset),
+    }
 
 
 def _calibration(result: StageResult, options: FigureOptions) -> dict[str, Figure]:
@@ -110,6 +114,38 @@ def _bearing_stations(result: StageResult) -> dict[str, float]:
     return marks
 
 
+def station_names(model) -> dict[tuple[str, int], str]:
+    """The model file's station names, ``{(body, station): label}`` (``[rotor.stations]``,
+    ``[ring.stations]``; ring names prefixed with the ring's name).
+
+    The model keeps no station names, so they are read again from its file (with
+    its ``extends`` chain); none where the file cannot be read.
+    """
+    from turborotor.io import ModelFileError
+    from turborotor.io._extends import load_toml
+
+    source = model.source
+    if source is None:
+        return {}
+    # the kept text is the file's followed by its bases' (each headed "# ---- extends")
+    text = source.text.split("\n# ---- extends ", 1)[0]
+    try:
+        data, _ = load_toml(text, source.path)
+    except ModelFileError:  # a variant whose base has moved since: stations by number
+        return {}
+    out: dict[tuple[str, int], str] = {}
+    system = model.system
+    for key, body in (("rotor", system.rotor), ("ring", system.ring)):
+        table = data.get(key, {})
+        if body is None or not isinstance(table, dict):
+            continue
+        prefix = "" if body is system.rotor else f"{body.name} "
+        for name, station in (table.get("stations") or {}).items():
+            if isinstance(station, int):
+                out.setdefault((body.name, station), f"{prefix}{name}")
+    return out
+
+
 def _unbalance(result: StageResult, options: FigureOptions) -> dict[str, Figure]:
     from turborotor.plots import plot_deflected_shapes, plot_unbalance_response
 
@@ -121,6 +157,7 @@ def _unbalance(result: StageResult, options: FigureOptions) -> dict[str, Figure]
             settings.output_stations,
             allowed_amplitude=settings.allowed_amplitude,
             allowed_station=settings.allowed_station,
+            station_names=station_names(result.model),
         ),
         "deflected_shapes": plot_deflected_shapes(ds, settings.deflected_shape_speeds),
     }

@@ -182,7 +182,7 @@ def plot_campbell(
     top.set_xlim(0.0, float(np.max(speed_krpm(ds))) * 1.04)
     top.set_ylabel("damped natural frequency, Hz")
     top.grid(alpha=0.25)
-    top.legend(fontsize=7, loc="upper left", framealpha=0.9)
+    fig.legend(*top.get_legend_handles_labels(), fontsize=7, loc="outside lower center", ncols=4)
     unstable = np.isfinite(ds["natural_frequency"].values) & ~ds["stable"].values.astype(bool)
     n_unstable = int(np.count_nonzero(unstable[:, shown])) if shown else 0
     top.set_title(

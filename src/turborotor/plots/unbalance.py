@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -21,7 +21,7 @@ if TYPE_CHECKING:
     import xarray as xr
     from matplotlib.figure import Figure
 
-__all__ = ["node_of", "plot_deflected_shapes", "plot_unbalance_response"]
+__all__ = ["node_of", "plot_deflected_shapes", "plot_unbalance_response", "station_label"]
 
 _UM = 1e6
 _MM = 1e3
@@ -37,8 +37,10 @@ def node_of(ds: xr.Dataset, ref: StationRef) -> int:
     return int(hits[0])
 
 
-def _label(ref: StationRef) -> str:
-    return f"{ref.body} {ref.station}"
+def station_label(ref: StationRef, names: Mapping[tuple[str, int], str] | None = None) -> str:
+    """The model's name of a station (``compressor_nose``), else ``rotor station 3``."""
+    name = (names or {}).get((ref.body, ref.station))
+    return name if name else f"{ref.body} station {ref.station}"
 
 
 def plot_unbalance_response(
@@ -47,8 +49,9 @@ def plot_unbalance_response(
     *,
     allowed_amplitude: float | None = None,
     allowed_station: StationRef | None = None,
+    station_names: Mapping[tuple[str, int], str] | None = None,
 ) -> Figure:
-    """0-peak amplitude (x solid, y dashed) and phase of x versus speed at chosen stations.
+    """Bode plot: 0-peak amplitude and phase of x (solid) and y (dashed) versus speed.
 
     Parameters
     ----------
@@ -58,9 +61,11 @@ def plot_unbalance_response(
     stations : sequence of StationRef
         Stations to show; by default the first and last rotor stations.
     allowed_amplitude : float, optional
-        Allowed 0-peak amplitude, m, drawn as a horizontal line.
+        Allowed 0-peak amplitude, m, drawn as a horizontal line (in µm, as the axis).
     allowed_station : StationRef, optional
         Where the allowed amplitude applies (named in the legend).
+    station_names : mapping of (body, station) to str, optional
+        The model's station names, used in the legend.
 
     Returns
     -------
@@ -71,33 +76,38 @@ def plot_unbalance_response(
         on_rotor = np.asarray(ds["station"].values)[np.asarray(ds["body"].values) == rotor]
         stations = [StationRef(body=rotor, station=int(s)) for s in (on_rotor[0], on_rotor[-1])]
     krpm = speed_krpm(ds)
-    fig = new_figure(7.5, 7.0)
-    top, bottom = fig.subplots(2, 1, sharex=True, height_ratios=[2.0, 1.0])
+    fig = new_figure(7.5, 7.5)
+    top, bottom = fig.subplots(2, 1, sharex=True, height_ratios=[2.0, 1.2])
     for k, ref in enumerate(stations):
         response = ds["response"].isel(node=node_of(ds, ref))
-        x = np.asarray(response.sel(direction="x").values)
-        y = np.asarray(response.sel(direction="y").values)
-        colour = f"C{k}"
-        top.plot(krpm, np.abs(x) * _UM, color=colour, label=f"{_label(ref)}, x")
-        top.plot(krpm, np.abs(y) * _UM, color=colour, ls="--", label=f"{_label(ref)}, y")
-        phase = np.degrees(np.unwrap(np.angle(x)))
-        # continuous over speed, starting within (-180, 180] deg
-        bottom.plot(krpm, phase - 360.0 * np.round(phase[0] / 360.0), color=colour)
+        label = station_label(ref, station_names)
+        for direction, style in (("x", "-"), ("y", "--")):
+            z = np.asarray(response.sel(direction=direction).values)
+            top.plot(krpm, np.abs(z) * _UM, color=f"C{k}", ls=style, label=f"{label}, {direction}")
+            phase = np.degrees(np.unwrap(np.angle(z)))
+            # continuous over speed, starting within (-180, 180] deg
+            bottom.plot(krpm, phase - 360.0 * np.round(phase[0] / 360.0), color=f"C{k}", ls=style)
     if allowed_amplitude is not None:
-        where = f" at {_label(allowed_station)}" if allowed_station is not None else ""
+        where = (
+            f" at {station_label(allowed_station, station_names)}"
+            if allowed_station is not None
+            else ""
+        )
         top.axhline(
             allowed_amplitude * _UM,
             color="tab:red",
             lw=1.2,
             ls=":",
-            label=f"allowed{where}: {allowed_amplitude * _MM:g} mm 0-pk",
+            label=f"allowed{where}: {allowed_amplitude * _UM:,.4g} µm 0-pk",
         )
     top.set_yscale("log")
     top.set_ylabel("amplitude 0-pk, µm")
+    top.grid(alpha=0.25, which="both")
     fig.legend(*top.get_legend_handles_labels(), fontsize=7, ncols=3, loc="outside lower center")
-    top.set_title("Imbalance response (x horizontal, y vertical)", fontsize=10)
-    bottom.set_ylabel("phase of x, deg")
+    top.set_title("Imbalance response, x horizontal (solid), y vertical (dashed)", fontsize=10)
+    bottom.set_ylabel("phase of the amplitude, deg", fontsize=9)
     bottom.set_xlabel("shaft speed, krpm")
+    bottom.grid(alpha=0.25)
     return fig
 
 
