@@ -167,11 +167,13 @@ def _thd(result: StageResult, options: FigureOptions) -> dict[str, Figure]:
     from turborotor.plots import thd as p
 
     ds = result.dataset
+    bearing = result.model.bearing
+    taper = bearing.system.thrust.taper_fraction if bearing is not None else None
     drawn = {
         "ring_temperature": p.plot_ring_temperature_maps,
         "inner_film": lambda d: p.plot_film_maps(d, film="inner"),
         "outer_film": lambda d: p.plot_film_maps(d, film="outer"),
-        "thrust_pressure": p.plot_thrust_pressure,
+        "thrust_pressure": lambda d: p.plot_thrust_pressure(d, taper_fraction=taper),
         "temperatures": p.plot_temperatures_vs_speed,
         "exit_temperatures": p.plot_exit_temperatures,
         "flows": p.plot_flows,

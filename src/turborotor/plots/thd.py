@@ -30,6 +30,15 @@ __all__ = [
 ]
 
 _BEARING_STYLE = {"TB": {"color": "tab:red"}, "CB": {"color": "tab:blue"}}
+# TB wide and pale beneath, CB thin with open markers on top: equal curves stay visible
+_LINE = {
+    "TB": {"lw": 2.8, "alpha": 0.55, "zorder": 2, "markersize": 6},
+    "CB": {"lw": 1.1, "alpha": 1.0, "zorder": 3, "markersize": 4, "mfc": "white"},
+}
+#: where the figures say how theta is measured (the results' convention)
+THETA_LABEL = "θ from +x (horizontal) in the direction of rotation →, deg"
+#: gravity acts along -y: the static load line
+LOAD_LINE_DEG = 270.0
 
 
 def _at(ds: xr.Dataset, speed: float | None) -> tuple[xr.Dataset, str]:
@@ -47,10 +56,31 @@ def _colour(name: str) -> str:
     return _BEARING_STYLE.get(name, {"color": "0.3"})["color"]
 
 
-def _map(fig, ax, x_edges, y_edges, values, label: str, cmap: str = "inferno"):
-    mesh = ax.pcolormesh(x_edges, y_edges, values, cmap=cmap, shading="flat")
+def _map(fig, ax, x_edges, y_edges, values, label: str, cmap: str = "inferno", limits=None):
+    """A cell map with its colour bar; ``limits`` (vmin, vmax) shared by compared maps."""
+    vmin, vmax = limits if limits is not None else (None, None)
+    mesh = ax.pcolormesh(x_edges, y_edges, values, cmap=cmap, shading="flat", vmin=vmin, vmax=vmax)
     fig.colorbar(mesh, ax=ax, label=label)
     return mesh
+
+
+def _limits(*arrays) -> tuple[float, float]:
+    """One colour range over maps drawn side by side."""
+    values = np.concatenate([np.ravel(np.asarray(a, dtype=float)) for a in arrays])
+    return float(np.nanmin(values)), float(np.nanmax(values))
+
+
+def _mark_rotation(ax, *, theta_axis: str = "x") -> None:
+    """The load line (-y, gravity) dashed on a theta axis (theta grows with rotation)."""
+    style = {"color": "white", "lw": 1.0, "ls": "--"}
+    if theta_axis == "x":
+        ax.axvline(LOAD_LINE_DEG, **style)
+        ax.text(LOAD_LINE_DEG, 0.02, " load (−y)", transform=ax.get_xaxis_transform(),
+                color="white", fontsize=6.5, va="bottom")  # fmt: skip
+    else:
+        ax.axhline(LOAD_LINE_DEG, **style)
+        ax.text(0.01, LOAD_LINE_DEG, "load (−y) ", transform=ax.get_yaxis_transform(),
+                color="white", fontsize=6.5, va="bottom")  # fmt: skip
 
 
 def _theta_edges_deg(ds: xr.Dataset, name: str = "theta") -> np.ndarray:
@@ -61,19 +91,24 @@ def _theta_edges_deg(ds: xr.Dataset, name: str = "theta") -> np.ndarray:
 
 
 def plot_ring_temperature_maps(ds: xr.Dataset, speed: float | None = None) -> Figure:
-    """Ring bore and outside surface temperatures over theta and z (CB face at z = 0)."""
+    """Ring bore and outside surface temperatures over theta and z (CB face at z = 0),
+    on one colour scale; theta from +x with rotation, the load line (-y) dashed."""
     one, label = _at(ds, speed)
     fig = new_figure(8.0, 6.0)
     axes = fig.subplots(2, 1, sharex=True)
     z_edges = np.asarray(one["z_ring_edge"].values) * 1e3
     # the ring's own theta cells (results written before it had them: the films')
     theta = _theta_edges_deg(one, "theta_ring" if "theta_ring" in one.coords else "theta")
+    names = ("ring_bore_temperature_map", "ring_outer_temperature_map")
+    limits = _limits(*(one[n].values for n in names))
     for ax, name, title in (
-        (axes[0], "ring_bore_temperature_map", "ring bore"),
-        (axes[1], "ring_outer_temperature_map", "ring outside"),
+        (axes[0], names[0], "ring bore"),
+        (axes[1], names[1], "ring outside"),
     ):
-        _map(fig, ax, z_edges, theta, one[name].values, "temperature, °C")
-        ax.set_ylabel("θ, deg")
+        _map(fig, ax, z_edges, theta, one[name].values, "temperature, °C", limits=limits)
+        ax.set_ylabel("θ from +x, with rotation ↑, deg", fontsize=8)
+        ax.set_yticks(np.arange(0, 361, 90))
+        _mark_rotation(ax, theta_axis="y")
         ax.set_title(f"{title} temperature, {label}")
         for b in _bearings(one):
             z = _film_edges(one, "inner" if "bore" in name else "outer", b)
@@ -95,7 +130,11 @@ def _film_edges(one: xr.Dataset, film: str, bearing: str) -> np.ndarray:
 
 
 def plot_film_maps(ds: xr.Dataset, speed: float | None = None, film: str = "inner") -> Figure:
-    """Pressure and temperature maps of the inner (or outer) film of each bearing."""
+    """Pressure and temperature maps of the inner (or outer) film of each bearing.
+
+    The bearings share one colour scale per quantity; theta is measured from +x in
+    the direction of rotation (arrow), the load line (-y, gravity) dashed.
+    """
     if film not in ("inner", "outer"):
         raise ValueError(f"film must be 'inner' or 'outer', got {film!r}")
     one, label = _at(ds, speed)
@@ -103,43 +142,67 @@ def plot_film_maps(ds: xr.Dataset, speed: float | None = None, film: str = "inne
     fig = new_figure(9.0, 3.2 * len(names))
     axes = np.atleast_2d(fig.subplots(len(names), 2, squeeze=False))
     theta = _theta_edges_deg(one)
+    p_lim = _limits(*(one[f"{film}_pressure_map"].sel(bearing=b).values / 1e5 for b in names))
+    t_lim = _limits(*(one[f"{film}_temperature_map"].sel(bearing=b).values for b in names))
     for row, b in zip(axes, names, strict=True):
         sel = one.sel(bearing=b)
         z = _film_edges(one, film, b)
-        _map(
-            fig,
-            row[0],
-            theta,
-            z,
-            sel[f"{film}_pressure_map"].values.T / 1e5,
-            "pressure, bar",
-            cmap="viridis",
-        )
-        _map(fig, row[1], theta, z, sel[f"{film}_temperature_map"].values.T, "temperature, °C")
+        pressure = sel[f"{film}_pressure_map"].values.T / 1e5
+        _map(fig, row[0], theta, z, pressure, "pressure, bar", cmap="viridis", limits=p_lim)
+        temperature = sel[f"{film}_temperature_map"].values.T
+        _map(fig, row[1], theta, z, temperature, "temperature, °C", limits=t_lim)
         for ax, what in zip(row, ("pressure", "temperature"), strict=True):
             ax.set_title(f"{b} {film} film {what}, {label}", fontsize=10)
-            ax.set_xlabel("θ, deg")
-            ax.set_ylabel("z, mm")
+            ax.set_xlabel(THETA_LABEL, fontsize=8)
+            ax.set_ylabel("z in the ring, mm")
+            ax.set_xticks(np.arange(0, 361, 90))
+            _mark_rotation(ax)
     return fig
 
 
-def plot_thrust_pressure(ds: xr.Dataset, speed: float | None = None) -> Figure:
-    """Pressure over one thrust pad of each face (polar, leading edge at theta = 0)."""
+def plot_thrust_pressure(
+    ds: xr.Dataset, speed: float | None = None, *, taper_fraction: float | None = None
+) -> Figure:
+    """Pressure over one thrust pad of each face (polar, leading edge at theta = 0).
+
+    The runner moves from the leading edge (theta = 0) towards the trailing edge
+    (arrow); ``taper_fraction`` (beta_T / beta), if given, draws the end of the
+    taper, where the flat land begins. The faces share one colour scale.
+    """
     one, label = _at(ds, speed)
     names = _bearings(one)
-    fig = new_figure(4.2 * len(names), 4.2)
+    fig = new_figure(4.4 * len(names), 4.6)
     r = np.asarray(one["r_pad"].values) * 1e3
     theta = np.asarray(one["theta_pad"].values)
+    limits = _limits(*(one["thrust_pressure_map"].sel(bearing=b).values / 1e6 for b in names))
     for k, b in enumerate(names):
         ax = fig.add_subplot(1, len(names), k + 1, projection="polar")
         p = one["thrust_pressure_map"].sel(bearing=b).values / 1e6
-        mesh = ax.pcolormesh(theta, r, p, cmap="viridis", shading="gouraud")
+        mesh = ax.pcolormesh(
+            theta, r, p, cmap="viridis", shading="gouraud", vmin=limits[0], vmax=limits[1]
+        )
         fig.colorbar(mesh, ax=ax, label="pressure, MPa", shrink=0.7)
         ax.set_thetalim(0.0, float(theta[-1]))
         ax.set_rorigin(0.0)
         ax.set_rlim(0.0, float(r[-1]))
+        ax.set_xlabel("radius r, mm", fontsize=8, labelpad=10)
+        if taper_fraction is not None:
+            edge = taper_fraction * float(theta[-1])
+            ax.plot([edge, edge], [r[0], r[-1]], color="white", ls="--", lw=1.0)
+            ax.text(edge, r[-1] * 1.04, "taper | land", fontsize=7, ha="center",
+                    rotation=np.degrees(edge) - 90)  # fmt: skip
+        arc = np.linspace(0.1, 0.9, 20) * float(theta[-1])
+        ax.plot(arc, np.full_like(arc, 1.12 * r[-1]), color="k", lw=0.9, clip_on=False)
+        ax.annotate(
+            "", xy=(arc[-1], 1.12 * r[-1]), xytext=(arc[-3], 1.12 * r[-1]),
+            arrowprops={"arrowstyle": "-|>", "lw": 0.9}, annotation_clip=False,
+        )  # fmt: skip
+        ax.text(arc[10], 1.2 * r[-1], "runner motion", fontsize=7, ha="center")
         c_min = float(one["thrust_c_min"].sel(bearing=b)) * 1e6
-        ax.set_title(f"{b} thrust pad, {label}\nC_MIN = {c_min:.2f} µm", fontsize=10)
+        ax.set_title(
+            f"{b} thrust pad, {label}: C_MIN = {c_min:.2f} µm\nθ from the leading edge, deg",
+            fontsize=9,
+        )
     return fig
 
 
@@ -148,9 +211,13 @@ def _draw_series(ax, ds: xr.Dataset, series, scale: float = 1.0) -> None:
     for name, style, text in series:
         if name not in ds:
             continue
+        drawn: dict[str, np.ndarray] = {}
         for b in _bearings(ds):
             y = np.asarray(ds[name].sel(bearing=b).values) * scale
-            ax.plot(x, y, style, color=_colour(b), label=f"{b} {text}", markersize=4)
+            same = [a for a, v in drawn.items() if np.allclose(v, y, rtol=1e-9, equal_nan=True)]
+            note = f" (= {same[0]})" if same else ""
+            ax.plot(x, y, style, color=_colour(b), label=f"{b} {text}{note}", **_LINE.get(b, {}))
+            drawn[b] = y
     ax.set_xlabel("shaft speed, krpm")
     ax.grid(alpha=0.3)
 
@@ -262,23 +329,27 @@ def plot_thrust_c_min(ds: xr.Dataset) -> Figure:
     ax = fig.subplots()
     twin = ax.twinx()
     x = speed_krpm(ds)
+    loads: dict[str, np.ndarray] = {}
     for b in _bearings(ds):
+        style = _LINE.get(b, {})
+        load = np.asarray(ds["thrust_load"].sel(bearing=b).values)
+        same = [a for a, v in loads.items() if np.allclose(v, load, rtol=1e-9)]
+        loads[b] = load
         ax.plot(
             x,
             ds["thrust_c_min"].sel(bearing=b).values * 1e6,
             "-o",
             color=_colour(b),
             label=f"{b} C_MIN",
-            markersize=4,
+            **style,
         )
         twin.plot(
             x,
-            ds["thrust_load"].sel(bearing=b).values,
+            load,
             "--s",
             color=_colour(b),
-            label=f"{b} load",
-            markersize=3,
-            alpha=0.6,
+            label=f"{b} load" + (f" (= {same[0]})" if same else ""),
+            **style,
         )
     ax.set_xlabel("shaft speed, krpm")
     ax.set_ylabel("C_MIN, µm")
@@ -301,9 +372,9 @@ _NODES = {
     "casing": (0.12, 0.05),
     "main body": (0.90, 0.44),
     "bath": (0.90, 0.26),
-    "oil": (0.86, 0.06),
+    "oil out": (0.86, 0.05),
 }
-# heat paths between nodes; the drag power enters each film from outside the diagram
+# heat paths between nodes
 _EDGES = (
     ("shaft_to_inner", "shaft", "inner film"),
     ("shaft_to_thrust", "shaft", "thrust film"),
@@ -314,22 +385,27 @@ _EDGES = (
     ("ring_to_main_body", "ring", "main body"),
     ("ring_to_bath", "ring", "bath"),
 )
+# the drag power of each film, drawn from a source box beside it
 _DRAG = {"drag_inner": "inner film", "drag_outer": "outer film", "drag_thrust": "thrust film"}
-_DRAG_FROM = {"inner film": (-0.22, 0.0), "outer film": (-0.22, 0.0), "thrust film": (0.0, -0.2)}
+_DRAG_FROM = {"inner film": (0.10, 0.55), "outer film": (0.10, 0.34), "thrust film": (0.52, 0.97)}
+# the oil leaves the three films and mixes: collected at this point, then out
+_OIL_JOIN = (0.62, 0.13)
+_BOX = {"boxstyle": "round", "fc": "0.93", "ec": "0.5"}
 
 
 def _arrow(ax, start, end, share: float, text: str, colour: str) -> None:
     from matplotlib.patches import FancyArrowPatch
 
+    width = 0.6 + 7.0 * abs(share)
     ax.add_patch(
         FancyArrowPatch(
             start,
             end,
-            arrowstyle="-|>",
-            mutation_scale=10,
-            lw=0.5 + 12.0 * abs(share),
+            arrowstyle="-|>,head_length=0.45,head_width=0.25",
+            mutation_scale=9 + 1.6 * width,
+            lw=width,
             color=colour,
-            alpha=0.7,
+            alpha=0.75,
             shrinkA=12,
             shrinkB=14,
             zorder=2,
@@ -339,54 +415,56 @@ def _arrow(ax, start, end, share: float, text: str, colour: str) -> None:
     ax.text(
         *mid,
         text,
-        fontsize=7,
+        fontsize=6.5,
         ha="center",
         va="center",
         color="0.1",
         zorder=4,
-        bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.7},
+        bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.8},
     )
 
 
-def _diagram(ax, shares: dict[str, float], title: str) -> None:
+def _watts(share: float, total: float) -> str:
+    return f"{abs(share) * total:.1f} W ({100 * abs(share):.0f} %)"
+
+
+def _diagram(ax, shares: dict[str, float], total: float, title: str) -> None:
     ax.set_axis_off()
     ax.set_xlim(0, 1)
     ax.set_ylim(0, 1)
     ax.set_title(title, fontsize=10)
     for name, (x, y) in _NODES.items():
-        ax.text(
-            x,
-            y,
-            name,
-            ha="center",
-            va="center",
-            fontsize=8,
-            bbox={"boxstyle": "round", "fc": "0.93", "ec": "0.5"},
-            zorder=3,
-        )
+        ax.text(x, y, name, ha="center", va="center", fontsize=8, bbox=_BOX, zorder=3)
     for path, a, b in _EDGES:
         share = shares[path]
         if np.isfinite(share) and abs(share) >= 5e-4:
             start, end = (_NODES[a], _NODES[b]) if share > 0 else (_NODES[b], _NODES[a])
-            _arrow(ax, start, end, share, f"{100 * abs(share):.0f}%", "tab:orange")
+            _arrow(ax, start, end, share, _watts(share, total), "tab:orange")
     for path, film in _DRAG.items():
         share = shares[path]
         if np.isfinite(share) and share >= 5e-4:
-            x, y = _NODES[film]
-            dx, dy = _DRAG_FROM[film]
-            _arrow(ax, (x + dx, y + dy), (x, y), share, f"drag {100 * share:.0f}%", "tab:red")
+            source = _DRAG_FROM[film]
+            ax.text(*source, "drag", ha="center", va="center", fontsize=7, color="tab:red",
+                    bbox={**_BOX, "ec": "tab:red"}, zorder=3)  # fmt: skip
+            _arrow(ax, source, _NODES[film], share, _watts(share, total), "tab:red")
     share = shares["carried_by_oil"]
     if np.isfinite(share):
-        # the oil leaves all three films of the section
-        _arrow(ax, (0.56, 0.13), _NODES["oil"], share, f"oil {100 * share:.0f}%", "tab:blue")
+        # every film's exit oil joins one stream: thin lines into the joint, one arrow out
+        for film in ("inner film", "outer film", "thrust film"):
+            x, y = _NODES[film]
+            ax.plot([x, _OIL_JOIN[0]], [y, _OIL_JOIN[1]], color="tab:blue", lw=0.7,
+                    ls=":", zorder=1)  # fmt: skip
+        ax.plot(*_OIL_JOIN, "o", color="tab:blue", ms=4, zorder=3)
+        _arrow(ax, _OIL_JOIN, _NODES["oil out"], share, _watts(share, total), "tab:blue")
 
 
 def plot_energy_flow_diagram(ds: xr.Dataset, speeds: tuple[float, float] | None = None) -> Figure:
-    """The share of each heat path in the total energy flow, at a low and a high speed.
+    """Each heat path of the energy flow in watts and in percent, at a low and a high speed.
 
     Arrow widths are proportional to the share (drag power plus heat from the
-    shaft is 100 %), per bearing section; ``speeds`` in rpm (default: the lowest
-    and the highest of the sweep).
+    shaft is 100 %), per bearing section; the drag power of each film enters from
+    a "drag" box, and the oil leaving the three films joins one stream ("oil
+    out"). ``speeds`` in rpm (default: the lowest and the highest of the sweep).
     """
     rpm = np.asarray(ds["speed"].values, dtype=float)
     chosen = (rpm.min(), rpm.max()) if speeds is None else speeds
@@ -400,5 +478,5 @@ def plot_energy_flow_diagram(ds: xr.Dataset, speeds: tuple[float, float] | None 
             values = np.asarray(one["heat_share"].sel(bearing=b).values)
             total = float(one["total_energy_flow"].sel(bearing=b))
             shares = dict(zip(paths, values, strict=True))
-            _diagram(axes[row, col], shares, f"{b}, {label}: total {total:.1f} W")
+            _diagram(axes[row, col], shares, total, f"{b}, {label}: total {total:.1f} W = 100 %")
     return fig
