@@ -110,5 +110,7 @@ def test_separation_margin_on_both_sides():
     sm = separation_margin(np.array([80.0, 150.0, 230.0]), 100.0, 200.0)
     # 150 is 50 % above the low end and 25 % below the high end: the nearer, inside
     np.testing.assert_allclose(sm, [20.0, -25.0, 15.0])
+    # a range from standstill: only the upper end counts
+    np.testing.assert_allclose(separation_margin(np.array([150.0]), 0.0, 200.0), [-25.0])
     with pytest.raises(ValueError, match="operating range"):
-        separation_margin(np.array([1.0]), 0.0, 1.0)
+        separation_margin(np.array([1.0]), 2.0, 1.0)

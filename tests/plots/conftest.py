@@ -101,3 +101,47 @@ def unbalance() -> xr.Dataset:
         coords={**speed_coords(rpm), **nodes},
         attrs={"solver": "test"},
     )
+
+
+@pytest.fixture
+def crossing() -> xr.Dataset:
+    """Two modes whose curves cross at 100 krpm, stored sorted by frequency at each speed.
+
+    A forward mode rising 200 -> 600 Hz with a circular forward orbit and a
+    backward mode falling 600 -> 200 Hz with a circular backward orbit of another
+    deflected line: as :func:`turborotor.linear.damped_modes` sorts them, index 0
+    follows the rising curve up to the crossing and the falling one after it.
+    """
+    rpm = np.linspace(10e3, 190e3, 19)  # no speed on the crossing
+    t = (rpm - rpm[0]) / (rpm[-1] - rpm[0])
+    rising, falling = 200 + 400 * t, 600 - 400 * t
+    nodes = node_coords()
+    z = nodes["z"][1]
+    lines = (np.sin(np.pi * z / 0.1), np.cos(np.pi * z / 0.1))
+    modes = [(rising, 1, lines[0], 0.05), (falling, -1, lines[1], 0.10)]
+    n_s, n_nodes = rpm.size, z.size
+    freq = np.zeros((n_s, 2))
+    zeta = np.zeros((n_s, 2))
+    whirl = np.zeros((n_s, 2), int)
+    shapes = np.zeros((n_s, 2, n_nodes, 4), complex)
+    for s in range(n_s):
+        order = sorted(modes, key=lambda m: m[0][s])
+        for k, (f, w, line, z_) in enumerate(order):
+            freq[s, k], zeta[s, k], whirl[s, k] = f[s], z_, w
+            shapes[s, k, :, 0] = line * np.exp(0.3j * s)  # any phase: MAC ignores it
+            shapes[s, k, :, 1] = -1j * w * line * np.exp(0.3j * s)
+    lam = -zeta * 2 * np.pi * freq + 1j * 2 * np.pi * freq
+    return xr.Dataset(
+        {
+            "natural_frequency": (("speed", "mode"), freq, {"units": "Hz"}),
+            "damping_ratio": (("speed", "mode"), zeta),
+            "log_decrement": (("speed", "mode"), 2 * np.pi * zeta),
+            "eigenvalue": (("speed", "mode"), lam),
+            "whirl": (("speed", "mode"), whirl),
+            "shape": (("speed", "mode"), np.full((n_s, 2), "bending")),
+            "stable": (("speed", "mode"), np.ones((n_s, 2), bool)),
+            "mode_shape": (("speed", "mode", "node", "direction"), shapes),
+        },
+        coords={**speed_coords(rpm), "mode": np.arange(2), **nodes},
+        attrs={"solver": "test", "status": "ok"},
+    )

@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-from matplotlib.figure import Figure
 
 from turborotor.io import load_model
 from turborotor.model import StationRef
@@ -48,17 +47,23 @@ def test_snapshot_recovers_a_real_shape_whatever_its_phase():
             np.testing.assert_allclose(got, expected, atol=1e-12)
 
 
-def test_draw_model_of_the_simple_rotor():
+def test_draw_model_names_bearings_imbalances_and_stations():
+    from turborotor.cli.figures import station_names
+
     model = load_model("examples/simple_rotor.toml")
-    fig = draw_model(model)
-    assert isinstance(fig, Figure)
+    fig = draw_model(model, station_names(model))
     ax = fig.axes[0]
-    # 20 rotor + 2 ring elements, two halves each, plus two disks
-    assert len(ax.patches) == 2 * 20 + 2 * 2 + 2 + 0
-    # one spring line per connection (4 films)
-    springs = [line for line in ax.lines if len(line.get_xdata()) > 10]
-    assert len(springs) == 4
+    texts = [t.get_text() for t in ax.texts]
+    # the bearings by name, under the ground
+    assert texts.count("CB") >= 1
+    assert texts.count("TB") >= 1
+    # the two 0.7 g*mm imbalances at 0 deg, the disks and the named stations
+    assert sum(t == "0.7 g·mm\n∠0°" for t in texts) == 2
+    assert {"compressor wheel", "turbine wheel", "compressor_nose", "turbine_nose"} <= set(texts)
+    legend = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert legend == ["rotor", "ring", "inner film", "outer film", "imbalance"]
     assert "axial position z, mm" in ax.get_xlabel()
+    assert model.name in ax.get_title()
 
 
 def test_free_free_modes(free_free):
@@ -86,29 +91,76 @@ def test_campbell_has_1x_line_and_marks_unstable_modes(campbell):
     assert "krpm" in bottom.get_xlabel()
 
 
-def test_mode_shapes_show_rotor_and_ring(campbell):
-    fig = plot_mode_shapes(campbell, speed_rad_s=100e3 * 2 * np.pi / 60, max_modes=4)
+def _signed_area(x, y):
+    return 0.5 * np.sum(x[:-1] * y[1:] - x[1:] * y[:-1])
+
+
+def test_mode_shapes_show_shapes_orbits_and_bearings(campbell):
+    bearings = {"CB": 0.04, "TB": 0.06}
+    fig = plot_mode_shapes(campbell, speed_rad_s=100e3 * 2 * np.pi / 60, bearings=bearings)
     visible = [ax for ax in fig.axes if ax.get_visible()]
-    assert len(visible) == 4
-    labels = [line.get_label() for line in visible[0].lines[:2]]
-    assert labels == ["rotor", "ring"]
+    shapes = [ax for ax in visible if ax.get_title()]
+    orbits = [ax for ax in visible if ax.get_ylabel() == "orbits"]
+    assert len(shapes) == 4
+    assert len(orbits) == 4
+    assert [line.get_label() for line in shapes[0].lines[:2]] == ["rotor", "ring"]
     assert [t.get_text() for t in fig.legends[0].get_texts()] == ["rotor", "ring"]
     assert "100 krpm" in fig.get_suptitle()
-    assert "UNSTABLE" in visible[1].get_title()  # mode 1 is the unstable forward one
+    # sorted by frequency: 270 Hz backward, 330 Hz forward (unstable), 810, 990 Hz
+    assert shapes[0].get_title().startswith("mode 1: 270 Hz")
+    assert "forward" in shapes[1].get_title()
+    assert "UNSTABLE" in shapes[1].get_title()
+    for ax in shapes:
+        assert {"CB", "TB"} <= {t.get_text() for t in ax.texts}
+        marks = [line.get_xdata()[0] for line in ax.lines if line.get_linestyle() == ":"]
+        np.testing.assert_allclose(sorted(marks), [40.0, 60.0])  # mm
+    # orbits: closed ellipses, counter-clockwise (seen from the turbine end) when forward
+    for ax, forward in zip(orbits, (False, True, False, True), strict=True):
+        rings = [line for line in ax.lines if len(line.get_xdata()) > 10]
+        assert len(rings) >= 2  # the rotor's two ends at least
+        # (the fixture's sine shape has nodes at the rotor's ends: those orbits are points)
+        moving = [r for r in rings if np.ptp(r.get_ydata()) > 1e-9]
+        assert len(moving) >= 2  # the rotor at the two bearings
+        for line in moving:
+            x, y = np.asarray(line.get_xdata()), np.asarray(line.get_ydata())
+            assert (x[0], y[0]) == pytest.approx((x[-1], y[-1]))
+            assert (_signed_area(x, y) > 0) == forward
 
 
-def test_unbalance_response_with_allowed_line(unbalance):
+def test_unbalance_bode_names_stations_and_shows_both_directions(unbalance):
     stations = [StationRef(body="rotor", station=0), StationRef(body="ring", station=1)]
+    names = {("rotor", 0): "compressor_nose", ("ring", 1): "ring middle"}
     fig = plot_unbalance_response(
-        unbalance, stations, allowed_amplitude=1.75e-4, allowed_station=stations[0]
+        unbalance,
+        stations,
+        allowed_amplitude=1.75e-4,
+        allowed_station=stations[0],
+        station_names=names,
     )
-    top = fig.axes[0]
+    top, bottom = fig.axes
+    legend = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert legend[:4] == [
+        "compressor_nose, x",
+        "compressor_nose, y",
+        "ring middle, x",
+        "ring middle, y",
+    ]
+    # the allowed line in um, on the um axis, and said so in um
+    assert legend[4] == "allowed at compressor_nose: 175 µm 0-pk"
     allowed = [line for line in top.lines if line.get_label().startswith("allowed")]
-    assert allowed[0].get_ydata()[0] == pytest.approx(175.0)  # um
-    first = top.lines[0]
-    expected = np.abs(unbalance["response"].isel(node=0).sel(direction="x")) * 1e6
-    np.testing.assert_allclose(first.get_ydata(), expected)
+    assert allowed[0].get_ydata()[0] == pytest.approx(175.0)
+    assert "µm" in top.get_ylabel()
+    response = unbalance["response"].isel(node=0)
+    np.testing.assert_allclose(top.lines[0].get_ydata(), np.abs(response.sel(direction="x")) * 1e6)
+    np.testing.assert_allclose(top.lines[1].get_ydata(), np.abs(response.sel(direction="y")) * 1e6)
     assert top.get_yscale() == "log"
+    # phase of x and of y: y lags x by 90 deg on a forward circular orbit
+    assert len(bottom.lines) == 4
+    lag = np.asarray(bottom.lines[0].get_ydata()) - np.asarray(bottom.lines[1].get_ydata())
+    np.testing.assert_allclose(np.mod(lag, 360.0), 90.0, atol=1e-9)
+    # a station the model does not name: by body and number
+    fig = plot_unbalance_response(unbalance, [StationRef(body="rotor", station=2)])
+    assert fig.legends[0].get_texts()[0].get_text() == "rotor station 2, x"
 
 
 def test_unbalance_response_rejects_a_station_not_in_the_result(unbalance):

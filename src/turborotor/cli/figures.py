@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
+from matplotlib import rc_context
 from matplotlib.figure import Figure
 
 from turborotor.cli.figure_options import FigureOptions, current_options
@@ -44,7 +45,9 @@ def save_figures(
         _stamp(figure, result.model.name)
         for fmt in options.formats:
             path = out / f"{name}.{fmt.value}"
-            figure.savefig(path, dpi=options.dpi, format=fmt.value)
+            # svg text stays text (editable, searchable), not outlines
+            with rc_context({"svg.fonttype": "none"}):
+                figure.savefig(path, dpi=options.dpi, format=fmt.value)
             written.append(path)
     if result.stage is Stage.CAMPBELL and "critical_speed" in result.dataset:
         written.append(_critical_csv(result.dataset, out / "critical_speeds.csv"))

@@ -120,8 +120,9 @@ def _critical_speeds(ds: xr.Dataset) -> list[str]:
         return []
     low, high = _krpm([ds.attrs["operating_speed_min"], ds.attrs["operating_speed_max"]])
     lines = [
-        f"  1X critical speeds (AF = 1/(2 zeta) from the damped eigenvalue; separation "
-        f"margin from the operating range {low:,.0f}-{high:,.0f} krpm, < 0 inside it):",
+        "  1X critical speeds: AF = 1/(2 zeta) of the damped eigenvalue; SM = API 684",
+        f"  separation margin from the operating range {low:,.0f}-{high:,.0f} krpm "
+        "(< 0: inside it)",
         f"    {'no.':>3} {'krpm':>7} {'f, Hz':>8} {'mode':>4} {'whirl':>8} {'zeta':>8} "
         f"{'AF':>7} {'SM, %':>7}  shape",
     ]

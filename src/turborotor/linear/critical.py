@@ -53,7 +53,7 @@ def separation_margin(speed: np.ndarray, low: float, high: float) -> np.ndarray:
     speed : ndarray
         Critical speeds, rad/s (any units, the same as ``low`` and ``high``).
     low, high : float
-        Ends of the operating range, ``0 < low <= high``.
+        Ends of the operating range, ``0 <= low <= high``, ``high > 0``.
 
     Returns
     -------
@@ -61,11 +61,16 @@ def separation_margin(speed: np.ndarray, low: float, high: float) -> np.ndarray:
         Positive outside the range (API 684), negative inside.
     """
     speed = np.asarray(speed, dtype=float)
-    if not 0.0 < low <= high:
-        raise ValueError(f"operating range must have 0 < low <= high, got ({low}, {high})")
-    below = 100.0 * (low - speed) / low
+    if not (0.0 <= low <= high and high > 0.0):
+        raise ValueError(
+            f"operating range must have 0 <= low <= high, high > 0, got ({low}, {high})"
+        )
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # a range from standstill (low = 0) has no lower margin
+        from_low = np.where(low > 0.0, 100.0 * (speed - low) / max(low, 1e-300), np.inf)
+        below = 100.0 * (low - speed) / max(low, 1e-300)
     above = 100.0 * (speed - high) / high
-    inside = -np.minimum(100.0 * (speed - low) / low, 100.0 * (high - speed) / high)
+    inside = -np.minimum(from_low, 100.0 * (high - speed) / high)
     return np.where(speed < low, below, np.where(speed > high, above, inside))
 
 

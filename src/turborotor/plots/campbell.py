@@ -62,7 +62,9 @@ def _draw_modes(top, bottom, ds: xr.Dataset, f_max: float) -> list[int]:
     for k in shown:
         sense = int(np.sign(np.nansum(whirl[:, k])))
         colour = _WHIRL[sense]["color"]
-        top.plot(krpm, freq[:, k], color=colour, lw=1.0, alpha=0.6, zorder=2)
+        top.plot(
+            krpm, freq[:, k], color=colour, lw=1.0, alpha=0.6, zorder=2, label=f"_mode {k + 1}"
+        )
         bottom.plot(krpm, zeta[:, k], color=colour, lw=1.0, alpha=0.6, zorder=2)
         for w, style in _WHIRL.items():
             pick = (whirl[:, k] == w) & np.isfinite(freq[:, k])

@@ -207,8 +207,6 @@ def plot_mode_shapes(
         _draw_orbits(orbit_ax, ds, s, mode, nodes, orbit_scale)
         orbit_ax.set_ylabel("orbits", fontsize=7)
         orbit_ax.set_xlabel("z, mm", fontsize=7)
-    for ax in axes.flat[2 * len(modes) :]:
-        ax.set_visible(False)
     for k in range(len(modes), nrows * ncols):
         axes[2 * (k // ncols), k % ncols].set_visible(False)
         axes[2 * (k // ncols) + 1, k % ncols].set_visible(False)
