@@ -162,7 +162,9 @@ def _unbalance(result: StageResult, options: FigureOptions) -> dict[str, Figure]
             allowed_station=settings.allowed_station,
             station_names=station_names(result.model),
         ),
-        "deflected_shapes": plot_deflected_shapes(ds, settings.deflected_shape_speeds),
+        "deflected_shapes": plot_deflected_shapes(
+            ds, settings.deflected_shape_speeds, bearings=_bearing_stations(result)
+        ),
     }
 
 

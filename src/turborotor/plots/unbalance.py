@@ -9,7 +9,6 @@ import numpy as np
 
 from turborotor.model import StationRef
 from turborotor.plots._common import (
-    BODY_COLOURS,
     label_ends,
     new_figure,
     orbit_semi_major,
@@ -111,8 +110,15 @@ def plot_unbalance_response(
     return fig
 
 
-def plot_deflected_shapes(ds: xr.Dataset, speeds_rad_s: Sequence[float] = ()) -> Figure:
+def plot_deflected_shapes(
+    ds: xr.Dataset,
+    speeds_rad_s: Sequence[float] = (),
+    *,
+    bearings: Mapping[str, float] | None = None,
+) -> Figure:
     """Deflected shapes (largest 0-peak orbit radius at each station) at chosen speeds.
+
+    One colour per speed; the rotor solid, the ring dashed; the bearings marked.
 
     Parameters
     ----------
@@ -121,6 +127,8 @@ def plot_deflected_shapes(ds: xr.Dataset, speeds_rad_s: Sequence[float] = ()) ->
         ``speed_rad_s``, ``body``, ``z``.
     speeds_rad_s : sequence of float
         Speeds to show (nearest computed); three spread over the range by default.
+    bearings : mapping of str to float, optional
+        Bearing names and axial positions (m), marked as dotted lines.
 
     Returns
     -------
@@ -148,16 +156,21 @@ def plot_deflected_shapes(ds: xr.Dataset, speeds_rad_s: Sequence[float] = ()) ->
             ax.plot(
                 z[on_body],
                 radius[on_body] * _UM,
-                color=BODY_COLOURS.get(b, f"C{b}"),
-                ls=styles[k % len(styles)],
+                color=f"C{k}",
+                ls=styles[b % len(styles)],
+                lw=1.6 if b == 0 else 1.0,
                 marker="o",
                 ms=2,
                 label=f"{body}, {krpm:,.0f} krpm",
             )
+    for name, zb in (bearings or {}).items():
+        ax.axvline(zb * _MM, color="0.45", ls=":", lw=1.0, zorder=0)
+        ax.text(zb * _MM, 0.99, name, transform=ax.get_xaxis_transform(), ha="center",
+                va="top", fontsize=7, color="0.3", bbox={"fc": "white", "ec": "none"})  # fmt: skip
     ax.set_xlabel("axial position z, mm")
     ax.set_ylabel("orbit radius 0-pk, µm")
     ax.set_ylim(bottom=0.0)
-    ax.set_title("Deflected shapes under imbalance", fontsize=10)
-    ax.legend(fontsize=7, ncols=2, loc="upper center")
+    ax.set_title("Deflected shapes under imbalance (rotor solid, ring dashed)", fontsize=10)
+    fig.legend(*ax.get_legend_handles_labels(), fontsize=7, ncols=3, loc="outside lower center")
     label_ends(ax)
     return fig
