@@ -11,7 +11,7 @@ stage            result                                               model for 
 ``free_free``    free-free modes of the rotor (or the body named)     unchanged
 ``thd``          bearing THD over the ``[bearing]`` speeds            computed film K and C
 ``calibration``  rotor tuned to measured free-free frequencies        tuned rotor
-``campbell``     damped modes versus speed                            unchanged
+``campbell``     damped modes tracked along speed, 1X critical speeds unchanged
 ``unbalance``    synchronous imbalance response, allowed amplitude    unchanged
 ``balance``      ISO 1940 permissible imbalance                       unchanged
 ``transient``    nonlinear stepped run-up on the THD's films          unchanged
@@ -267,7 +267,8 @@ def calibration(model: Turbocharger) -> tuple[xr.Dataset, Turbocharger]:
 
 
 def campbell(model: Turbocharger, *, progress: Progress = _silent) -> xr.Dataset:
-    """Damped natural frequencies, damping and whirl versus speed."""
+    """Damped natural frequencies, damping and whirl versus speed, each mode tracked
+    along speed (:func:`~turborotor.linear.track_modes`), with its 1X critical speeds."""
     from turborotor.linear import damped_modes, track_modes
     from turborotor.rotor import assemble
 

@@ -41,9 +41,11 @@ within which the list of roots is complete.
 cost O(n^3)); ``AUTO`` takes ``DENSE`` for small models (fewer than
 :data:`DENSE_MAX_DOF` DOFs).
 
-Mode tracking: at each speed the kept modes are sorted by damped natural
+Mode order: at each speed the kept modes are sorted by damped natural
 frequency, so ``mode = k`` is the k-th lowest underdamped mode at that speed; a
 curve of the Campbell diagram that crosses another changes index there.
+:func:`~turborotor.linear.tracking.track_modes` re-indexes them so that each
+index follows one mode along speed (as the ``campbell`` stage of the pipeline does).
 
 References
 ----------
