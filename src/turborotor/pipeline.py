@@ -11,7 +11,7 @@ stage            result                                               model for 
 ``free_free``    free-free modes of the rotor (or the body named)     unchanged
 ``thd``          bearing THD over the ``[bearing]`` speeds            computed film K and C
 ``calibration``  rotor tuned to measured free-free frequencies        tuned rotor
-``campbell``     damped modes tracked along speed, 1X critical speeds unchanged
+``campbell``     tracked damped modes versus speed, 1X criticals      unchanged
 ``unbalance``    synchronous imbalance response, allowed amplitude    unchanged
 ``balance``      ISO 1940 permissible imbalance                       unchanged
 ``transient``    nonlinear stepped run-up on the THD's films          unchanged
