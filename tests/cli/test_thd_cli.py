@@ -73,10 +73,9 @@ def test_run_uses_the_computed_film_coefficients(two_speed_model, tmp_path):
     )
     assert result.exit_code == 0, result.output
     placeholder = open_dataset(placeholder_out / "campbell.nc")
-    # the THD coefficients are not the placeholders: the damped modes must move
-    assert not np.allclose(
-        computed["natural_frequency"].values, placeholder["natural_frequency"].values, rtol=1e-3
-    )
+    # the THD coefficients are not the placeholders: the damped modes must move (each
+    # speed's 12 lowest, as modes are tracked along speed and may be numbered otherwise)
+    assert not np.allclose(_lowest(computed), _lowest(placeholder), rtol=1e-3)
     # and `campbell --thd thd.nc` reproduces what `run` computed; `run` re-calibrates
     # the rotor first (the file holds the calibrated values to 4 digits), which moves
     # the frequencies by ~5e-5: hence 2e-4, far below the THD-vs-placeholder change.
@@ -87,10 +86,13 @@ def test_run_uses_the_computed_film_coefficients(two_speed_model, tmp_path):
     )
     assert result.exit_code == 0, result.output
     np.testing.assert_allclose(
-        open_dataset(again / "campbell.nc")["natural_frequency"].values,
-        computed["natural_frequency"].values,
-        rtol=2e-4,
+        _lowest(open_dataset(again / "campbell.nc")), _lowest(computed), rtol=2e-4
     )
+
+
+def _lowest(campbell, n: int = 12):
+    """The n lowest damped natural frequencies at each speed, sorted."""
+    return np.sort(campbell["natural_frequency"].values, axis=1)[:, :n]
 
 
 def test_thd_without_bearing_section_exits_2(tmp_path):

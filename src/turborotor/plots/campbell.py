@@ -33,9 +33,13 @@ def order_label(order: float) -> str:
 
 def frequency_limit(ds: xr.Dataset, orders: Sequence[float] = (1.0,)) -> float:
     """Default top of the frequency axis, Hz: :data:`DEFAULT_HEADROOM` x the top speed's
-    highest order line (1X at least)."""
+    highest order line (1X at least); 1.1 x the highest mode at standstill."""
     top = float(np.max(speed_hz(ds)))
-    return DEFAULT_HEADROOM * max(1.0, *orders) * top
+    if top > 0:
+        return DEFAULT_HEADROOM * max(1.0, *orders) * top
+    # a diagram at standstill only: room above the highest mode instead
+    freq = np.asarray(ds["natural_frequency"].values, dtype=float)
+    return 1.1 * float(np.nanmax(freq)) if np.any(np.isfinite(freq)) else 1.0
 
 
 def _tracked(ds: xr.Dataset) -> xr.Dataset:
@@ -181,7 +185,8 @@ def plot_campbell(
     shown = _draw_modes(top, bottom, ds, f_max)
     _draw_orders(top, ds, orders, critical)
     top.set_ylim(0.0, f_max)
-    top.set_xlim(0.0, float(np.max(speed_krpm(ds))) * 1.04)
+    if np.max(speed_krpm(ds)) > 0:
+        top.set_xlim(0.0, float(np.max(speed_krpm(ds))) * 1.04)
     top.set_ylabel("damped natural frequency, Hz")
     top.grid(alpha=0.25)
     fig.legend(*top.get_legend_handles_labels(), fontsize=7, loc="outside lower center", ncols=4)
