@@ -76,9 +76,13 @@ def test_thd_feeds_the_rotor_analyses_and_a_saved_result_does_the_same(two_speed
     np.testing.assert_array_equal(
         again["natural_frequency"].values, campbell["natural_frequency"].values
     )
-    # and the file's placeholder tables give another one
+    # and the file's placeholder tables give another one (each speed's lowest modes
+    # compared: modes are tracked along speed, so their numbering may differ)
     placeholder = run(two_speed_tc, ["campbell"])["campbell"]
     assert placeholder.attrs["coefficient_source"] == "model_file"
+    n = two_speed_tc.analysis.campbell.n_modes
     assert not np.allclose(
-        placeholder["natural_frequency"].values, campbell["natural_frequency"].values, rtol=1e-3
+        np.sort(placeholder["natural_frequency"].values, axis=1)[:, :n],
+        np.sort(campbell["natural_frequency"].values, axis=1)[:, :n],
+        rtol=1e-3,
     )
