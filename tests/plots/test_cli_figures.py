@@ -96,3 +96,16 @@ def test_every_drawing_command_takes_format_and_dpi():
         text = CliRunner().invoke(main, [command, "--help"]).output
         assert "--format" in text, command
         assert "--dpi" in text, command
+
+
+def test_station_names_come_from_the_model_file_and_its_base(tmp_path):
+    from turborotor.cli.figures import station_names
+
+    base = tmp_path / "base.toml"
+    base.write_text(SIMPLE.read_text())
+    variant = tmp_path / "variant.toml"
+    variant.write_text('extends = "base.toml"\nname = "variant"\n')
+    names = station_names(load_model(variant))
+    assert names[("rotor", 0)] == "compressor_nose"
+    assert names[("rotor", 20)] == "turbine_nose"
+    assert all(label.startswith("ring ") for (body, _), label in names.items() if body == "ring")
