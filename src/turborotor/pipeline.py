@@ -11,7 +11,7 @@ stage            result                                               model for 
 ``free_free``    free-free modes of the rotor (or the body named)     unchanged
 ``thd``          bearing THD over the ``[bearing]`` speeds            computed film K and C
 ``calibration``  rotor tuned to measured free-free frequencies        tuned rotor
-``campbell``     damped modes versus speed                            unchanged
+``campbell``     tracked damped modes versus speed, 1X criticals      unchanged
 ``unbalance``    synchronous imbalance response, allowed amplitude    unchanged
 ``balance``      ISO 1940 permissible imbalance                       unchanged
 ``transient``    nonlinear stepped run-up on the THD's films          unchanged
@@ -267,20 +267,32 @@ def calibration(model: Turbocharger) -> tuple[xr.Dataset, Turbocharger]:
 
 
 def campbell(model: Turbocharger, *, progress: Progress = _silent) -> xr.Dataset:
-    """Damped natural frequencies, damping and whirl versus speed."""
-    from turborotor.linear import damped_modes
+    """Damped natural frequencies, damping and whirl versus speed, each mode tracked
+    along speed (:func:`~turborotor.linear.track_modes`), with its 1X critical speeds."""
+    from turborotor.linear import damped_modes, track_modes
     from turborotor.rotor import assemble
 
     settings = model.analysis.campbell
     if settings is None:
         raise _not_asked(model, "analysis.campbell", "Campbell diagram ([analysis.campbell])")
     assembled = assemble(model.system)
-    return _chunked(
+    ds = _chunked(
         lambda s: damped_modes(assembled, s, settings.n_modes),
         settings.speeds,
         Stage.CAMPBELL,
         progress,
     )
+    return _with_critical_speeds(track_modes(ds))
+
+
+def _with_critical_speeds(ds: xr.Dataset) -> xr.Dataset:
+    """The 1X critical speeds (dimension ``critical``) added to a tracked Campbell diagram."""
+    from turborotor.linear import critical_speeds
+
+    critical = critical_speeds(ds, orders=(1.0,))
+    out = xr.merge([ds, critical], combine_attrs="override")
+    out.attrs.update(critical.attrs)
+    return out
 
 
 def unbalance(model: Turbocharger, *, progress: Progress = _silent) -> xr.Dataset:
