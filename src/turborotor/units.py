@@ -14,8 +14,12 @@ from __future__ import annotations
 import math
 import re
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
-import numpy as np
+from turborotor.unit_table import DIMENSIONS, parse_unit
+
+if TYPE_CHECKING:
+    import numpy as np
 
 __all__ = [
     "RAD_S_PER_RPM",
@@ -83,11 +87,15 @@ def registry():
 
 def _like(values: np.ndarray, template):
     """``values`` as a float where ``template`` was a scalar, else as an array."""
+    import numpy as np
+
     return float(values) if np.ndim(template) == 0 else values
 
 
 def rpm_to_rad_s(rpm):
     """Shaft speed in rad/s of ``rpm`` (float or array) revolutions per minute."""
+    import numpy as np
+
     return _like(np.asarray(rpm, dtype=float) * RAD_S_PER_RPM, rpm)
 
 
@@ -107,6 +115,8 @@ def rad_s_to_rpm(speed):
     >>> rad_s_to_rpm(rpm_to_rad_s(1234.56789))
     1234.56789
     """
+    import numpy as np
+
     rpm = np.asarray(speed, dtype=float) / RAD_S_PER_RPM
     rounded = np.array([float(f"{v:.{_RPM_DIGITS}g}") for v in rpm.ravel()]).reshape(rpm.shape)
     return _like(rounded, speed)
@@ -114,6 +124,8 @@ def rad_s_to_rpm(speed):
 
 def rad_s_to_hz(speed):
     """Rotation frequency in Hz (revolutions per second) of ``speed`` rad/s."""
+    import numpy as np
+
     return _like(np.asarray(speed, dtype=float) / (2.0 * math.pi), speed)
 
 
@@ -172,6 +184,9 @@ def parse_quantity(text: str | float | int, dimension: str) -> float:
         raise UnitError(
             f"{text!r} has no unit; write it with a unit, e.g. '{value:g} {_example(dimension)}'"
         )
+    known = _from_table(value, unit, dimension, text)
+    if known is not None:
+        return known
     ureg = registry()
     import pint
 
@@ -183,6 +198,9 @@ def parse_quantity(text: str | float | int, dimension: str) -> float:
                 return value
             return float(ureg.Quantity(value, unit).to(target).magnitude)
         quantity = ureg.Quantity(value, unit)
+        if dimension == "frequency" and _ROTATIONAL.search(unit):
+            # a rotation rate asked for as a frequency: revolutions per second
+            return float(quantity.to("rad/s").magnitude) / (2.0 * math.pi)
         if dimension == "speed" and not _ROTATIONAL.search(unit):
             # pint holds the radian dimensionless, so "4 kHz" would become 4,000 rad/s;
             # a shaft speed in Hz means revolutions per second.
@@ -199,6 +217,50 @@ def parse_quantity(text: str | float | int, dimension: str) -> float:
         ) from None
     except (pint.errors.PintError, AttributeError, TypeError, ValueError) as exc:
         raise UnitError(f"cannot read {text!r}: {exc}") from None
+
+
+_TEMPERATURES = {
+    "degC": (1.0, 0.0),
+    "°C": (1.0, 0.0),
+    "C": (1.0, 0.0),
+    "K": (1.0, -273.15),
+    "kelvin": (1.0, -273.15),
+}
+_TEMPERATURE_STEPS = {"degC": 1.0, "delta_degC": 1.0, "K": 1.0, "kelvin": 1.0}
+
+
+def _from_table(value: float, unit: str, dimension: str, text: str) -> float | None:
+    """``value`` of ``unit`` in the SI unit of ``dimension`` by the own unit table
+    (:mod:`turborotor.unit_table`); ``None`` where the table cannot tell (pint decides).
+
+    A shaft speed in Hz (or any per-time unit) is revolutions per second; a frequency
+    in rpm (or any angle per time) is its revolutions per second. A unit that differs
+    from the dimension only in the angle is left to pint, which holds the radian
+    dimensionless, so that what pint accepted stays accepted.
+    """
+    if dimension == "temperature":
+        if unit not in _TEMPERATURES:
+            return None
+        scale, offset = _TEMPERATURES[unit]
+        return value * scale + offset
+    if dimension == "temperature_difference":
+        return value * _TEMPERATURE_STEPS[unit] if unit in _TEMPERATURE_STEPS else None
+    parsed = parse_unit(unit)
+    if parsed is None or dimension not in DIMENSIONS:
+        return None
+    (num, den), dims = parsed
+    target, want = DIMENSIONS[dimension]
+    turns = dims[4] - want[4]
+    if dimension == "speed" and turns == -1:
+        num, turns = num * 2.0 * math.pi, 0
+    elif dimension == "frequency" and turns == 1:
+        den, turns = den * 2.0 * math.pi, 0
+    if dims[:4] != want[:4]:
+        raise UnitError(
+            f"{text!r} is not a {dimension.replace('_', ' ')} (expected a unit like "
+            f"'{_example(dimension)}')"
+        )
+    return value * num / (den * target) if turns == 0 else None
 
 
 _EXAMPLES = {

@@ -48,10 +48,15 @@ class _Bars:
 
 
 def _load(path: str) -> Turbocharger:
-    # imported here, so that --help and argument errors need none of the package
-    from turborotor.io import ModelFileError, load_model
+    # imported here, so that --help and argument errors need none of the package; the
+    # file's text is checked before numpy and the model types are imported
+    from turborotor.io import ModelFileError
+    from turborotor.io._extends import load_toml, read_text
 
     try:
+        load_toml(read_text(path), path)
+        from turborotor.io import load_model
+
         return load_model(path)
     except ModelFileError as exc:
         click.echo(f"error: {exc}", err=True)

@@ -15,9 +15,9 @@ module            contents
 from typing import TYPE_CHECKING
 
 from turborotor.io._reader import ModelFileError
-from turborotor.io.model_file import load_model, parse_model
 
 if TYPE_CHECKING:
+    from turborotor.io.model_file import load_model, parse_model
     from turborotor.io.results import open_dataset, save_dataset
     from turborotor.io.store import DirectoryStore
 
@@ -30,9 +30,12 @@ __all__ = [
     "save_dataset",
 ]
 
-#: names imported on first use: reading a model file needs neither xarray nor the
-#: result files, so a command refuses a bad file before loading them
+#: names imported on first use: a command checks a model file's text
+#: (:func:`turborotor.io._extends.load_toml`) before loading numpy and the model
+#: types, and reading a model file needs neither xarray nor the result files
 _LAZY = {
+    "load_model": "turborotor.io.model_file",
+    "parse_model": "turborotor.io.model_file",
     "open_dataset": "turborotor.io.results",
     "save_dataset": "turborotor.io.results",
     "DirectoryStore": "turborotor.io.store",

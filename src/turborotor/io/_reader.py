@@ -14,7 +14,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, NoReturn
 
-from turborotor.io._toml_lines import LineMap, Path
+from turborotor.io._toml_lines import LineMap, Locations, Path
 from turborotor.units import UnitError, parse_quantity
 
 __all__ = ["MISSING", "Context", "ModelFileError", "Table", "check_speeds", "format_path"]
@@ -59,14 +59,19 @@ class ModelFileError(ValueError):
 
 @dataclass(frozen=True, slots=True)
 class Context:
-    """The file being read: its name and the lines of its keys."""
+    """The file being read: its name and the lines of its keys (with the files of its
+    ``extends`` chain, :class:`Locations`: an error in a base names the base)."""
 
     file: str
-    lines: LineMap
+    lines: LineMap | Locations
 
     def error(self, path: Path, problem: str) -> ModelFileError:
         """A :class:`ModelFileError` for ``path``."""
-        return ModelFileError(self.file, format_path(path), problem, self.lines.line(path))
+        if isinstance(self.lines, Locations):
+            file, line = self.lines.where(path)
+        else:
+            file, line = self.file, self.lines.line(path)
+        return ModelFileError(file, format_path(path), problem, line)
 
 
 def _type_name(value: object) -> str:

@@ -120,3 +120,48 @@ class LineMap:
                 return self._lines[path]
             path = path[:-1]
         return None
+
+
+def too_deep(text: str, limit: int) -> int | None:
+    """The first line where brackets and braces nest deeper than ``limit``, or ``None``.
+
+    Run before ``tomllib``, whose recursive descent would otherwise exhaust the
+    stack on a pathological file; strings and comments are skipped.
+    """
+    depth = 0
+    open_quote: str | None = None
+    for number, raw in enumerate(text.splitlines(), start=1):
+        line, open_quote = _strip_strings_and_comment(raw, open_quote)
+        for char in line:
+            depth += 1 if char in "[{" else -1 if char in "]}" else 0
+            if depth > limit:
+                return number
+    return None
+
+
+class Locations:
+    """Where each key of a merged ``extends`` chain is written: file and line.
+
+    Parameters
+    ----------
+    files : list of (str, LineMap)
+        The files of the chain, the variant first: a key written in several of them
+        is found in the first (the one whose value the merge kept).
+    """
+
+    def __init__(self, files: list[tuple[str, LineMap]]) -> None:
+        self.files = files
+
+    def where(self, path: Path) -> tuple[str, int | None]:
+        """The file and line of ``path``, or of its nearest written parent."""
+        path = tuple(path)
+        while path:
+            for file, lines in self.files:
+                if path in lines._lines:
+                    return file, lines._lines[path]
+            path = path[:-1]
+        return self.files[0][0], None
+
+    def line(self, path: Path) -> int | None:
+        """The line of ``path`` (in whichever file :meth:`where` names)."""
+        return self.where(path)[1]

@@ -14,10 +14,9 @@ import numpy as np
 
 from turborotor.io._analysis_section import read_analysis
 from turborotor.io._bearing_section import read_bearing
-from turborotor.io._extends import load_toml
+from turborotor.io._extends import load_toml, read_text
 from turborotor.io._reader import Context, ModelFileError, Table, check_speeds
 from turborotor.io._stations import BodyIndex, station_index, station_ref
-from turborotor.io._toml_lines import LineMap
 from turborotor.model import (
     Body,
     CoefficientTable,
@@ -58,11 +57,7 @@ def load_model(path: str | Path) -> Turbocharger:
         If the file cannot be read or holds bad input; the message names the file,
         the line, the field and the problem.
     """
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ModelFileError(str(path), "(file)", f"cannot read the file: {exc}") from None
-    return parse_model(text, path=str(path))
+    return parse_model(read_text(str(path)), path=str(path))
 
 
 def parse_model(text: str, *, path: str = "<string>") -> Turbocharger:
@@ -79,8 +74,9 @@ def parse_model(text: str, *, path: str = "<string>") -> Turbocharger:
     -------
     Turbocharger
     """
-    data, sources = load_toml(text, path)
-    ctx = Context(path, LineMap(text))
+    loaded = load_toml(text, path)
+    data, sources = loaded.data, loaded.sources
+    ctx = Context(path, loaded.locations)
     top = Table(ctx, data, ())
     name = top.string("name", Path(path).stem)
     description = top.string("description", "")
