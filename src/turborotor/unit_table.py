@@ -258,7 +258,7 @@ class _Parser:
         return _times((1.0, 1.0), atom[0], power), _mul(_ONE, atom[1], power)
 
     def atom(self) -> tuple[Factor, Dims] | None:
-        if (token := self.peek()) is None:
+        if self.peek() is None:
             return None
         kind, text = self.take()
         if kind == "name":

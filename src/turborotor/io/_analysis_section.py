@@ -6,6 +6,7 @@ from typing import Any
 
 import numpy as np
 
+from turborotor.io._limits import MAX_SPEEDS
 from turborotor.io._reader import MISSING, Table, check_speeds
 from turborotor.io._stations import BodyIndex, station_ref
 from turborotor.model import (
@@ -42,12 +43,14 @@ def read_speeds(tab: Table, key: str, default: Any = MISSING) -> np.ndarray:
             for i, item in enumerate(numbers):
                 if isinstance(item, bool) or not isinstance(item, int | float):
                     sub.fail(("values", i), f"entry {i} is {item!r}, expected a number")
+                if isinstance(item, int) and abs(item) > 1e300:
+                    sub.fail(("values", i), f"entry {i} is too large a number")
             speeds = np.asarray(numbers, dtype=float) * scale
             written = [f"{n:g} {unit}" for n in numbers]
         else:
             start = sub.quantity("start", "speed", sign="nonnegative")
             stop = sub.quantity("stop", "speed", sign="nonnegative")
-            count = sub.integer("count", minimum=1)
+            count = sub.integer("count", minimum=1, maximum=MAX_SPEEDS)
             if count > 1 and stop <= start:
                 sub.fail("stop", "must exceed start")
             speeds = np.linspace(start, stop, count)
@@ -75,7 +78,7 @@ def _sweep_speeds(tab: Table, default_speeds) -> np.ndarray:
 def _campbell(tab: Table, default_speeds) -> CampbellSettings:
     settings = CampbellSettings(
         speeds=_sweep_speeds(tab, default_speeds),
-        n_modes=tab.integer("n_modes", 12, minimum=1),
+        n_modes=tab.integer("n_modes", 12, minimum=1, maximum=1000),
         mode_shape_speed=tab.quantity("mode_shape_speed", "speed", None, sign="nonnegative"),
     )
     tab.finish()
@@ -171,7 +174,7 @@ def read_analysis(
         if body not in system.bodies:
             free.fail("body", f"unknown body {body!r} (bodies: {', '.join(system.bodies)})")
         sections["free_free"] = FreeFreeSettings(
-            n_modes=free.integer("n_modes", 4, minimum=1), body=body
+            n_modes=free.integer("n_modes", 4, minimum=1, maximum=1000), body=body
         )
         free.finish()
     if (sub := tab.table("campbell", None)) is not None:

@@ -181,7 +181,9 @@ def load_toml(text: str, path: str) -> Loaded:
             break
         at = (current_path, lines.line(("extends",)))
         if not isinstance(base_name, str):
-            raise ModelFileError(at[0], "extends", f"expected a file name, got {base_name!r}", at[1])
+            raise ModelFileError(
+                at[0], "extends", f"expected a file name, got {base_name!r}", at[1]
+            )
         if len(chain) >= MAX_EXTENDS_DEPTH:
             raise ModelFileError(
                 at[0], "extends", f"a chain of more than {MAX_EXTENDS_DEPTH} files", at[1]
@@ -189,9 +191,7 @@ def load_toml(text: str, path: str) -> Loaded:
         seen.add(str(Path(current_path).resolve()))
         base_path = os.path.normpath(os.path.join(os.path.dirname(current_path), base_name))
         if str(Path(base_path).resolve()) in seen:
-            raise ModelFileError(
-                at[0], "extends", f"{base_name!r} extends itself (a cycle)", at[1]
-            )
+            raise ModelFileError(at[0], "extends", f"{base_name!r} extends itself (a cycle)", at[1])
         try:
             current_text = read_text(base_path, field="extends", at=at)
         except ModelFileError as exc:

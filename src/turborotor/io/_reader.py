@@ -8,12 +8,12 @@ line, the field path and the problem.
 
 from __future__ import annotations
 
-import difflib
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, NoReturn
 
+from turborotor.io._limits import MAX_INTEGER, MAX_SPEEDS, PLAUSIBLE, TEMPERATURE_MIN_C
 from turborotor.io._toml_lines import LineMap, Locations, Path
 from turborotor.units import UnitError, parse_quantity
 
@@ -110,8 +110,8 @@ class Table:
         for key in self.data:
             if key not in self._read:
                 # every key the parser asked for, present or not, is a known one
-                hint = difflib.get_close_matches(key, sorted(self._read), n=1)
-                extra = f" (did you mean {hint[0]!r}?)" if hint else ""
+                hint = _nearest(key, sorted(self._read))
+                extra = f" (did you mean {hint!r}?)" if hint else ""
                 self.fail(key, f"unknown field {key!r}{extra}")
 
     # -- raw access ---------------------------------------------------------
@@ -125,9 +125,9 @@ class Table:
         if key not in self.data:
             if default is MISSING:
                 unread = [k for k in self.data if k not in self._read]
-                near = difflib.get_close_matches(key, unread, n=1)
+                near = _nearest(key, unread)
                 if near:  # a misspelt required key: point at the line that has it
-                    self.fail(near[0], f"unknown field {near[0]!r} (did you mean {key!r}?)")
+                    self.fail(near, f"unknown field {near!r} (did you mean {key!r}?)")
                 self.fail(None, f"missing required field {key!r}")
             return default
         return self.data[key]
@@ -147,11 +147,20 @@ class Table:
         """A string value."""
         return self._typed(key, default, (str,), "a string")
 
-    def integer(self, key: str, default: Any = MISSING, *, minimum: int | None = None) -> int:
-        """An integer value, optionally bounded below."""
+    def integer(
+        self,
+        key: str,
+        default: Any = MISSING,
+        *,
+        minimum: int | None = None,
+        maximum: int = MAX_INTEGER,
+    ) -> int:
+        """An integer value, optionally bounded below; at most ``maximum``."""
         value = self._typed(key, default, (int,), "an integer")
         if minimum is not None and value is not None and value < minimum:
             self.fail(key, f"must be at least {minimum}, got {value}")
+        if value is not None and value > maximum:
+            self.fail(key, f"must be at most {maximum}, got {value}")
         return value
 
     def number(self, key: str, default: Any = MISSING, *, positive: bool = False) -> float:
@@ -184,6 +193,7 @@ class Table:
         except UnitError as exc:
             self.fail(key, str(exc))
         check_value(self, key, result, sign, text=value)
+        check_magnitude(self, key, result, dimension, text=value)
         return result
 
     def table(self, key: str, default: Any = MISSING) -> Table | None:
@@ -234,12 +244,55 @@ def check_value(
         table.fail(key, f"must not be negative, got {shown}")
 
 
+def check_magnitude(table: Table, key: str | int | Path, value: float, dimension: str, text: Any):
+    """Raise at ``key`` unless ``value`` (SI) lies in the physical range of ``dimension``.
+
+    Temperatures (degC) must lie above absolute zero; other non-zero magnitudes
+    within :data:`~turborotor.io._limits.PLAUSIBLE`.
+    """
+    if dimension == "temperature":
+        if value <= TEMPERATURE_MIN_C:
+            table.fail(key, f"must lie above absolute zero (-273.15 degC), got {text!r}")
+        if value > 1e4:
+            table.fail(key, f"{text!r} lies above 10,000 degC, far outside any bearing")
+        return
+    if dimension not in PLAUSIBLE or value == 0:
+        return
+    low, high = PLAUSIBLE[dimension]
+    if not low <= abs(value) <= high:
+        table.fail(
+            key,
+            f"{text!r} lies outside the physical range of a {dimension.replace('_', ' ')} "
+            f"({low:g} to {high:g} in SI units)",
+        )
+
+
+def _nearest(key: str, candidates: list[str]) -> str | None:
+    """The candidate ``key`` most likely misspells: one that differs only in case
+    first (``get_close_matches`` would rank another field above it), else the closest
+    by spelling, ignoring case."""
+    import difflib
+
+    folded = {c.lower(): c for c in candidates}
+    if key.lower() in folded:
+        return folded[key.lower()]
+    near = difflib.get_close_matches(key.lower(), list(folded), n=1)
+    return folded[near[0]] if near else None
+
+
 def check_speeds(table: Table, key: str, speeds, written: list[Any] | None = None) -> None:
     """Raise at ``key`` unless ``speeds`` are non-negative and strictly increasing.
 
     ``written`` are the values as the file gives them, quoted in the message.
     """
     shown = written if written is not None else [f"{s:g} rad/s" for s in speeds]
+    if len(speeds) == 0:
+        table.fail(key, "must hold at least one speed")
+    if len(speeds) > MAX_SPEEDS:
+        table.fail(key, f"{len(speeds)} speeds; a sweep may hold at most {MAX_SPEEDS}")
+    for i, speed in enumerate(speeds):
+        if not math.isfinite(speed) or speed > PLAUSIBLE["speed"][1]:
+            table.fail(key, f"entry {i} ({shown[i]!r}) is not a speed a rotor reaches")
     if speeds[0] < 0:
         table.fail(key, f"speeds must not be negative, got {shown[0]!r}")
     for i in range(1, len(speeds)):

@@ -15,7 +15,8 @@ import numpy as np
 from turborotor.io._analysis_section import read_analysis
 from turborotor.io._bearing_section import read_bearing
 from turborotor.io._extends import load_toml, read_text
-from turborotor.io._reader import Context, ModelFileError, Table, check_speeds
+from turborotor.io._limits import MAX_BODY_ELEMENTS, MAX_SPEEDS
+from turborotor.io._reader import Context, ModelFileError, Table, check_magnitude, check_speeds
 from turborotor.io._stations import BodyIndex, station_index, station_ref
 from turborotor.model import (
     Body,
@@ -171,7 +172,7 @@ def _read_segment(
     seg: Table, materials: dict[str, Material], default: str | None
 ) -> list[ShaftElement]:
     length = seg.quantity("length", "length", sign="positive")
-    count = seg.integer("n_elements", 1, minimum=1)
+    count = seg.integer("n_elements", 1, minimum=1, maximum=MAX_BODY_ELEMENTS)
     outer = seg.quantity("outer_diameter", "length", sign="positive")
     inner = seg.quantity("inner_diameter", "length", 0.0, sign="nonnegative")
     if inner >= outer:
@@ -242,6 +243,12 @@ def _read_body(
     elements: list[ShaftElement] = []
     for seg in tab.tables("segments", required=True):
         elements += _read_segment(seg, materials, default_material)
+        if len(elements) > MAX_BODY_ELEMENTS:
+            seg.fail(
+                "n_elements",
+                f"the body has {len(elements)} elements up to here; at most "
+                f"{MAX_BODY_ELEMENTS} fit the dense eigenproblems",
+            )
     names = _station_names(tab.table("stations", None), len(elements) + 1, name)
     index = BodyIndex(n_stations=len(elements) + 1, names=names)
     disks = [_read_mass(d, name, index, inertia=True) for d in tab.tables("disks")]
@@ -249,6 +256,8 @@ def _read_body(
     body = tab.sub_error(
         None, lambda: Body(name=name, elements=tuple(elements), disks=tuple(disks), z0=z0)
     )
+    if not body.mass > 0:  # a massless body has no dynamics (and no modes to find)
+        tab.fail("segments", f"body {name!r} has no mass (every density and mass is zero)")
     return body, index
 
 
@@ -281,11 +290,26 @@ def _column(tab: Table, key: str, size: int | None) -> np.ndarray | None:
             tab.fail(key, f"without a speed column each coefficient is one number, got {value!r}")
         return np.array([float(value)])
     if not isinstance(value, list) or len(value) != size:
-        tab.fail(key, f"expected an array of {size} numbers (one per speed), got {value!r}")
+        shown = value if not isinstance(value, list) or len(value) < 20 else f"{len(value)} entries"
+        tab.fail(key, f"expected an array of {size} numbers (one per speed), got {shown}")
     for i, item in enumerate(value):
         if isinstance(item, bool) or not isinstance(item, int | float):
             tab.fail((key, i), f"entry {i} is {item!r}, expected a number")
+        if isinstance(item, int) and abs(item) > 1e300:
+            tab.fail((key, i), f"entry {i} is too large a number")
     return np.asarray(value, dtype=float)
+
+
+def _check_coefficients(tab: Table, kind: str, values: np.ndarray, scale: float) -> None:
+    """Every coefficient (SI, ``values[speed, i, j]``) within the physical range of its
+    dimension: a 1e300 N/m stiffness would overflow the eigensolver's matrices."""
+    dimension = "stiffness" if kind == "k" else "damping"
+    unit = tab.data.get(f"{dimension}_unit", "")
+    for suffix, (i, j) in _COMPONENTS.items():
+        for value in values[:, i, j]:
+            check_magnitude(
+                tab, kind + suffix, float(value), dimension, f"{value / scale:g} {unit}"
+            )
 
 
 def read_coefficients(tab: Table) -> CoefficientTable:
@@ -299,6 +323,10 @@ def read_coefficients(tab: Table) -> CoefficientTable:
     if tab.has("speed") or tab.has("speed_unit"):
         scale = _unit_factor(tab, "speed_unit", "speed")
         column = tab.array("speed")
+        if not column:
+            tab.fail("speed", "the speed column must hold at least one speed")
+        if len(column) > MAX_SPEEDS:
+            tab.fail("speed", f"{len(column)} speeds; a table may hold {MAX_SPEEDS}")
         speeds = _column(tab, "speed", len(column)) * scale
         size = speeds.size
         check_speeds(tab, "speed", speeds, column)
@@ -308,6 +336,7 @@ def read_coefficients(tab: Table) -> CoefficientTable:
             column = _column(tab, kind + suffix, size)
             if column is not None:
                 matrix[:, i, j] = column * factors[kind]
+        _check_coefficients(tab, kind, matrix, factors[kind])
     tab.finish()
     return tab.sub_error(
         None, lambda: CoefficientTable(speeds=speeds, K=values["k"], C=values["c"])
@@ -330,6 +359,7 @@ def _read_film(
     else:
         table = read_coefficients(tab.table("coefficients"))
     a, b = _ends(tab, bodies)
+    _check_film_ends(tab, kind_name, a, b, next(iter(bodies)))
     connection = Connection(
         name=name,
         kind=_FILM_KINDS[kind_name],
@@ -340,6 +370,23 @@ def _read_film(
     )
     tab.finish()
     return connection
+
+
+def _check_film_ends(
+    tab: Table, kind: str, a: StationRef, b: StationRef | None, rotor: str
+) -> None:
+    """An inner film joins the rotor (``a``) to the ring (``b``), an outer film the
+    ring (``a``) to the casing (``b = "ground"``), as the bearing analysis assumes."""
+    if kind == "inner":
+        if a.body != rotor:
+            tab.fail("a", f"an inner film joins the rotor to the ring: a must be on {rotor!r}")
+        if b is None or b.body == rotor:
+            tab.fail("b", "an inner film joins the rotor to the ring: b must be on the ring")
+    else:
+        if a.body == rotor:
+            tab.fail("a", "an outer film joins the ring to the casing: a must be on the ring")
+        if b is not None:
+            tab.fail("b", "an outer film joins the ring to the casing: b must be 'ground'")
 
 
 def _ends(tab: Table, bodies: dict[str, BodyIndex]) -> tuple[StationRef, StationRef | None]:

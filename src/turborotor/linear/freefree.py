@@ -96,11 +96,17 @@ def free_free_modes(
     if not isinstance(n_modes, int | np.integer) or n_modes < 1:
         raise ValueError(f"n_modes must be a positive integer, got {n_modes!r}")
     K, M = _planar(body, theory, shear)
+    if not np.any(np.diag(M) > 0):
+        raise ValueError(f"body {body.name!r} has no mass: it has no free-free modes")
     z = body.positions
-    lam, V = _solve(K, M, n_modes + 2)
+    n_want = n_modes + 2
+    lam, V = _solve(K, M, n_want)
     rigid = _rigid_share(V, M, z) > 0.5
-    while np.count_nonzero(~rigid) < n_modes and V.shape[1] < K.shape[0]:
-        lam, V = _solve(K, M, V.shape[1] + n_modes)
+    # ask for more until enough are elastic or all are asked for; the count asked,
+    # not the count returned, grows (a singular M returns fewer finite roots)
+    while np.count_nonzero(~rigid) < n_modes and n_want < K.shape[0]:
+        n_want = min(n_want + n_modes, K.shape[0])
+        lam, V = _solve(K, M, n_want)
         rigid = _rigid_share(V, M, z) > 0.5
     n_rigid = int(np.count_nonzero(rigid))
     lam, V = lam[~rigid][:n_modes], V[:, ~rigid][:, :n_modes]
