@@ -109,7 +109,8 @@ def _loads(text: str, path: str) -> dict[str, Any]:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         match = re.search(r"line (\d+)", str(exc))
-        line = int(match.group(1)) if match else None
+        # "at end of document": the last line
+        line = int(match.group(1)) if match else max(len(text.splitlines()), 1)
         raise ModelFileError(path, "(syntax)", f"not valid TOML: {exc}", line) from None
     except RecursionError:
         raise ModelFileError(path, "(syntax)", "nested too deeply to read", None) from None

@@ -70,7 +70,7 @@ class Context:
         if isinstance(self.lines, Locations):
             file, line = self.lines.where(path)
         else:
-            file, line = self.file, self.lines.line(path)
+            file, line = self.file, self.lines.line(path) or 1  # the top level: line 1
         return ModelFileError(file, format_path(path), problem, line)
 
 

@@ -153,14 +153,15 @@ class Locations:
         self.files = files
 
     def where(self, path: Path) -> tuple[str, int | None]:
-        """The file and line of ``path``, or of its nearest written parent."""
+        """The file and line of ``path``, or of its nearest written parent (line 1 of
+        the variant for the top level, which no line declares)."""
         path = tuple(path)
         while path:
             for file, lines in self.files:
                 if path in lines._lines:
                     return file, lines._lines[path]
             path = path[:-1]
-        return self.files[0][0], None
+        return self.files[0][0], 1
 
     def line(self, path: Path) -> int | None:
         """The line of ``path`` (in whichever file :meth:`where` names)."""
