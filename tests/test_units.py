@@ -92,3 +92,76 @@ def test_speed_conversions_keep_scalars_and_arrays():
     assert rpm_to_rad_s(60.0) == pytest.approx(2 * math.pi, rel=1e-15)
     assert rad_s_to_hz(rpm_to_rad_s(60.0)) == pytest.approx(1.0, rel=1e-15)
     assert np.allclose(rad_s_to_hz(speed), rpm / 60.0, rtol=1e-15, atol=0.0)
+
+
+# -- the own unit table against pint ----------------------------------------------
+@pytest.mark.parametrize(
+    ("unit", "dimension"),
+    [
+        ("mm", "length"),
+        ("um", "length"),
+        ("µm", "length"),
+        ("in", "length"),
+        ("g", "mass"),
+        ("lb", "mass"),
+        ("g*cm^2", "inertia"),
+        ("kg*m**2", "inertia"),
+        ("g*mm", "imbalance"),
+        ("kg/m^3", "density"),
+        ("GPa", "modulus"),
+        ("psi", "pressure"),
+        ("bar", "pressure"),
+        ("MN/m", "stiffness"),
+        ("N/um", "stiffness"),
+        ("N*s/m", "damping"),
+        ("N s/mm", "damping"),
+        ("cP", "viscosity"),
+        ("mPa*s", "viscosity"),
+        ("W/(m*K)", "conductivity"),
+        ("W/(m*degC)", "conductivity"),
+        ("J/(kg*K)", "specific_heat"),
+        ("1/K", "expansion"),
+        ("1/degC", "expansion"),
+        ("W/(m^2*K)", "heat_transfer"),
+        ("W/m^2/K", "heat_transfer"),
+        ("kW", "power"),
+        ("mm/s", "velocity"),
+        ("m/s^2", "acceleration"),
+        ("1/s", "shear_rate"),
+        ("l/min", "flow"),
+        ("ms", "time"),
+        ("min", "time"),
+        ("kHz", "frequency"),
+        ("deg", "angle"),
+        ("lbf", "force"),
+    ],
+)
+def test_unit_table_agrees_with_pint(unit, dimension):
+    # pint's definitions are the reference; 1e-15: one rounding in each of the factors
+    from turborotor.units import SI_UNITS, registry
+
+    ureg = registry()
+    expected = ureg.Quantity(3.7, unit).to(SI_UNITS[dimension]).magnitude
+    assert parse_quantity(f"3.7 {unit}", dimension) == pytest.approx(expected, rel=1e-15)
+
+
+@pytest.mark.parametrize(
+    ("text", "hz"),
+    [
+        ("59760 rpm", 996.0),  # a frequency written as a rotation rate: rev/s, not 2 pi rev/s
+        ("59.76 krpm", 996.0),
+        ("996 rps", 996.0),
+        ("6258.05256570 rad/s", 6258.05256570 / (2 * math.pi)),
+        ("996 Hz", 996.0),
+    ],
+)
+def test_frequencies_written_as_rotation_rates_are_revolutions_per_second(text, hz):
+    assert parse_quantity(text, "frequency") == pytest.approx(hz, rel=1e-14)
+
+
+def test_temperatures_and_steps():
+    assert parse_quantity("0 K", "temperature") == -273.15
+    assert parse_quantity("120 °C", "temperature") == 120.0
+    assert parse_quantity("5 degC", "temperature_difference") == 5.0
+    # degF goes to pint (not in the table's temperature spellings): 212 degF is 100 degC
+    assert parse_quantity("212 degF", "temperature") == pytest.approx(100.0, rel=1e-12)

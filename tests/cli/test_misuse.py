@@ -1,8 +1,10 @@
 """Misuse of the command line: one-line errors with exit status 2, never a traceback."""
 
+import os
 from pathlib import Path
 
 import numpy as np
+import pytest
 from click.testing import CliRunner
 
 from turborotor.cli.main import main
@@ -56,3 +58,165 @@ def test_console_flags_modes_by_the_datasets_stability_criterion(tmp_path):
     unstable = ds.attrs["unstable_modes"]
     header = "every mode stable" if unstable == 0 else f"{unstable} (speed, mode) points UNSTABLE"
     assert header in result.output
+
+
+# -- hostile model files: a located one-line error, exit status 2 ------------------
+CASE_B = ROOT / "examples" / "tc_sfrb.toml"
+
+
+def _edited(tmp_path, old, new, source=SIMPLE, name="bad.toml"):
+    """``source`` with ``old`` (which must occur) replaced by ``new``, and the edit's line."""
+    text = source.read_text()
+    assert old in text
+    path = tmp_path / name
+    path.write_text(text.replace(old, new, 1))
+    return path, text[: text.index(old)].count("\n") + 1
+
+
+def _refused(path, *, line=None, field="", problem="", command="run", source=None):
+    result = invoke(command, path, "--out", path.parent / "out")
+    assert result.exit_code == 2, result.output
+    assert "Traceback" not in result.output
+    message = result.output.strip()
+    assert len(message.splitlines()) == 1, message  # one line
+    where = f"error: {source or path}:{line if line is not None else ''}"
+    assert message.startswith(where), message
+    assert field in message
+    assert problem in message, message
+    return message
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "field", "problem"),
+    [
+        # non-finite numbers, in a TOML float and in a quantity string
+        ("kxx = [1.0,", "kxx = [nan,", "coefficient_tables.inner.kxx", "must be finite, got nan"),
+        ('stop = "220 krpm"', 'stop = "inf krpm"', "analysis.speeds.stop", "cannot read a number"),
+        ('length = "15 mm"', 'length = "1e400 mm"', "rotor.segments[0].length", "must be finite"),
+        ("poisson_ratio = 0.3", "poisson_ratio = inf", "materials.steel.poisson_ratio", "finite"),
+        # lengths no rotor has
+        ('length = "15 mm"', 'length = "1e300 mm"', "rotor.segments[0].length", "physical range"),
+        ('length = "15 mm"', 'length = "1e-300 mm"', "rotor.segments[0].length", "physical range"),
+        # coefficients that would overflow the eigensolver
+        ("cxx = 700", "cxx = 1e300", "coefficient_tables.outer.cxx", "physical range"),
+        # sizes that cannot fit in memory, refused before anything is allocated
+        ("n_elements = 9", "n_elements = 1000000000", "rotor.segments[2].n_elements", "at most"),
+        ("count = 21", "count = 1000000000000", "analysis.speeds.count", "at most"),
+        # an empty speed column
+        (
+            "speed = [20, 60, 100, 140, 180, 220]",
+            "speed = []",
+            "coefficient_tables.inner.speed",
+            "",
+        ),
+        # a film that joins the wrong bodies
+        (
+            'b = "ring:CB"',
+            'b = "rotor:0"',
+            "films[0].b",
+            "an inner film joins the rotor to the ring",
+        ),
+        (
+            'a = "ring:CB"',
+            'a = "rotor:0"',
+            "films[1].a",
+            "an outer film joins the ring to the casing",
+        ),
+        # a correct field is not called unknown because another differs only in case
+        (
+            'outer_diameter = "17.8 mm"\ninner_diameter',
+            'OUTER_DIAMETER = "17.8 mm"\ninner_diameter',
+            "ring.segments[0].OUTER_DIAMETER",
+            "unknown field 'OUTER_DIAMETER' (did you mean 'outer_diameter'?)",
+        ),
+    ],
+)
+def test_hostile_values_are_refused_with_their_line(tmp_path, old, new, field, problem):
+    path, line = _edited(tmp_path, old, new)
+    _refused(path, line=line, field=field, problem=problem)
+
+
+def test_a_temperature_below_absolute_zero_is_refused(tmp_path):
+    old = 'supply_temperature = "120 degC"'
+    path, line = _edited(tmp_path, old, 'supply_temperature = "-400 degC"', CASE_B)
+    _refused(path, line=line, field="bearing.operating.supply_temperature", problem="absolute zero")
+
+
+def test_a_massless_rotor_is_refused(tmp_path):
+    text = SIMPLE.read_text().replace('density = "7833 kg/m^3"', 'density = "7833 kg/m^3"')
+    for mass in ('"124.5 g"', '"346.7 g"'):
+        text = text.replace(f"mass = {mass}", 'mass = "0 g"')
+    text = text.replace('group = "shaft"', 'group = "shaft"\ndensity = "0 kg/m^3"')
+    for group in ("compressor overhang", "turbine overhang"):
+        text = text.replace(f'group = "{group}"', f'group = "{group}"\ndensity = "0 kg/m^3"')
+    path = tmp_path / "massless.toml"
+    path.write_text(text)
+    _refused(path, field="rotor.segments", problem="has no mass")
+
+
+@pytest.mark.parametrize("kind", ["fifo", "binary", "directory"])
+def test_a_model_file_that_is_no_text_file_is_refused(tmp_path, kind):
+    path = tmp_path / "model.toml"
+    if kind == "fifo":
+        os.mkfifo(path)  # reading it would block forever
+        _refused(path, problem="is a named pipe (FIFO), not a model file")
+    elif kind == "binary":
+        path.write_bytes(b'name = "x"\n\x89PNG\r\n\x1a\n\x00\x00')
+        _refused(path, line=2, problem="not a text file")
+    else:
+        path.mkdir()
+        result = invoke("run", path)
+        assert result.exit_code == 2
+        assert "is a directory" in result.output
+        assert "Traceback" not in result.output
+
+
+@pytest.mark.parametrize("target", ["fifo", "binary", "directory", "missing"])
+def test_an_extends_target_that_is_no_model_file_is_refused(tmp_path, target):
+    base = tmp_path / "base"
+    if target == "fifo":
+        os.mkfifo(base)
+    elif target == "binary":
+        base.write_bytes(bytes(range(256)))
+    elif target == "directory":
+        base.mkdir()
+    variant = tmp_path / "variant.toml"
+    variant.write_text('name = "v"\nextends = "base"\n')
+    _refused(variant, line=2, field="extends")
+
+
+def test_long_extends_chains_and_cycles_are_refused(tmp_path):
+    for n in range(2000):
+        (tmp_path / f"{n}.toml").write_text(f'extends = "{n + 1}.toml"\n')
+    # refused at the 16th file, where the chain grows too long
+    _refused(
+        tmp_path / "0.toml",
+        line=1,
+        field="extends",
+        problem="a chain of more than 16",
+        source=tmp_path / "15.toml",
+    )
+    (tmp_path / "a.toml").write_text('extends = "b.toml"\n')
+    (tmp_path / "b.toml").write_text('name = "b"\nextends = "a.toml"\n')
+    _refused(
+        tmp_path / "a.toml", line=2, field="extends", problem="cycle", source=tmp_path / "b.toml"
+    )
+
+
+def test_deeply_nested_toml_is_refused(tmp_path):
+    path = tmp_path / "nested.toml"
+    path.write_text(SIMPLE.read_text() + "\nx = " + "[" * 100_000 + "]" * 100_000 + "\n")
+    _refused(path, line=SIMPLE.read_text().count("\n") + 2, problem="nested deeper than 32")
+
+
+def test_an_error_inside_an_extends_base_names_the_base_and_its_line(tmp_path):
+    base, line = _edited(tmp_path, "n_elements = 9", 'n_elements = "nine"', name="base.toml")
+    variant = tmp_path / "variant.toml"
+    variant.write_text('extends = "base.toml"\nname = "variant"\n')
+    _refused(
+        variant,
+        line=line,
+        field="rotor.segments[2].n_elements",
+        problem="expected an integer",
+        source=base,
+    )

@@ -89,3 +89,14 @@ def test_timoshenko_free_free_lies_below_euler_bernoulli(models):
 def test_bad_n_modes_is_refused(models):
     with pytest.raises(ValueError, match="n_modes"):
         free_free_modes(_beam(models, 4), 0)
+
+
+def test_a_massless_shaft_between_lumped_masses_ends(models):
+    # a shaft of zero density leaves the mass matrix singular: the QZ solver returns
+    # fewer finite roots than asked for, and asking again must not loop forever
+    el = ShaftElement(length=0.01, outer_diameter=0.01, material=models.steel, density=0.0)
+    disks = (Disk(station=2, mass=0.1), Disk(station=8, mass=0.2))
+    ds = free_free_modes(Body(name="lumped", elements=(el,) * 10, disks=disks), 4)
+    assert ds.attrs["status"] != "ok"  # says how many modes it found
+    with pytest.raises(ValueError, match="has no mass"):
+        free_free_modes(Body(name="massless", elements=(el,) * 10), 4)
