@@ -220,3 +220,18 @@ def test_an_error_inside_an_extends_base_names_the_base_and_its_line(tmp_path):
         problem="expected an integer",
         source=base,
     )
+
+
+@pytest.mark.parametrize(
+    ("table", "field", "problem"),
+    [
+        ("[bearing.solver]\nfilm_theta_cells = 1000000000", "film_theta_cells", "at most 10000"),
+        ("[bearing.solver]\ninner_axial_cells = [4, 99999999, 4]", "inner_axial_cells", "at most"),
+        ("[analysis.transient]\nworkers = 100000000", "workers", "at most 1024"),
+    ],
+)
+def test_solver_sizes_that_cannot_fit_are_refused(tmp_path, table, field, problem):
+    path = tmp_path / "big.toml"
+    text = CASE_B.read_text() + "\n" + table + "\n"
+    path.write_text(text)
+    _refused(path, line=text.count("\n"), field=field, problem=problem)

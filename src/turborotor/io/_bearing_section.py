@@ -13,6 +13,7 @@ import math
 from typing import Any
 
 from turborotor.io._analysis_section import read_speeds
+from turborotor.io._limits import MAX_GRID_CELLS
 from turborotor.io._reader import Table
 from turborotor.model import Material
 from turborotor.model.bearing import (
@@ -106,7 +107,7 @@ def _read_radial(tab: Table) -> BearingGeometry:
         "inner_length": tab.quantity("inner_length", "length", sign="positive"),
         "outer_length": tab.quantity("outer_length", "length", sign="positive"),
         "specific_load": tab.quantity("specific_load", "pressure", sign="nonnegative"),
-        "inner_grooves": tab.integer("inner_grooves", 4, minimum=0),
+        "inner_grooves": tab.integer("inner_grooves", 4, minimum=0, maximum=360),
         "inner_groove_width": tab.quantity("inner_groove_width", "angle", math.radians(20.0)),
         "inner_groove_offset": tab.quantity("inner_groove_offset", "angle", math.radians(45.0)),
         "outer_groove_extent": tab.quantity("outer_groove_extent", "angle", math.radians(140.0)),
@@ -122,7 +123,7 @@ def _read_radial(tab: Table) -> BearingGeometry:
 
 def _read_thrust(tab: Table) -> ThrustGeometry:
     fields = {
-        "n_pads": tab.integer("n_pads", 4, minimum=1),
+        "n_pads": tab.integer("n_pads", 4, minimum=1, maximum=360),
         "pad_arc": tab.quantity("pad_arc", "angle", math.radians(70.0), sign="positive"),
         "taper_fraction": tab.number("taper_fraction", 0.78),
         "taper_height": tab.quantity("taper_height", "length", 40e-6, sign="nonnegative"),
@@ -194,6 +195,8 @@ def _read_settings(tab: Table | None) -> Any:
                 tab.fail(
                     key, f"expected an array of integers (land, groove span, land), got {raw!r}"
                 )
+            if any(abs(n) > MAX_GRID_CELLS for n in raw):
+                tab.fail(key, f"at most {MAX_GRID_CELLS} cells per segment, got {raw!r}")
             values[key] = tuple(raw)
             # the axial cells select the graded grids of those films
             values[key.replace("axial_cells", "grid")] = None
@@ -205,6 +208,9 @@ def _read_settings(tab: Table | None) -> Any:
             continue
         if isinstance(raw, bool) or not isinstance(raw, int | float):
             tab.fail(key, f"expected a number, got {raw!r}")
+        if isinstance(raw, int) and abs(raw) > MAX_GRID_CELLS:
+            # grid sizes, iteration counts, workers: none needs more
+            tab.fail(key, f"must be at most {MAX_GRID_CELLS}, got {raw}")
         values[key] = raw
     tab.finish()
     return tab.sub_error(None, lambda: THDSettings(**values))

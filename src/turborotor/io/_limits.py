@@ -14,9 +14,11 @@ __all__ = [
     "MAX_BODY_ELEMENTS",
     "MAX_EXTENDS_DEPTH",
     "MAX_FILE_BYTES",
+    "MAX_GRID_CELLS",
     "MAX_INTEGER",
     "MAX_NESTING",
     "MAX_SPEEDS",
+    "MAX_WORKERS",
     "PLAUSIBLE",
     "TEMPERATURE_MIN_C",
 ]
@@ -34,6 +36,11 @@ MAX_BODY_ELEMENTS = 2000
 MAX_SPEEDS = 100_000
 #: any integer field (counts, grid sizes, numbers of modes)
 MAX_INTEGER = 1_000_000
+#: integers of the THD solver settings (grid cells, iterations, workers); the
+#: defaults are 4 to 180
+MAX_GRID_CELLS = 10_000
+#: processes of a parallel sweep
+MAX_WORKERS = 1024
 
 #: absolute zero in the degrees Celsius that temperatures are kept in
 TEMPERATURE_MIN_C = -273.15

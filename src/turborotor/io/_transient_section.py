@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from turborotor.io._limits import MAX_WORKERS
 from turborotor.io._reader import Table
 from turborotor.io._stations import BodyIndex, station_ref
 from turborotor.model import (
@@ -79,12 +80,12 @@ def read_transient(
         "forces": _choice(tab, "forces", FilmForces, FilmForces.SHORT),
         "start": _choice(tab, "start", TransientStart, TransientStart.EQUILIBRIUM),
         "output_stations": outputs,
-        "reduction_modes": tab.integer("reduction_modes", None, minimum=0),
+        "reduction_modes": tab.integer("reduction_modes", None, minimum=0, maximum=1000),
         "gravity": tab.quantity("gravity", "acceleration", 9.80665, sign="nonnegative"),
         "rub_fraction": tab.number("rub_fraction", 0.05, positive=True),
         "allowed_amplitude": allowed,
         "allowed_station": station,
-        "workers": tab.integer("workers", 0, minimum=0),
+        "workers": tab.integer("workers", 0, minimum=0, maximum=MAX_WORKERS),
     }
     settings = _settings(tab, values)
     tab.finish()
