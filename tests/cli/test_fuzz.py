@@ -34,7 +34,19 @@ TIME_LIMIT = 10.0
 
 _KEY = re.compile(r"^(\s*)([A-Za-z0-9_\"'.-]+)(\s*=\s*)(.+?)\s*$")
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
-_EXTREMES = ["0", "-1", "1e300", "1e-300", "nan", "inf", "-inf", "1e400", str(10**30), "-0"]
+_EXTREMES = [
+    "0",
+    "-1",
+    "1e300",
+    "1e-300",
+    "nan",
+    "inf",
+    "-inf",
+    "1e400",
+    str(10**30),
+    str(10**400),
+    "-0",
+]
 _UNITS = ["mm", "kg", "krpm", "Hz", "rpm", "degC", "K", "N/m", "bar", "", "furlong", "m^-1"]
 _VALUES = ['"x"', "1", "1.5", "true", "[]", "{}", '["a"]', "[1, 2]", "{ a = 1 }", '"1 mm"']
 _TARGETS = ["nowhere.toml", ".", "junk.bin", "fifo", "self", "deep/0.toml"]

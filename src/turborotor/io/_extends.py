@@ -117,7 +117,8 @@ def _loads(text: str, path: str) -> dict[str, Any]:
 
 
 def _check_values(data: dict[str, Any], path: str, lines: LineMap) -> None:
-    """Refuse non-finite numbers and nesting deeper than :data:`MAX_NESTING`."""
+    """Refuse non-finite numbers, integers beyond 64 bits (TOML's range; a float of
+    them overflows) and nesting deeper than :data:`MAX_NESTING`."""
     stack: list[tuple[tuple[str | int, ...], Any]] = [((), data)]
     while stack:
         where, value = stack.pop()
@@ -135,6 +136,13 @@ def _check_values(data: dict[str, Any], path: str, lines: LineMap) -> None:
         elif isinstance(value, float) and not math.isfinite(value):
             raise ModelFileError(
                 path, format_path(where), f"must be finite, got {value!r}", lines.line(where)
+            )
+        elif isinstance(value, int) and not -(2**63) <= value < 2**63:
+            raise ModelFileError(
+                path,
+                format_path(where),
+                "an integer outside TOML's 64-bit range",
+                lines.line(where),
             )
 
 
