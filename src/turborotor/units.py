@@ -6,7 +6,10 @@ exception: they are kept in degrees Celsius inside, because every correlation of
 source (viscosity law, thermal growth from 20 degC) is written in degC and only
 differences enter the heat balances.
 
-pint is imported lazily so that ``import turborotor`` stays fast.
+The units a model file is written in are read from the program's own table
+(:mod:`turborotor.unit_table`), which needs neither pint nor numpy; pint is imported
+lazily, for the spellings the table does not know, so that ``import turborotor``
+and the refusal of a bad model file stay fast.
 """
 
 from __future__ import annotations

@@ -244,7 +244,9 @@ def check_value(
         table.fail(key, f"must not be negative, got {shown}")
 
 
-def check_magnitude(table: Table, key: str | int | Path, value: float, dimension: str, text: Any):
+def check_magnitude(
+    table: Table, key: str | int | Path, value: float, dimension: str, text: Any
+) -> None:
     """Raise at ``key`` unless ``value`` (SI) lies in the physical range of ``dimension``.
 
     Temperatures (degC) must lie above absolute zero; other non-zero magnitudes
