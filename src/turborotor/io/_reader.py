@@ -17,7 +17,15 @@ from turborotor.io._limits import MAX_INTEGER, MAX_SPEEDS, PLAUSIBLE, TEMPERATUR
 from turborotor.io._toml_lines import LineMap, Locations, Path
 from turborotor.units import UnitError, parse_quantity
 
-__all__ = ["MISSING", "Context", "ModelFileError", "Table", "check_speeds", "format_path"]
+__all__ = [
+    "MISSING",
+    "Context",
+    "ModelFileError",
+    "Table",
+    "check_magnitude",
+    "check_speeds",
+    "format_path",
+]
 
 MISSING: Any = object()
 
