@@ -235,3 +235,21 @@ def test_solver_sizes_that_cannot_fit_are_refused(tmp_path, table, field, proble
     text = CASE_B.read_text() + "\n" + table + "\n"
     path.write_text(text)
     _refused(path, line=text.count("\n"), field=field, problem=problem)
+
+
+def test_a_shaft_of_zero_density_between_its_wheels_ends(tmp_path):
+    # the mass matrix is singular (the wheels carry all the mass): the free-free
+    # solver once asked for more roots forever; now it reports the modes it finds
+    text = SIMPLE.read_text()
+    for group in ("compressor overhang", "shaft", "turbine overhang"):
+        text = text.replace(f'group = "{group}"', f'group = "{group}"\ndensity = "0 kg/m^3"')
+    path = tmp_path / "lumped.toml"
+    path.write_text(text)
+    result = invoke("modes", path, "--out", tmp_path / "out")
+    assert result.exit_code == 0, result.output
+    assert "Traceback" not in result.output
+    ds = open_dataset(tmp_path / "out" / "modes.nc")
+    # two wheels (mass and transverse inertia) on a massless shaft: 4 degrees of
+    # freedom with mass per plane, less 2 rigid-body modes, leave 2 elastic modes
+    assert ds.sizes["mode"] == 2
+    assert ds.attrs["status"] == "only 2 elastic modes in this mesh"
