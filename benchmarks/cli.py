@@ -116,9 +116,11 @@ def _refused_files(folder: Path) -> dict[str, Path]:
     return out
 
 
-def _row(label: str, times: list[float], target: float | None) -> None:
+def _row(label: str, times: list[float], target: float | None, cpu: float | None = None) -> None:
+    """One printed row; ``cpu`` defaults to the least of the last ``len(times)`` runs."""
     median, best = statistics.median(times), min(times)
-    cpu = min(CPU[-len(times) :]) if len(CPU) >= len(times) else float("nan")
+    if cpu is None:
+        cpu = min(CPU[-len(times) :]) if len(CPU) >= len(times) else float("nan")
     verdict = "" if target is None else ("  ok" if best <= target else "  OVER")
     goal = "" if target is None else f"target {target:5.1f} s"
     print(
@@ -169,6 +171,7 @@ def main() -> None:
         _short_rows(folder, env, args.reps, "warm")
         if not args.quick:
             wall = _timed(_command("thd", str(CASE_B), out=folder / "thd-warm"), env, 0)
+            wall_cpu = CPU[-1]
             done = subprocess.run(
                 [sys.executable, "-c", _COMPUTE, str(CASE_B)],
                 env=env,
@@ -178,7 +181,7 @@ def main() -> None:
             )
             compute = float(done.stdout.strip().splitlines()[-1])
             CPU.append(float("nan"))  # the sweep alone is timed inside that process
-            _row("thd tc_sfrb (warm), command", [wall], None)
+            _row("thd tc_sfrb (warm), command", [wall], None, wall_cpu)
             _row("thd tc_sfrb sweep compute from Python (warm)", [compute], None)
             ratio = wall / compute
             flag = "ok" if ratio <= THD_RATIO_TARGET else "OVER"
