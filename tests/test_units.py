@@ -165,3 +165,12 @@ def test_temperatures_and_steps():
     assert parse_quantity("5 degC", "temperature_difference") == 5.0
     # degF goes to pint (not in the table's temperature spellings): 212 degF is 100 degC
     assert parse_quantity("212 degF", "temperature") == pytest.approx(100.0, rel=1e-12)
+
+
+@pytest.mark.parametrize("unit", ["kg/m3", "cm2", "g*cm2"])
+def test_a_name_followed_by_digits_is_not_a_product_with_a_number(unit):
+    # "kg/m3" must not become kg/m * 3 (a wrong dimension, or a factor 3 off): the
+    # table leaves such spellings to pint
+    from turborotor.unit_table import parse_unit
+
+    assert parse_unit(unit) is None

@@ -235,6 +235,9 @@ class _Parser:
             divide = token[1] == "/"
             if token[1] in ("*", "/", "·", "⋅"):
                 self.take()
+            elif token[0] == "number":
+                # "m3", "cm2": not a product with a number; the caller decides
+                return None
             right = self.term()
             if right is None:
                 return None
