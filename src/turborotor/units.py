@@ -6,7 +6,10 @@ exception: they are kept in degrees Celsius inside, because every correlation of
 source (viscosity law, thermal growth from 20 degC) is written in degC and only
 differences enter the heat balances.
 
-pint is imported lazily so that ``import turborotor`` stays fast.
+The units a model file is written in are read from the program's own table
+(:mod:`turborotor.unit_table`), which needs neither pint nor numpy; pint is imported
+lazily, for the spellings the table does not know, so that ``import turborotor``
+and the refusal of a bad model file stay fast.
 """
 
 from __future__ import annotations
@@ -14,8 +17,12 @@ from __future__ import annotations
 import math
 import re
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
-import numpy as np
+from turborotor.unit_table import DIMENSIONS, parse_unit
+
+if TYPE_CHECKING:
+    import numpy as np
 
 __all__ = [
     "RAD_S_PER_RPM",
@@ -136,11 +143,15 @@ def registry():
 
 def _like(values: np.ndarray, template):
     """``values`` as a float where ``template`` was a scalar, else as an array."""
+    import numpy as np
+
     return float(values) if np.ndim(template) == 0 else values
 
 
 def rpm_to_rad_s(rpm):
     """Shaft speed in rad/s of ``rpm`` (float or array) revolutions per minute."""
+    import numpy as np
+
     return _like(np.asarray(rpm, dtype=float) * RAD_S_PER_RPM, rpm)
 
 
@@ -160,6 +171,8 @@ def rad_s_to_rpm(speed):
     >>> rad_s_to_rpm(rpm_to_rad_s(1234.56789))
     1234.56789
     """
+    import numpy as np
+
     rpm = np.asarray(speed, dtype=float) / RAD_S_PER_RPM
     rounded = np.array([float(f"{v:.{_RPM_DIGITS}g}") for v in rpm.ravel()]).reshape(rpm.shape)
     return _like(rounded, speed)
@@ -167,6 +180,8 @@ def rad_s_to_rpm(speed):
 
 def rad_s_to_hz(speed):
     """Rotation frequency in Hz (revolutions per second) of ``speed`` rad/s."""
+    import numpy as np
+
     return _like(np.asarray(speed, dtype=float) / (2.0 * math.pi), speed)
 
 
@@ -225,6 +240,9 @@ def parse_quantity(text: str | float | int, dimension: str) -> float:
         raise UnitError(
             f"{text!r} has no unit; write it with a unit, e.g. '{value:g} {_example(dimension)}'"
         )
+    known = _from_table(value, unit, dimension, text)
+    if known is not None:
+        return known
     ureg = registry()
     import pint
 
@@ -236,6 +254,9 @@ def parse_quantity(text: str | float | int, dimension: str) -> float:
                 return value
             return float(ureg.Quantity(value, unit).to(target).magnitude)
         quantity = ureg.Quantity(value, unit)
+        if dimension == "frequency" and _ROTATIONAL.search(unit):
+            # a rotation rate asked for as a frequency: revolutions per second
+            return float(quantity.to("rad/s").magnitude) / (2.0 * math.pi)
         if dimension == "speed" and not _ROTATIONAL.search(unit):
             # pint holds the radian dimensionless, so "4 kHz" would become 4,000 rad/s;
             # a shaft speed in Hz means revolutions per second.
@@ -254,6 +275,50 @@ def parse_quantity(text: str | float | int, dimension: str) -> float:
         ) from None
     except (pint.errors.PintError, AttributeError, TypeError, ValueError) as exc:
         raise UnitError(f"cannot read {text!r}: {exc}") from None
+
+
+_TEMPERATURES = {
+    "degC": (1.0, 0.0),
+    "°C": (1.0, 0.0),
+    "C": (1.0, 0.0),
+    "K": (1.0, -273.15),
+    "kelvin": (1.0, -273.15),
+}
+_TEMPERATURE_STEPS = {"degC": 1.0, "delta_degC": 1.0, "K": 1.0, "kelvin": 1.0}
+
+
+def _from_table(value: float, unit: str, dimension: str, text: str) -> float | None:
+    """``value`` of ``unit`` in the SI unit of ``dimension`` by the own unit table
+    (:mod:`turborotor.unit_table`); ``None`` where the table cannot tell (pint decides).
+
+    A shaft speed in Hz (or any per-time unit) is revolutions per second; a frequency
+    in rpm (or any angle per time) is its revolutions per second. A unit that differs
+    from the dimension only in the angle is left to pint, which holds the radian
+    dimensionless, so that what pint accepted stays accepted.
+    """
+    if dimension == "temperature":
+        if unit not in _TEMPERATURES:
+            return None
+        scale, offset = _TEMPERATURES[unit]
+        return value * scale + offset
+    if dimension == "temperature_difference":
+        return value * _TEMPERATURE_STEPS[unit] if unit in _TEMPERATURE_STEPS else None
+    parsed = parse_unit(unit)
+    if parsed is None or dimension not in DIMENSIONS:
+        return None
+    (num, den), dims = parsed
+    target, want = DIMENSIONS[dimension]
+    turns = dims[4] - want[4]
+    if dimension == "speed" and turns == -1:
+        num, turns = num * 2.0 * math.pi, 0
+    elif dimension == "frequency" and turns == 1:
+        den, turns = den * 2.0 * math.pi, 0
+    if dims[:4] != want[:4]:
+        raise UnitError(
+            f"{text!r} is not a {dimension.replace('_', ' ')} (expected a unit like "
+            f"'{_example(dimension)}')"
+        )
+    return value * num / (den * target) if turns == 0 else None
 
 
 _EXAMPLES = {

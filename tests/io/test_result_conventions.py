@@ -71,7 +71,9 @@ def test_every_file_of_a_run_has_units_and_long_names(tmp_path):
 def test_transient_spectra_and_calibration_files(tmp_path, held_thd):
     """``transient.nc``, ``spectra.nc`` (on a held THD result) and ``calibration.nc``."""
     model = tmp_path / "tc.toml"
-    model.write_text((ROOT / "examples" / "tc_sfrb.toml").read_text() + SHORT_TRANSIENT)
+    example = (ROOT / "examples" / "tc_sfrb.toml").read_text()
+    # the example less its own [analysis.transient] (its last section)
+    model.write_text(example[: example.index("\n[analysis.transient]")] + SHORT_TRANSIENT)
     thd = tmp_path / "thd.nc"
     held_thd(load_model(model), [30e3, 240e3]).to_netcdf(thd)
     out = tmp_path / "out"

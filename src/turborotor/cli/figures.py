@@ -118,34 +118,16 @@ def _bearing_stations(result: StageResult) -> dict[str, float]:
 
 
 def station_names(model) -> dict[tuple[str, int], str]:
-    """The model file's station names, ``{(body, station): label}`` (``[rotor.stations]``,
-    ``[ring.stations]``; ring names prefixed with the ring's name).
-
-    The model keeps no station names, so they are read again from its file (with
-    its ``extends`` chain); none where the file cannot be read.
-    """
-    from turborotor.io import ModelFileError
-    from turborotor.io._extends import load_toml
-
-    source = model.source
-    if source is None:
-        return {}
-    # the kept text is the file's followed by its bases' (each headed "# ---- extends")
-    text = source.text.split("\n# ---- extends ", 1)[0]
-    try:
-        data, _ = load_toml(text, source.path)
-    except ModelFileError:  # a variant whose base has moved since: stations by number
-        return {}
+    """The model's station names, ``{(body, station): label}`` (``[rotor.stations]``,
+    ``[ring.stations]``; ring names prefixed with the ring's name)."""
     out: dict[tuple[str, int], str] = {}
     system = model.system
-    for key, body in (("rotor", system.rotor), ("ring", system.ring)):
-        table = data.get(key, {})
-        if body is None or not isinstance(table, dict):
+    for body in (system.rotor, system.ring):
+        if body is None:
             continue
         prefix = "" if body is system.rotor else f"{body.name} "
-        for name, station in (table.get("stations") or {}).items():
-            if isinstance(station, int):
-                out.setdefault((body.name, station), f"{prefix}{name}")
+        for name, station in body.station_names:
+            out.setdefault((body.name, station), f"{prefix}{name}")
     return out
 
 

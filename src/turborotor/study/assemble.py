@@ -53,7 +53,7 @@ def field_coordinate(field: str) -> str:
 def _written_values(study: Study, field: str) -> list:
     from pathlib import Path
 
-    base_data, _ = load_toml(Path(study.base).read_text(encoding="utf-8"), study.base)
+    base_data = load_toml(Path(study.base).read_text(encoding="utf-8"), study.base).data
     base_value = lookup(base_data, parse_path(field))
     return [dict(case.changes).get(field, base_value) for case in study.cases]
 

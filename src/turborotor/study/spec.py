@@ -216,7 +216,7 @@ class _Builder:
         except OSError as exc:
             reader.fail((), "base", f"cannot read the base model file {base_path}: {exc}")
         try:
-            self.base_data, _ = load_toml(text, str(base_path))
+            self.base_data = load_toml(text, str(base_path)).data
         except ModelFileError as exc:
             reader.fail((), "base", f"the base model file is not valid: {exc}")
         study = Path(reader.path)
