@@ -42,8 +42,8 @@ __all__ = [
     "study_figures",
 ]
 
-#: above this many variants the line figures draw the others thin and grey
-_MANY = 12
+#: above this many variants (a Monte Carlo set) the line figures draw them thin and grey
+_MANY = 20
 
 
 def _variants(ds: xr.Dataset, skip_group: str | None = None) -> list[str]:
@@ -59,7 +59,9 @@ def _style(name: str, k: int, n: int) -> dict:
         return {"color": "black", "lw": 2.0, "zorder": 5, "label": name}
     if n > _MANY:
         return {"color": "0.6", "lw": 0.7, "label": None}
-    return {"color": f"C{k % 10}", "lw": 1.2, "label": name}
+    from matplotlib import colormaps
+
+    return {"color": colormaps["tab20"](k % 20), "lw": 1.2, "label": name}
 
 
 def _lines(ax, ds: xr.Dataset, var: str, dim: str, scale: float = 1.0, names=None) -> None:
