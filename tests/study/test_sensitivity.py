@@ -50,3 +50,35 @@ def test_missing_outputs_are_left_out_and_too_few_samples_give_nan():
     assert np.isnan(rho[1, 0])
     assert np.isnan(low[1, 0])
     assert np.isnan(high[1, 0])
+
+
+def test_a_tied_field_is_one_input_of_the_monte_carlo_sensitivities():
+    import xarray as xr
+
+    from turborotor.study.assemble import _sensitivities
+    from turborotor.study.spec import Study
+
+    rng = np.random.default_rng(3)
+    bore = rng.uniform(6.012, 6.018, 12)
+    temp = rng.uniform(110, 130, 12)
+    names = ["base"] + [f"mc_{k:03d}" for k in range(11)]
+    ds = xr.Dataset(
+        {"summary_value": (("variant", "metric"), np.column_stack([bore, -temp]))},
+        coords={
+            "variant": names,
+            "group": ("variant", ["base"] + ["mc"] * 11),
+            "metric": ["a", "b"],
+            "field__bearing.ring_bore": ("variant", bore),
+            "field__ring.segments.0.inner_diameter": ("variant", bore),  # same_as the bore
+            "field__bearing.operating.supply_temperature": ("variant", temp),
+        },
+    )
+    study = Study(name="s", description="", path="s.toml", text="", base="b.toml", stages=(),
+                  cases=(), monte_carlo="mc", seed=1)  # fmt: skip
+    out = _sensitivities(study, ds)
+    assert list(out["input"].values) == [
+        "field__bearing.ring_bore",
+        "field__bearing.operating.supply_temperature",
+    ]
+    assert out["sensitivity"].values[0, 0] == pytest.approx(1.0)
+    assert out["sensitivity"].values[1, 1] == pytest.approx(-1.0)

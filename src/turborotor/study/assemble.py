@@ -130,6 +130,12 @@ def _sensitivities(study: Study, ds: xr.Dataset) -> xr.Dataset:
         and ds[c].dtype.kind == "f"
         and np.unique(ds[c].values[pick]).size > 1
     ]
+    # a field tied to a sampled one (same_as) is that input, not another
+    distinct = []
+    for c in inputs:
+        if not any(np.array_equal(ds[c].values[pick], ds[d].values[pick]) for d in distinct):
+            distinct.append(c)
+    inputs = distinct
     if not inputs or pick.sum() < 4:
         return ds
     x = np.stack([ds[c].values[pick] for c in inputs], axis=1)
