@@ -43,10 +43,11 @@ section { margin-top: 1.5em; padding: 0.5em 1.2em 1em 1.2em; background: #fff;
   border: 1px solid #dde; border-radius: 6px; }
 section h2 { color: #23395d; border-bottom: 2px solid #23395d; padding-bottom: 0.2em; }
 section.absent h2 { color: #888; border-color: #bbb; }
-figure { display: inline-block; vertical-align: top; margin: 0.5em 1em 1em 0; }
+figure { display: inline-block; vertical-align: top; margin: 0.5em 1em 1em 0;
+  max-width: calc(50% - 1.2em); }
 figure img { max-width: 100%; height: auto; border: 1px solid #eee; }
 figcaption { font-size: 0.85em; color: #555; max-width: 60em; }
-figure.interactive { display: block; }
+figure.interactive { display: block; max-width: none; }
 table { border-collapse: collapse; margin: 0.5em 0 1em 0; font-size: 0.85em; }
 th, td { border: 1px solid #ccd; padding: 0.2em 0.6em; text-align: right; }
 th { background: #eef1f7; }
