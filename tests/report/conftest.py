@@ -1,8 +1,9 @@
 """The report tests' inputs: a small results folder, and headless chromium to open pages.
 
-Chromium is driven over the DevTools protocol. The protocol runs over chromium's ``--remote-debugging-pipe`` (JSON messages ended
-by a NUL byte, commands on the child's fd 3, answers and events on its fd 4), so no
-port is opened and nothing beyond the standard library is needed.
+Chromium is driven over the DevTools protocol, on chromium's
+``--remote-debugging-pipe`` (JSON messages ended by a NUL byte, commands on the
+child's fd 3, answers and events on its fd 4), so no port is opened and nothing
+beyond the standard library is needed.
 """
 
 from __future__ import annotations
@@ -88,8 +89,13 @@ class _Pipe:
                     self.messages.put(json.loads(message))
         self.messages.put(None)
 
-    def call(self, method: str, params: dict | None = None, session: str | None = None,
-             timeout: float = 60.0) -> dict:  # fmt: skip
+    def call(
+        self,
+        method: str,
+        params: dict | None = None,
+        session: str | None = None,
+        timeout: float = 60.0,
+    ) -> dict:
         self.next_id += 1
         message = {"id": self.next_id, "method": method, "params": params or {}}
         if session is not None:
@@ -156,8 +162,9 @@ def _record(events: list[dict], load: PageLoad) -> None:
             load.exceptions.append(details.get("exception", {}).get("description", details["text"]))
         elif method == "Log.entryAdded":
             entry = params["entry"]
-            load.log.append({"level": entry["level"], "text": entry["text"],
-                             "url": entry.get("url", "")})  # fmt: skip
+            load.log.append(
+                {"level": entry["level"], "text": entry["text"], "url": entry.get("url", "")}
+            )
         elif method == "Network.requestWillBeSent":
             load.requests.append(params["request"]["url"])
 
@@ -182,14 +189,27 @@ def open_page(
             pipe.call("Page.navigate", {"url": page.resolve().as_uri()}, session=session)
             pipe.wait_for("Page.loadEventFired")
             time.sleep(settle)
-            value = pipe.call("Runtime.evaluate", {"expression": script, "returnByValue": True,
-                                                   "awaitPromise": True}, session=session)  # fmt: skip
+            value = pipe.call(
+                "Runtime.evaluate",
+                {"expression": script, "returnByValue": True, "awaitPromise": True},
+                session=session,
+            )
             metrics = pipe.call("Page.getLayoutMetrics", session=session)["cssContentSize"]
-            shot = pipe.call("Page.captureScreenshot", {
-                "format": "png", "captureBeyondViewport": True,
-                "clip": {"x": 0, "y": 0, "width": metrics["width"],
-                         "height": min(metrics["height"], 16000), "scale": 1},
-            }, session=session)  # fmt: skip
+            shot = pipe.call(
+                "Page.captureScreenshot",
+                {
+                    "format": "png",
+                    "captureBeyondViewport": True,
+                    "clip": {
+                        "x": 0,
+                        "y": 0,
+                        "width": metrics["width"],
+                        "height": min(metrics["height"], 16000),
+                        "scale": 1,
+                    },
+                },
+                session=session,
+            )
             screenshot.write_bytes(base64.b64decode(shot["data"]))
             load = PageLoad(screenshot=screenshot)
             load.checks = value.get("result", {}).get("value", {})
@@ -258,9 +278,14 @@ def synthetic_transient(nodes: list[tuple[str, int]]) -> xr.Dataset:
             "direction": ["x", "y"],
             "film": films,
         },
-        attrs={"analysis": "transient", "method": "synthetic", "rtol": 3e-4,
-               "forces": "short", "duration_s": DURATION},
-    )  # fmt: skip
+        attrs={
+            "analysis": "transient",
+            "method": "synthetic",
+            "rtol": 3e-4,
+            "forces": "short",
+            "duration_s": DURATION,
+        },
+    )
 
 
 def synthetic_study(variants: int = 3) -> xr.Dataset:
@@ -271,10 +296,16 @@ def synthetic_study(variants: int = 3) -> xr.Dataset:
     return xr.Dataset(
         {
             "first_forward_frequency": ("variant", 100 + 10 * np.arange(variants), {"units": "Hz"}),
-            "drag_power": (("variant", "speed", "bearing"),
-                           rng.uniform(5, 50, (variants, rpm.size, 2)), {"units": "W"}),
-            "total_motion": (("variant", "speed"), rng.uniform(2e-6, 8e-6, (variants, rpm.size)),
-                             {"units": "m"}),
+            "drag_power": (
+                ("variant", "speed", "bearing"),
+                rng.uniform(5, 50, (variants, rpm.size, 2)),
+                {"units": "W"},
+            ),
+            "total_motion": (
+                ("variant", "speed"),
+                rng.uniform(2e-6, 8e-6, (variants, rpm.size)),
+                {"units": "m"},
+            ),
         },
         coords={
             "variant": [f"inner clearance {c * 1e6:g} um" for c in clearance],
@@ -283,7 +314,7 @@ def synthetic_study(variants: int = 3) -> xr.Dataset:
             "bearing": ["TB", "CB"],
         },
         attrs={"base_variant": "inner clearance 7.5 um"},
-    )  # fmt: skip
+    )
 
 
 @pytest.fixture(scope="session")
@@ -306,8 +337,9 @@ def results_folder(tmp_path_factory) -> Path:
     for stage, ds in run(model, ["free_free", "campbell", "unbalance", "balance"]).items():
         save_dataset(ds, folder / f"{names.get(stage, stage)}.nc", model)
     system, oil, conditions = case_a()
-    save_dataset(thd_sweep(system, oil, conditions, rpm_to_rad_s(np.array([60e3, 240e3]))),
-                 folder / "thd.nc")  # fmt: skip
+    save_dataset(
+        thd_sweep(system, oil, conditions, rpm_to_rad_s(np.array([60e3, 240e3]))), folder / "thd.nc"
+    )
     transient = synthetic_transient([("rotor", 0), ("rotor", 20)])
     modes = forward_mode_frequencies(model, transient["speed_rad_s"].values, n_modes=4)
     save_dataset(transient, folder / "transient.nc", model)

@@ -12,14 +12,31 @@ SECTIONS = ["model", "thd", "campbell", "unbalance", "transient", "study"]
 
 #: the figures of the results folder of conftest.results_folder
 FIGURES = [
-    "model", "modes",
-    "thd_flows", "thd_drag_powers", "thd_heat_flows", "thd_temperatures",
-    "thd_exit_temperatures", "thd_energy_flow", "thd_inner_film", "thd_outer_film",
-    "thd_ring_temperature", "thd_thrust_pressure", "thd_thrust_c_min",
-    "campbell", "mode_shapes", "unbalance", "deflected_shapes",
-    "waterfall", "transient_total_motion", "transient_components", "transient_ssv_ratio",
-    "transient_waterfall", "study_drag_power", "study_total_motion",
-]  # fmt: skip
+    "model",
+    "modes",
+    "thd_flows",
+    "thd_drag_powers",
+    "thd_heat_flows",
+    "thd_temperatures",
+    "thd_exit_temperatures",
+    "thd_energy_flow",
+    "thd_inner_film",
+    "thd_outer_film",
+    "thd_ring_temperature",
+    "thd_thrust_pressure",
+    "thd_thrust_c_min",
+    "campbell",
+    "mode_shapes",
+    "unbalance",
+    "deflected_shapes",
+    "waterfall",
+    "transient_total_motion",
+    "transient_components",
+    "transient_ssv_ratio",
+    "transient_waterfall",
+    "study_drag_power",
+    "study_total_motion",
+]
 
 #: what the page reports of itself once drawn: its sections, and each figure with
 #: whether it is drawn (an image decoded to a size, or a plotly plot with its SVG)
