@@ -355,3 +355,11 @@ def open_in_chromium():
     if executable is None:
         pytest.skip("chromium is not installed (.ci/run installs Debian's chromium)")
     return lambda page, script, screenshot: open_page(executable, page, script, screenshot)
+
+
+@pytest.fixture(scope="session")
+def report_page(results_folder, tmp_path_factory) -> Path:
+    """The report of :func:`results_folder` (its figures drawn from the Datasets)."""
+    from turborotor.report import write_report
+
+    return write_report(results_folder, tmp_path_factory.mktemp("report") / "report.html")

@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import json
 
-from turborotor.report import write_report
-
 #: the sections of a run with every stage, and of a study
 SECTIONS = ["model", "thd", "campbell", "unbalance", "transient", "study"]
 
@@ -59,9 +57,9 @@ PAGE_SCRIPT = """(() => {
 
 
 def test_the_report_opens_offline_with_every_section_and_figure(
-    results_folder, open_in_chromium, tmp_path
+    report_page, open_in_chromium, tmp_path
 ):
-    page = write_report(results_folder, tmp_path / "report.html")
+    page = report_page
     screenshot = tmp_path / "report.png"
     load = open_in_chromium(page, PAGE_SCRIPT, screenshot)
     print(f"screenshot of the report: {screenshot}")

@@ -286,18 +286,32 @@ def transient(
 @model_argument
 @out_option
 @unconverged_option
-def run(model: str, out: Path, allow_unconverged: bool) -> None:
+@click.option("--no-report", "no_report", is_flag=True, help="Do not write DIR/report.html.")
+def run(model: str, out: Path, allow_unconverged: bool, no_report: bool) -> None:
     """Every analysis the model file asks for, in order.
 
     Free-free modes always; the bearing THD analysis where the file has a
     [bearing] section (its computed film coefficients replace the file's tables in
     the rotor analyses); then, where the file has their [analysis] section,
     calibration (whose tuned rotor the later analyses use), Campbell diagram,
-    imbalance response and balance quality.
+    imbalance response and balance quality; then DIR/report.html (`turborotor report`).
     """
     loaded = _load(model)
     click.echo(f"model {loaded.name!r} from {model}")
     _run_stages(loaded, out, None, allow_unconverged=allow_unconverged)
+    if not no_report:
+        from turborotor.cli.report import write_run_report
+
+        write_run_report(out)
+
+
+def _add_report_command() -> None:
+    from turborotor.cli.report import report
+
+    main.add_command(report)
+
+
+_add_report_command()
 
 
 if __name__ == "__main__":
