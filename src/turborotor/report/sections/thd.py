@@ -31,15 +31,21 @@ _FIGURES = (
 )
 
 
-def _value(ds: xr.Dataset, name: str, s: int, b: int, scale: float = 1.0) -> float:
-    return float(ds[name].isel(speed=s, bearing=b)) * scale if name in ds else float("nan")
+def _per_bearing(ds: xr.Dataset, name: str, scale: float = 1.0) -> np.ndarray:
+    """``name`` on (speed, bearing), read once (NaN where the result lacks it)."""
+    if name not in ds:
+        return np.full((ds.sizes["speed"], ds.sizes["bearing"]), np.nan)
+    return np.asarray(ds[name].transpose("speed", "bearing").values, dtype=float) * scale
 
 
-def _min_film(ds: xr.Dataset, film: str, s: int, b: int) -> float:
+def _min_film(ds: xr.Dataset, film: str) -> np.ndarray:
+    """Least film thickness of each (speed, bearing) film map, um."""
     name = f"{film}_film_thickness_map"
     if name not in ds:
-        return float("nan")
-    return float(np.nanmin(ds[name].isel(speed=s, bearing=b).values)) * _UM
+        return _per_bearing(ds, name)
+    film_map = ds[name]
+    cells = [d for d in film_map.dims if d not in ("speed", "bearing")]
+    return np.asarray(film_map.min(cells).transpose("speed", "bearing").values) * _UM
 
 
 _HEADER = [
@@ -62,34 +68,36 @@ _HEADER = [
 _DIGITS = [1, 0, 4, 4, 4, 4, 2, 2, 2, 2, 3, 3, 3, 1, 0]
 
 
+#: the table's number columns after the ring speed ratio: (variable, scale)
+_COLUMNS = (
+    ("flow_inner", _L_PER_MIN),
+    ("flow_outer", _L_PER_MIN),
+    ("flow_thrust", _L_PER_MIN),
+    ("drag_power_inner", 1.0),
+    ("drag_power_outer", 1.0),
+    ("drag_power_thrust", 1.0),
+    ("heat_carried_by_oil", 1.0),
+)
+
+
 def _rows(ds: xr.Dataset) -> list[tuple]:
     krpm = rad_s_to_rpm(np.asarray(ds["speed_rad_s"].values, dtype=float)) / 1e3
     ratio = (
         ds["ring_speed_ratio"].values if "ring_speed_ratio" in ds else np.full(krpm.size, np.nan)
     )
     converged = ds["converged"].values if "converged" in ds else np.ones(krpm.size)
+    columns = [_per_bearing(ds, name, scale) for name, scale in _COLUMNS]
+    columns += [
+        _min_film(ds, "inner"),
+        _min_film(ds, "outer"),
+        _per_bearing(ds, "thrust_c_min", _UM),
+        _per_bearing(ds, "inner_temperature_max"),
+    ]
     rows = []
     for s, speed in enumerate(krpm):
         for b, name in enumerate(ds["bearing"].values):
-            rows.append(
-                (
-                    float(speed),
-                    str(name),
-                    float(ratio[s]),
-                    _value(ds, "flow_inner", s, b, _L_PER_MIN),
-                    _value(ds, "flow_outer", s, b, _L_PER_MIN),
-                    _value(ds, "flow_thrust", s, b, _L_PER_MIN),
-                    _value(ds, "drag_power_inner", s, b),
-                    _value(ds, "drag_power_outer", s, b),
-                    _value(ds, "drag_power_thrust", s, b),
-                    _value(ds, "heat_carried_by_oil", s, b),
-                    _min_film(ds, "inner", s, b),
-                    _min_film(ds, "outer", s, b),
-                    _value(ds, "thrust_c_min", s, b, _UM),
-                    _value(ds, "inner_temperature_max", s, b),
-                    bool(converged[s]),
-                )
-            )
+            cells = [float(c[s, b]) for c in columns]
+            rows.append((float(speed), str(name), float(ratio[s]), *cells, bool(converged[s])))
     return rows
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from turborotor.report.html import Section, interactive_figure, note, table
+from turborotor.report.html import Section, figure_from_png, interactive_figure, note, table
 from turborotor.report.interactive import waterfall_figure
 from turborotor.report.results import Results
 from turborotor.report.sections._figure import NOT_RUN, static_figure
@@ -24,27 +24,26 @@ def _krpm(ds: xr.Dataset) -> np.ndarray:
 
 def _components(spectra: xr.Dataset, node: int) -> str:
     one = spectra.isel(node=node).sel(direction="y")
-    rows = []
-    for s, krpm in enumerate(_krpm(spectra)):
-        row = one.isel(speed=s)
-        rub = bool(spectra["rub"].isel(speed=s).any()) if "rub" in spectra else False
-        h_min = (
-            float(spectra["min_film"].isel(speed=s).min()) * _UM
-            if "min_film" in spectra
-            else float("nan")
-        )
-        rows.append(
-            (
-                float(krpm),
-                float(row["total_motion"]) * _UM,
-                float(row["amp_1x"]) * _UM,
-                float(row["amp_ssv"]) * _UM,
-                float(row["freq_ssv"]),
-                float(row["whirl_ratio"]),
-                h_min,
-                rub,
-            )
-        )
+    names = ("total_motion", "amp_1x", "amp_ssv", "freq_ssv", "whirl_ratio")
+    scales = (_UM, _UM, _UM, 1.0, 1.0)
+    columns = [
+        np.asarray(one[n].values, dtype=float) * k for n, k in zip(names, scales, strict=True)
+    ]
+    n = spectra.sizes["speed"]
+    if "min_film" in spectra:
+        film = spectra["min_film"]
+        h_min = np.asarray(film.min([d for d in film.dims if d != "speed"]).values) * _UM
+    else:
+        h_min = np.full(n, np.nan)
+    rub = (
+        spectra["rub"].any([d for d in spectra["rub"].dims if d != "speed"]).values
+        if "rub" in spectra
+        else np.zeros(n, dtype=bool)
+    )
+    rows = [
+        (float(krpm), *(float(c[s]) for c in columns), float(h_min[s]), bool(rub[s]))
+        for s, krpm in enumerate(_krpm(spectra))
+    ]
     label = f"{spectra['body'].values[node]} {int(spectra['station'].values[node])}"
     return table(
         [
@@ -137,8 +136,6 @@ def _figures(results: Results, spectra: xr.Dataset) -> list[str]:
     ]
     orbits = results.png("transient_orbits", "transient")
     if orbits is not None:
-        from turborotor.report.html import figure_from_png
-
         out.append(figure_from_png(orbits, "transient_orbits", "Orbits about the mean"))
     return out
 
