@@ -42,6 +42,13 @@ def _label(values) -> list[str]:
     return [str(v) for v in np.asarray(values).tolist()]
 
 
+def _value(value) -> str:
+    """A changed field's value as written: numbers to 6 significant digits."""
+    if isinstance(value, np.number | float | int) and not isinstance(value, bool | np.bool_):
+        return f"{float(value):.6g}"
+    return str(value)
+
+
 def _units(var: xr.DataArray) -> str:
     units = var.attrs.get("units", "")
     return f", {units}" if units and units != "1" else ""
@@ -59,10 +66,11 @@ def variants_table(study: xr.Dataset) -> list[str]:
     """The variants and the model fields each one changes."""
     fields = [name for name, c in study.coords.items() if c.dims == (VARIANT,) and name != VARIANT]
     rows = [
-        (name, *(_label([study[f].values[k]])[0] for f in fields))
+        (name, *(_value(study[f].values[k]) for f in fields))
         for k, name in enumerate(_label(study[VARIANT].values))
     ]
-    return [table(["variant", *fields], rows, caption=f"{len(rows)} variants", name="variants")]
+    header = ["variant", *(f"{f}{_units(study[f])}" for f in fields)]
+    return [table(header, rows, caption=f"{len(rows)} variants", name="variants")]
 
 
 @study_view
