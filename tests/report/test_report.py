@@ -26,7 +26,11 @@ def _campbell(rpm, f, zeta, whirl) -> xr.Dataset:
             "damping_ratio": (("speed", "mode"), zeta),
             "whirl": (("speed", "mode"), whirl),
         },
-        coords={"speed": rpm, "speed_rad_s": ("speed", rpm_to_rad_s(rpm))},
+        coords={
+            "speed": rpm,
+            "speed_rad_s": ("speed", rpm_to_rad_s(rpm)),
+            "mode": np.arange(1, f.shape[1] + 1),  # modes are numbered from 1
+        },
     )
 
 

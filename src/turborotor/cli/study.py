@@ -87,15 +87,21 @@ def summary_lines(ds) -> list[str]:
     is_flag=True,
     help="Let the rotor analyses use the last iterates of THD speeds that did not converge.",
 )
+@click.option("--no-report", "no_report", is_flag=True, help="Do not write DIR/report.html.")
 def study(
-    study_file: str, out: Path, scheduler: str | None, workers: int | None, allow_unconverged: bool
+    study_file: str,
+    out: Path,
+    scheduler: str | None,
+    workers: int | None,
+    allow_unconverged: bool,
+    no_report: bool,
 ) -> None:
     """A parametric study: every case of STUDY, saved in DIR as it finishes.
 
     DIR/cases/ keeps each finished case (results, the exact model it ran, the
     program version); run again, the study resumes from what is there. At the end:
-    DIR/study.nc (all cases on the dim 'variant'), DIR/study_*.png and a table of
-    changes against the base.
+    DIR/study.nc (all cases on the dim 'variant'), DIR/study_*.png, a table of
+    changes against the base and DIR/report.html (`turborotor report`).
     """
     from turborotor.store import StoreError
     from turborotor.study import StudyError, load_study, run_study
@@ -133,5 +139,9 @@ def study(
     click.echo(f"  wrote {out / 'study.nc'}")
     for line in summary_lines(result.dataset):
         click.echo(line)
+    if not no_report:
+        from turborotor.cli.report import write_run_report
+
+        write_run_report(out)
     if result.lost:
         sys.exit(1)

@@ -94,8 +94,9 @@ def critical_speeds(
     ----------
     ds : xarray.Dataset
         A tracked Campbell diagram (:func:`~turborotor.linear.track_modes`):
-        ``natural_frequency`` (Hz), ``damping_ratio``, ``whirl``, ``shape`` on
-        (speed, mode) and the coordinate ``speed_rad_s``.
+        ``natural_frequency`` (Hz), ``damping_ratio``, ``whirl`` and (optional)
+        ``shape`` on (speed, mode), the coordinates ``speed_rad_s`` and ``mode``
+        (the modes' numbers).
     orders : sequence of float
         Multiples of the shaft speed (1: synchronous, the imbalance excitation).
     operating_range : (float, float), optional
@@ -106,7 +107,7 @@ def critical_speeds(
     xarray.Dataset
         On the dimension ``critical`` (sorted by speed): ``critical_speed``
         (rad/s, with ``critical_speed_rpm``), ``critical_frequency`` (Hz),
-        ``critical_mode`` (the tracked mode's number, the ``mode`` coordinate), ``critical_order``,
+        ``critical_mode`` (the tracked mode's number), ``critical_order``,
         ``critical_whirl``, ``critical_shape``, ``critical_damping_ratio``,
         ``amplification_factor`` (1 / 2 zeta; inf where zeta <= 0) and
         ``separation_margin`` (%). ``attrs`` hold the operating range.
@@ -115,7 +116,10 @@ def critical_speeds(
     freq = np.asarray(ds["natural_frequency"].transpose("speed", "mode").values, dtype=float)
     zeta = np.asarray(ds["damping_ratio"].transpose("speed", "mode").values, dtype=float)
     whirl = np.asarray(ds["whirl"].transpose("speed", "mode").values)
-    shape = np.asarray(ds["shape"].transpose("speed", "mode").values).astype(str)
+    if "shape" in ds:
+        shape = np.asarray(ds["shape"].transpose("speed", "mode").values).astype(str)
+    else:
+        shape = np.full(freq.shape, "")
     number = np.asarray(ds["mode"].values)
     rows = []
     for order in orders:

@@ -93,6 +93,9 @@ def _model(datasets: dict, problems: list[str]) -> Turbocharger | None:
         text = ds.attrs.get("model_file")
         if not text:
             continue
+        # the stored text is the file's followed by its extends bases' (each headed
+        # "# ---- extends"); the file's own text reads them again from its path
+        text = text.split("\n# ---- extends ", 1)[0]
         try:
             return parse_model(text, path=str(ds.attrs.get("model_path", name)))
         except (ModelFileError, ValueError, TypeError) as exc:

@@ -26,6 +26,7 @@ def _critical_table(critical: xr.Dataset) -> str:
             _WHIRL.get(int(c["whirl"]), "?"),
             float(c["damping_ratio"]),
             float(c["amplification"]),
+            float(c["separation_margin"]) if "separation_margin" in c else float("nan"),
         )
         for c in (critical.isel(crossing=k) for k in range(critical.sizes["crossing"]))
     ]
@@ -39,12 +40,14 @@ def _critical_table(critical: xr.Dataset) -> str:
             "whirl",
             "damping ratio",
             "amplification 1/(2ζ)",
+            "separation margin, %",
         ],
         rows,
-        digits=[2, 1, 0, 0, 4, 2],
+        digits=[2, 1, 0, 0, 4, 2, 1],
         name="critical_speeds",
         caption="Critical speeds: modes crossing the 1X line (backward modes are hardly "
-        "excited by imbalance)",
+        "excited by imbalance); separation margin as in API 684 against the computed "
+        "speed range (negative inside it)",
     )
 
 
