@@ -9,8 +9,11 @@ from pathlib import Path
 
 __version__ = "0.1.0"
 
-#: compiled-code folders of other source versions kept beside the current one
-_KEEP_OTHER_CACHES = 2
+#: compiled-code folders of other source versions (other checkouts, earlier
+#: versions) kept beside the current one: the most recently used ones, and only
+#: those used within the last ``_KEEP_DAYS`` days
+_KEEP_OTHER_CACHES = 12
+_KEEP_DAYS = 14
 
 
 def _source_digest(package: Path) -> str:
@@ -29,8 +32,8 @@ def _numba_cache_folder() -> None:
     numba checks a cached function against its own source file only: a change in a
     kernel it calls from another file would load stale machine code. Keying the
     folder by a hash of every source file rules that out, and a user folder works
-    where the package folder is read-only (a system install). The folders of older
-    sources are pruned, the newest few kept.
+    where the package folder is read-only (a system install). The folders of other
+    sources are pruned: those unused for two weeks, and all but the newest few.
     """
     if "NUMBA_CACHE_DIR" in os.environ:
         return
@@ -44,9 +47,12 @@ def _numba_cache_folder() -> None:
         others = sorted(
             (p for p in root.iterdir() if p.is_dir() and p != folder),
             key=lambda p: p.stat().st_mtime,
+            reverse=True,
         )
-        for old in others[:-_KEEP_OTHER_CACHES] if _KEEP_OTHER_CACHES else others:
-            shutil.rmtree(old, ignore_errors=True)
+        oldest = folder.stat().st_mtime - _KEEP_DAYS * 86400.0
+        for rank, other in enumerate(others):
+            if rank >= _KEEP_OTHER_CACHES or other.stat().st_mtime < oldest:
+                shutil.rmtree(other, ignore_errors=True)
     except OSError:
         return  # no writable cache folder: numba compiles in memory
     os.environ["NUMBA_CACHE_DIR"] = str(folder)

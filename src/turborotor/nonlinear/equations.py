@@ -43,7 +43,7 @@ def _evaluate_films(s, y, want_jac):
     status = 0
     offset, nnz, cols, rows = s.film_offset, s.film_nnz, s.film_cols, s.film_rows
     ratio, spin, params, tier = s.film_ratio, s.film_spin, s.film_params, s.film_tier
-    loads, jac = s.film_out, s.film_jac
+    loads, jac, data = s.film_out, s.film_jac, s.film_data
     for f in range(tier.shape[0]):
         ex = offset[f, 0]
         ey = offset[f, 1]
@@ -63,7 +63,9 @@ def _evaluate_films(s, y, want_jac):
             wj += y[2 * n + spin[f, 0]]
         if spin[f, 1] >= 0:
             wb += y[2 * n + spin[f, 1]]
-        st = film_loads(tier[f], params[f], ex, ey, vx, vy, wj, wb, loads[f], jac[f], want_jac)
+        st = film_loads(
+            tier[f], params[f], data, f, ex, ey, vx, vy, wj, wb, loads[f], jac[f], want_jac
+        )
         if st != 0 and status == 0:
             status = st
     return status

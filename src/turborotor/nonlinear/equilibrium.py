@@ -15,6 +15,7 @@ import dataclasses
 import numpy as np
 
 from turborotor.nonlinear.equations import derivative, jacobian
+from turborotor.nonlinear.films import commit_films
 from turborotor.nonlinear.system import TransientSystem
 
 __all__ = ["EquilibriumError", "state_matrix", "static_equilibrium"]
@@ -27,6 +28,7 @@ class EquilibriumError(RuntimeError):
 def state_matrix(system: TransientSystem, y: np.ndarray, t: float = 0.0) -> np.ndarray:
     """Dense ``df/dy`` at ``(t, y)``, shape (N, N)."""
     s = system.arrays()
+    system.start_films(s, y)
     n, N = system.n, system.n_state
     A = np.zeros((N, N))
     A[np.arange(n), n + np.arange(n)] = 1.0
@@ -69,6 +71,7 @@ def static_equilibrium(
         y[:n] = q0
     if omega is not None:
         y[2 * n :] = omega
+    static.start_films(s, y)
     f = np.empty(N)
     jz = np.empty((N - n, N))
     scale = max(np.abs(s.b_static).max(), 1e-300)
@@ -84,6 +87,7 @@ def static_equilibrium(
         for _ in range(60):
             y_try[:n] = y[:n] + dq
             if derivative(0.0, y_try, s, f) == 0:
+                commit_films(s.film_data)  # the next Reynolds solves start here
                 break
             dq *= 0.5
         y = y_try

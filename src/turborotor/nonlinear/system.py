@@ -32,7 +32,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from turborotor.nonlinear.films import FilmTier
+from turborotor.nonlinear.films import FilmTier, FilmTierData, start_films, tier_data
 
 __all__ = ["FilmElement", "SystemArrays", "TransientSystem"]
 
@@ -68,6 +68,12 @@ class FilmElement:
         Index of the ring spin state the surface belongs to, or -1 for none.
     offset : tuple of float
         ``d_f``, inner centre relative to outer at ``q = 0``, m.
+    table : ForceTable, optional
+        Tier ``FORCE_TABLE``: the film's table at these surface speeds
+        (:func:`~turborotor.bearing.film.force_table_build.build_force_table`).
+    kernel : FilmKernel, optional
+        Tier ``REYNOLDS``: the film's compiled kernel at these surface speeds; its
+        state is the warm start of the first evaluation.
     """
 
     inner_map: np.ndarray = field(repr=False)
@@ -82,8 +88,11 @@ class FilmElement:
     inner_spin: int = -1
     outer_spin: int = -1
     offset: tuple[float, float] = (0.0, 0.0)
+    table: object | None = field(default=None, repr=False)
+    kernel: object | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
+        _check_tier_data(self)
         for name in ("radius", "length", "clearance", "viscosity"):
             value = getattr(self, name)
             if not (np.isfinite(value) and value > 0):
@@ -99,6 +108,23 @@ class FilmElement:
         if self.outer_map is not None:
             d -= _matrix("outer_map", self.outer_map, (2, n))
         return d
+
+
+def _check_tier_data(film: FilmElement) -> None:
+    """A finite-length tier needs its table or kernel, and fixed surface speeds."""
+    needs = {
+        FilmTier.FORCE_TABLE: ("table", film.table),
+        FilmTier.REYNOLDS: ("kernel", film.kernel),
+    }
+    if film.tier in needs:
+        name, value = needs[film.tier]
+        if value is None:
+            raise ValueError(f"a film of tier {film.tier.name} needs its {name}")
+        if film.inner_spin >= 0 or film.outer_spin >= 0:
+            raise ValueError(
+                f"tier {film.tier.name} is built at fixed surface speeds: a film with a "
+                "ring spin state needs tier SHORT_BEARING"
+            )
 
 
 class SystemArrays(NamedTuple):
@@ -135,6 +161,7 @@ class SystemArrays(NamedTuple):
     spin_inertia: np.ndarray  # (r,)
     film_out: np.ndarray  # (m, 4) scratch: last loads
     film_jac: np.ndarray  # (m, 4, 6) scratch: last Jacobians
+    film_data: FilmTierData  # tables, Reynolds films and their states
 
 
 def _sparse_maps(maps: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -212,6 +239,21 @@ class TransientSystem:
         """Length of the state ``[q, q', omega_k]``."""
         return 2 * self.n + len(self.spin_inertia)
 
+    def start_films(self, s: SystemArrays, y: np.ndarray) -> None:
+        """Solve the films that carry a state (tier ``REYNOLDS``) from scratch at the
+        state ``y`` (shape (N,) or, the velocities zero, (n,)) into ``s``."""
+        if not any(f.tier is FilmTier.REYNOLDS for f in self.films):
+            return
+        n = self.n
+        y = np.asarray(y, dtype=float)
+        v = y[n : 2 * n] if y.shape[0] >= 2 * n else np.zeros(n)
+        kin = np.zeros((len(self.films), 4))
+        for k, film in enumerate(self.films):
+            d = film.difference_map(n)
+            kin[k, :2] = d @ y[:n] + np.asarray(film.offset)
+            kin[k, 2:] = d @ v
+        start_films(self.films, s.film_data, kin)
+
     def arrays(self) -> SystemArrays:
         """The compiled form (fresh scratch buffers: one per thread)."""
         n, r, films = self.n, len(self.spin_inertia), self.films
@@ -258,4 +300,5 @@ class TransientSystem:
             spin_inertia=np.array(self.spin_inertia, dtype=float),
             film_out=np.zeros((len(films), 4)),
             film_jac=np.zeros((len(films), 4, 6)),
+            film_data=tier_data(films),
         )

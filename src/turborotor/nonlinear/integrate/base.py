@@ -48,6 +48,8 @@ from typing import NamedTuple
 import numba as nb
 import numpy as np
 
+from turborotor.nonlinear.films import commit_films
+
 __all__ = [
     "FILM_FAILURE",
     "MAX_STEPS",
@@ -214,11 +216,13 @@ def record_accept(stats, e, h):
 
 
 @nb.njit(cache=True, nogil=True)
-def accept(w, stats, t, h, e, t0, dt, j_next, samples):
-    """Take an accepted trial step: its output samples, the committed state and the
+def accept(s, w, stats, t, h, e, t0, dt, j_next, samples):
+    """Take an accepted trial step: its output samples, the committed state (the
+    films' states included, :func:`~turborotor.nonlinear.films.commit_films`) and the
     statistics; returns the index of the next sample."""
     j_next = hermite_samples(t, h, w, t0, dt, j_next, samples)
     commit(w)
+    commit_films(s.film_data)
     record_accept(stats, e, h)
     return j_next
 

@@ -103,6 +103,7 @@ def integrate(
     dt = 1.0 / sample_rate
     n_out = int(np.floor((t1 - t0) / dt * (1 + 1e-12))) + 1
     s = system.arrays()
+    system.start_films(s, y0)
     w = make_work(system.n, system.n_state, module.N_STAGES)
     w.y[:] = y0
     samples = np.full((n_out, system.n_state), np.nan)

@@ -248,7 +248,7 @@ def solve(s, t0, t1, dt, rtol, atol, h0, h_max, max_steps, jacobian_age, w, samp
             continue
         e = error_norm(w.y, w.y1, w.err, rtol, atol)
         if e <= 1.0:
-            j_next = accept(w, stats, t, h, e, t0, dt, j_next, samples)
+            j_next = accept(s, w, stats, t, h, e, t0, dt, j_next, samples)
             t += h
             age += 1
             h_new = next_step(h, e, e_prev, ERROR_ORDER, after_reject)
