@@ -338,18 +338,9 @@ def balance(model: Turbocharger) -> xr.Dataset:
 
 def _transient_settings(model: Turbocharger):
     """The transient settings, or a refusal naming what the model lacks."""
-    from turborotor.model import FilmForces
-
     settings = model.analysis.transient
     if settings is None:
         raise _not_asked(model, "analysis.transient", "transient ([analysis.transient])")
-    if settings.forces is not FilmForces.SHORT:
-        raise ModelFileError(
-            _source_path(model),
-            "analysis.transient.forces",
-            f"film forces {settings.forces.value!r} are not available yet: use forces = "
-            f'"short" (the short-bearing closed form)',
-        )
     if model.bearing is None:
         raise ModelFileError(
             _source_path(model),

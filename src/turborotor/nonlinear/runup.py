@@ -44,6 +44,7 @@ import numpy as np
 import xarray as xr
 
 from turborotor.model import (
+    FilmForces,
     StationRef,
     TransientMethod,
     TransientSettings,
@@ -55,6 +56,7 @@ from turborotor.nonlinear.build import TransientModel, build_transient, pin_spin
 from turborotor.nonlinear.equilibrium import EquilibriumError, state_matrix, static_equilibrium
 from turborotor.nonlinear.integrate import Method, integrate
 from turborotor.nonlinear.static_estimate import ShortFilm, static_estimate
+from turborotor.nonlinear.tiers import film_tables, tier_films, tier_of, with_tier
 from turborotor.store import DamagedEntryError, Store
 from turborotor.units import rad_s_to_rpm
 
@@ -124,6 +126,7 @@ class _Job:
     ring_speed_ratio: float
     speed: float
     y0: np.ndarray | None = None
+    tables: dict | None = None  # {film: ForceTable} of tier FORCE_TABLE
 
 
 def _synchronous_start(tm: TransientModel, q: np.ndarray) -> np.ndarray:
@@ -182,6 +185,7 @@ def _one_speed(job: _Job) -> xr.Dataset:
         reduction_modes=s.reduction_modes,
         gravity=s.gravity,
     )
+    tm = _film_tier(job, tm)
     q, eq_status, converged = _equilibrium(job, tm)
     y0 = _synchronous_start(tm, q) if job.y0 is None else job.y0
     r = integrate(
@@ -199,7 +203,43 @@ def _one_speed(job: _Job) -> xr.Dataset:
     t = r["time"].values[-keep:]
     part = _part(job, tm, y, t, r.attrs, (eq_status, converged, q))
     part["wall_time"] = (("speed",), [time.perf_counter() - start], {"units": "s"})
+    return _tier_statistics(part, r.attrs)
+
+
+def _film_tier(job: _Job, tm: TransientModel) -> TransientModel:
+    """The transient model with the films of ``job.settings.forces``
+    (:mod:`~.tiers`)."""
+    tier = tier_of(job.settings.forces)
+    if job.settings.forces is FilmForces.SHORT:
+        return tm
+    films = tier_films(job.model, job.films, job.speed, job.ring_speed_ratio)
+    return with_tier(tm, tier, films, job.tables)
+
+
+def _tier_statistics(part: xr.Dataset, stats: dict) -> xr.Dataset:
+    """Per film: table evaluations beyond the nodes, Newton steps of Reynolds films."""
+    for name, key in (
+        ("table_extrapolated", "film_extrapolated"),
+        ("reynolds_newton_steps", "film_newton_steps"),
+    ):
+        part[name] = (("speed", "film"), np.array([stats[key]], dtype=np.int64), {"units": "1"})
     return part
+
+
+def _job_tables(
+    model: Turbocharger, settings: TransientSettings, jobs: list[_Job], store: Store | None
+) -> tuple[list[_Job], dict[str, float]]:
+    """Tier ``FORCE_TABLE``: each job with its films' tables (from ``store`` or built,
+    then kept there); and the build time of each table built."""
+    if settings.forces is not FilmForces.TABLE:
+        return jobs, {}
+    out, built = [], {}
+    for job in jobs:
+        films = tier_films(model, job.films, job.speed, job.ring_speed_ratio)
+        tables, times = film_tables(films, store)
+        built.update(times)
+        out.append(dataclasses.replace(job, tables=tables))
+    return out, built
 
 
 def _part(job: _Job, tm: TransientModel, y, t, stats, equilibrium) -> xr.Dataset:
@@ -337,7 +377,7 @@ def run_up(
             store.save(keys[i], part, prints[i])
         progress(len(parts), total, f"{rad_s_to_rpm(jobs[i].speed) / 1e3:.0f} krpm")
 
-    todo = [j for j in jobs if j.index not in parts]
+    todo, _ = _job_tables(model, settings, [j for j in jobs if j.index not in parts], store)
     if chained:
         for job in todo:
             prev = parts.get(job.index - 1)

@@ -86,7 +86,9 @@ def integrate(
         (``steps``, ``rejected``, ``film_failures``, ``derivative_evaluations``,
         ``jacobian_evaluations``, ``factorisations``, ``max_error`` and ``mean_error``
         (local error norms of the accepted steps, relative to the tolerance: <= 1),
-        ``min_step``, ``max_step``, ``t_end``), ``status``, ``wall_time``.
+        ``min_step``, ``max_step``, ``t_end``), ``status``, ``wall_time``; per film
+        ``film_extrapolated`` (table evaluations beyond its nodes) and
+        ``film_newton_steps`` (Newton steps of a Reynolds film).
     """
     if not (np.isfinite(t1) and t1 > t0):
         raise ValueError(f"t1 must be finite and after t0, got {t1!r}")
@@ -127,6 +129,8 @@ def integrate(
     attrs["jacobian_age"] = int(jacobian_age)
     attrs["wall_time"] = wall
     attrs["speed_rad_s"] = float(system.speed)
+    attrs["film_extrapolated"] = s.film_data.extrapolated.tolist()
+    attrs["film_newton_steps"] = s.film_data.newton_steps.tolist()
     time_ = t0 + dt * np.arange(n_out)
     return xr.Dataset(
         {"y": (("time", "state"), samples, {"description": "state [q, dq/dt, omega_k]"})},
