@@ -9,8 +9,8 @@ operating clearance and effective viscosity at that speed, :func:`~.build.thd_fi
 uniform over the film), on the film grid :data:`TIER_GRID` and with the Newton
 tolerance :data:`TIER_TOL` (those on which the force table was validated). The
 surface speeds are those of the transient's film elements (:mod:`~.build`): inner
-film ``(1, r) Omega``, outer film ``(r, 0) Omega``, or ``(s_eq, 0) Omega`` for a pinned ring with its equivalent spin.
-So the three tiers differ only in the film model.
+film ``(1, r) Omega``, outer film ``(r, 0) Omega``, or ``(s_eq, 0) Omega`` for a
+pinned ring with its equivalent spin. So the three tiers differ only in the film model.
 
 A table's velocity unit is ``c Omega`` with ``Omega`` the shaft speed (the outer film
 of a pinned ring barely turns, and its squeeze velocities scale with the shaft's
