@@ -120,13 +120,17 @@ class FilmTierData(NamedTuple):
     c_scratch: np.ndarray  # (2, 2) scratch: -dF/dv
 
 
-def _normalised(record):
-    """A NamedTuple of arrays and scalars with C-contiguous arrays, floats and ints
-    (one numba type for every film)."""
+def _normalised(record, readonly=False):
+    """A NamedTuple of arrays and scalars with C-contiguous arrays (read-only views
+    with ``readonly``), floats and ints: one numba type for every film."""
     values = []
     for v in record:
         if isinstance(v, np.ndarray):
-            values.append(np.ascontiguousarray(v))
+            v = np.ascontiguousarray(v)
+            if readonly:
+                v = v.view()
+                v.setflags(write=False)
+            values.append(v)
         elif isinstance(v, int | np.integer) and not isinstance(v, bool):
             values.append(int(v))
         else:
@@ -149,7 +153,7 @@ def _types():
         cavitation=Cavitation.HALF_SOMMERFELD,
     )  # fmt: skip
     return (
-        nb.typeof(_normalised(table)),
+        nb.typeof(_normalised(table, readonly=True)),
         nb.typeof(_normalised(kernel.problem)),
         nb.typeof(make_work(8, 2)),
         nb.types.float64[:, ::1],
@@ -175,7 +179,7 @@ def tier_data(films) -> FilmTierData:
     for f, film in enumerate(films):
         if film.tier is FilmTier.FORCE_TABLE:
             slot[f] = len(tables)
-            tables.append(_normalised(film.table.data))
+            tables.append(_normalised(film.table.data, readonly=True))
         elif film.tier is FilmTier.REYNOLDS:
             kernel = film.kernel
             slot[f] = len(problems)
