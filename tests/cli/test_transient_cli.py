@@ -47,16 +47,25 @@ def test_transient_writes_results_figures_and_a_table(short_files, tmp_path):
         assert word in r.output
 
 
-@pytest.mark.parametrize("forces", ["table", "reynolds"])
-def test_other_film_forces_are_refused_as_not_available_yet(short_files, tmp_path, forces):
-    model, thd = short_files
+@pytest.mark.slow
+def test_forces_option_runs_the_reynolds_films(tmp_path, held_thd):
+    # a few revolutions at one speed: the Reynolds films solve at every evaluation
+    model = tmp_path / "tc.toml"
+    text = SHORT.replace('["60 krpm", "150 krpm"]', '["150 krpm"]')
+    text = text.replace('"0.02 s"', '"0.004 s"').replace('"0.01 s"', '"0.002 s"')
+    model.write_text((ROOT / "examples" / "tc_sfrb.toml").read_text() + text)
+    thd = tmp_path / "thd.nc"
+    held_thd(load_model(model), [30e3, 240e3]).to_netcdf(thd)
+    out = tmp_path / "out"
     r = CliRunner().invoke(
         main,
-        ["transient", str(model), "--out", str(tmp_path), "--thd", str(thd), "--forces", forces],
+        ["transient", str(model), "--out", str(out), "--thd", str(thd), "--forces", "reynolds"],
     )
-    assert r.exit_code == 2
-    assert "analysis.transient.forces" in r.output
-    assert "not available yet" in r.output
+    assert r.exit_code == 0, r.output
+    ds = open_dataset(out / "transient.nc")
+    assert ds.attrs["forces"] == "reynolds"
+    assert int(ds["integrator_ok"].min()) == 1
+    assert int(ds["reynolds_newton_steps"].min()) > 0
 
 
 def test_a_model_without_a_transient_section_is_refused(tmp_path):
