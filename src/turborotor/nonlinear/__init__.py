@@ -4,7 +4,11 @@
 module               contents
 ===================  ===========================================================================
 ``films``            :class:`FilmTier` and the compiled film-force dispatcher :func:`film_loads`
-                     (tier codes; tier (i) the short bearing)
+                     (short bearing, force table, Reynolds film), :class:`FilmTierData`,
+                     :func:`commit_films` (a Reynolds film's state follows accepted steps)
+``tiers``            the run-up's films as finite-length Reynolds films (:class:`TierFilm`),
+                     their force tables built once and kept in the store (not imported
+                     here: it reads the THD layout)
 ``system``           :class:`TransientSystem` (reduced M, C, K, G, loads, films, ring spin
                      states), :class:`FilmElement`, :class:`SystemArrays`
 ``equations``        compiled :func:`derivative` and analytic :func:`jacobian` of the first-
@@ -24,7 +28,7 @@ from turborotor.nonlinear.equilibrium import (
     state_matrix,
     static_equilibrium,
 )
-from turborotor.nonlinear.films import FilmTier, film_loads
+from turborotor.nonlinear.films import FilmTier, FilmTierData, commit_films, film_loads
 from turborotor.nonlinear.integrate import STAT_NAMES, Method, integrate
 from turborotor.nonlinear.static_estimate import ShortFilm, StaticEstimate, static_estimate
 from turborotor.nonlinear.system import FilmElement, SystemArrays, TransientSystem
@@ -34,11 +38,13 @@ __all__ = [
     "EquilibriumError",
     "FilmElement",
     "FilmTier",
+    "FilmTierData",
     "Method",
     "ShortFilm",
     "StaticEstimate",
     "SystemArrays",
     "TransientSystem",
+    "commit_films",
     "derivative",
     "film_loads",
     "integrate",
