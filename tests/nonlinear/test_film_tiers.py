@@ -216,7 +216,9 @@ def _equilibrium_on_table(table, load):
         M=M, C=zero, K=zero, G=G, speed=1000.0,
         static_force=np.array([0.0, -2.0 * load, 0.0, 0.0]), films=films,
     )  # fmt: skip
-    q = static_equilibrium(system, np.array([0.0, -0.3 * geo["clearance"], 0.0, 0.0]))
+    # the table's round-off (relative 1e-12 of its forces) is the floor of the residual
+    q0 = np.array([0.0, -0.3 * geo["clearance"], 0.0, 0.0])
+    q = static_equilibrium(system, q0, tol=1e-9, max_iter=200)
     return np.hypot(q[0], q[1]) / geo["clearance"], np.arctan2(q[0], -q[1])
 
 
