@@ -222,32 +222,24 @@ def _equilibrium_on_table(table, load):
     return np.hypot(q[0], q[1]) / geo["clearance"], np.arctan2(q[0], -q[1])
 
 
-def test_table_tier_equilibrium_approaches_the_short_and_long_bearing_limits():
-    """The rotor's static equilibrium on table films, under the load that the closed
-    form carries at eps = 0.5: its eccentricity ratio approaches 0.5 as L/D falls (the
-    short bearing neglects circumferential flow, relative order (L/D)^2) and as L/D
-    grows (the long bearing neglects end leakage, relative order D/L); measured
-    eps - 0.5 = XXX."""
-    from turborotor.bearing.film.closed_form import long_bearing_force, short_bearing_force
+def test_table_tier_equilibrium_approaches_the_short_bearing_limit():
+    """The rotor's static equilibrium on table films, under the load that the short
+    bearing carries at eps = 0.5: its eccentricity ratio approaches 0.5 as L/D falls
+    from 1/4 to 1/8 (the short bearing neglects the circumferential pressure flow, of
+    relative order (L/D)^2, so the gap must at least halve). The long-bearing limit
+    of the same tables is checked on the table itself
+    (tests/bearing/film/test_force_table.py::test_long_bearing_limit)."""
+    from turborotor.bearing.film.closed_form import short_bearing_force
 
     radius, c, mu, omega, eps0 = 0.01, 20e-6, 0.01, 1000.0, 0.5
-    short_gaps = []
+    gaps = []
     for ld in (0.25, 0.125):
-        length = ld * 2 * radius
         f = short_bearing_force(
-            radius=radius, length=length, clearance=c, viscosity=mu, omega=omega,
+            radius=radius, length=ld * 2 * radius, clearance=c, viscosity=mu, omega=omega,
             eccentricity=(eps0 * c, 0.0), velocity=(0.0, 0.0),
         )  # fmt: skip
         eps, _ = _equilibrium_on_table(_plain_table(ld, FilmGrid(120, 8)), float(np.hypot(*f)))
-        short_gaps.append(abs(eps - eps0))
-    long_gaps = []
-    for ld in (2.0, 4.0):
-        length = ld * 2 * radius
-        f_r, f_t = long_bearing_force(eps0, half=True)
-        load = mu * omega * radius**3 / c**2 * length * float(np.hypot(f_r, f_t))
-        grid = FilmGrid.segments(72, breaks=(0.1, 0.9), cells=(5, 6, 5))
-        eps, _ = _equilibrium_on_table(_plain_table(ld, grid), load)
-        long_gaps.append(abs(eps - eps0))
-    print(f"eps - 0.5: short L/D 1/4, 1/8: {short_gaps}; long L/D 2, 4: {long_gaps}")
-    assert short_gaps[1] < 0.5 * short_gaps[0]
-    assert long_gaps[1] < 0.7 * long_gaps[0]
+        gaps.append(abs(eps - eps0))
+    print(f"|eps - 0.5| at L/D 1/4, 1/8: {gaps}")
+    assert gaps[1] < 0.5 * gaps[0]
+    assert gaps[1] < 0.02
