@@ -226,7 +226,10 @@ def test_table_tier_equilibrium_approaches_the_short_bearing_limit():
     """The rotor's static equilibrium on table films, under the load that the short
     bearing carries at eps = 0.5: its eccentricity ratio approaches 0.5 as L/D falls
     from 1/4 to 1/8 (the short bearing neglects the circumferential pressure flow, of
-    relative order (L/D)^2, so the gap must at least halve). The long-bearing limit
+    relative order (L/D)^2, so the gap must at least halve; measured 0.0090 and 0.0022,
+    a quarter, as (L/D)^2). At 1/8 the rest is within the grid's and the table's own
+    force error (1.3 % median, tests/bearing/film, which moves eps by about 0.003 at
+    eps = 0.5, where d ln F / d ln eps = 2.3). The long-bearing limit
     of the same tables is checked on the table itself
     (tests/bearing/film/test_force_table.py::test_long_bearing_limit)."""
     from turborotor.bearing.film.closed_form import short_bearing_force
@@ -242,4 +245,4 @@ def test_table_tier_equilibrium_approaches_the_short_bearing_limit():
         gaps.append(abs(eps - eps0))
     print(f"|eps - 0.5| at L/D 1/4, 1/8: {gaps}")
     assert gaps[1] < 0.5 * gaps[0]
-    assert gaps[1] < 0.02
+    assert gaps[1] < 0.005
