@@ -86,7 +86,9 @@ def integrate(
         (``steps``, ``rejected``, ``film_failures``, ``derivative_evaluations``,
         ``jacobian_evaluations``, ``factorisations``, ``max_error`` and ``mean_error``
         (local error norms of the accepted steps, relative to the tolerance: <= 1),
-        ``min_step``, ``max_step``, ``t_end``), ``status``, ``wall_time``.
+        ``min_step``, ``max_step``, ``t_end``), ``status``, ``wall_time``; per film
+        ``film_extrapolated`` (table evaluations beyond its nodes) and
+        ``film_newton_steps`` (Newton steps of a Reynolds film).
     """
     if not (np.isfinite(t1) and t1 > t0):
         raise ValueError(f"t1 must be finite and after t0, got {t1!r}")
@@ -103,6 +105,7 @@ def integrate(
     dt = 1.0 / sample_rate
     n_out = int(np.floor((t1 - t0) / dt * (1 + 1e-12))) + 1
     s = system.arrays()
+    system.start_films(s, y0)
     w = make_work(system.n, system.n_state, module.N_STAGES)
     w.y[:] = y0
     samples = np.full((n_out, system.n_state), np.nan)
@@ -126,6 +129,8 @@ def integrate(
     attrs["jacobian_age"] = int(jacobian_age)
     attrs["wall_time"] = wall
     attrs["speed_rad_s"] = float(system.speed)
+    attrs["film_extrapolated"] = s.film_data.extrapolated.tolist()
+    attrs["film_newton_steps"] = s.film_data.newton_steps.tolist()
     time_ = t0 + dt * np.arange(n_out)
     return xr.Dataset(
         {"y": (("time", "state"), samples, {"description": "state [q, dq/dt, omega_k]"})},
