@@ -232,7 +232,9 @@ def test_an_error_inside_an_extends_base_names_the_base_and_its_line(tmp_path):
 )
 def test_solver_sizes_that_cannot_fit_are_refused(tmp_path, table, field, problem):
     path = tmp_path / "big.toml"
-    text = CASE_B.read_text() + "\n" + table + "\n"
+    text = CASE_B.read_text()
+    # the example less its own [analysis.transient] (its last section)
+    text = text[: text.index("\n[analysis.transient]")] + "\n" + table + "\n"
     path.write_text(text)
     _refused(path, line=text.count("\n"), field=field, problem=problem)
 
@@ -253,3 +255,19 @@ def test_a_shaft_of_zero_density_between_its_wheels_ends(tmp_path):
     # freedom with mass per plane, less 2 rigid-body modes, leave 2 elastic modes
     assert ds.sizes["mode"] == 2
     assert ds.attrs["status"] == "only 2 elastic modes in this mesh"
+
+
+def test_a_study_without_dask_installed_names_the_extra(monkeypatch, tmp_path):
+    import importlib.util
+
+    real = importlib.util.find_spec
+    monkeypatch.setattr(
+        importlib.util,
+        "find_spec",
+        lambda name, *a: None if name == "distributed" else real(name, *a),
+    )
+    study = ROOT / "examples" / "studies" / "tc_sfrb_short.toml"
+    r = CliRunner().invoke(main, ["study", str(study), "--out", str(tmp_path / "o")])
+    assert r.exit_code == 2
+    assert "pip install 'turborotor[study]'" in r.output
+    assert not (tmp_path / "o").exists()

@@ -107,7 +107,7 @@ def test_a_continuous_run_up_writes_its_history_spectrogram_and_a_table(
 ):
     _, thd = short_files
     model = tmp_path / "ramp.toml"
-    model.write_text((ROOT / "examples" / "tc_sfrb.toml").read_text() + RAMP)
+    model.write_text(_without_transient((ROOT / "examples" / "tc_sfrb.toml").read_text()) + RAMP)
     out = tmp_path / "out"
     r = CliRunner().invoke(main, ["transient", str(model), "--out", str(out), "--thd", str(thd)])
     assert r.exit_code == 0, r.output

@@ -34,7 +34,9 @@ workers = 1
 
 @pytest.mark.slow
 def test_table_and_reynolds_tiers_agree_on_case_b(held_thd, tmp_path):
-    text = (ROOT / "examples" / "tc_sfrb.toml").read_text() + TWO_SPEEDS
+    text = (ROOT / "examples" / "tc_sfrb.toml").read_text()
+    # the example less its own [analysis.transient] (its last section)
+    text = text[: text.index("\n[analysis.transient]")] + TWO_SPEEDS
     model = parse_model(text, path="tc_two_speeds.toml")
     thd = held_thd(model, [30e3, 240e3])
     store = DirectoryStore(tmp_path / "store")

@@ -84,7 +84,10 @@ def _assert_same(a: Path, b: Path) -> None:
         xr.open_dataset(a / "study.nc", engine="h5netcdf") as sa,
         xr.open_dataset(b / "study.nc", engine="h5netcdf") as sb,
     ):
-        xr.testing.assert_identical(sa.load(), sb.load())
+        # "history" records when each file was written (CF): not a result
+        a_ds, b_ds = sa.load(), sb.load()
+        assert a_ds.attrs.pop("history").endswith(b_ds.attrs.pop("history")[20:])
+        xr.testing.assert_identical(a_ds, b_ds)
 
 
 def _finished_once(out: Path, cases: list[str]) -> None:

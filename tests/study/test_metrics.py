@@ -26,7 +26,9 @@ allowed_station = "rotor:compressor_nose"
 
 @pytest.fixture(scope="module")
 def run_up(held_thd):
-    text = (ROOT / "examples" / "tc_sfrb.toml").read_text() + SHORT
+    text = (ROOT / "examples" / "tc_sfrb.toml").read_text()
+    # the example less its own [analysis.transient] (its last section)
+    text = text[: text.index("\n[analysis.transient]")] + SHORT
     model = as_run(parse_model(text, path="tc_short.toml"))  # speeds in this process
     thd = held_thd(model, [30e3, 240e3])
     return {

@@ -166,7 +166,12 @@ def test_unknown_stage_and_a_stage_the_model_cannot_run_are_refused(tmp_path):
     with pytest.raises(StudyError, match="unknown stage 'unbalanse'") as info:
         load_study(path)
     assert info.value.line == 3
-    path.write_text(HEAD.replace('"unbalance"', '"transient"') + body)
+    # a base without the run-up section (the example less its last section)
+    text = BASE.read_text()
+    base = tmp_path / "base.toml"
+    base.write_text(text[: text.index("\n[analysis.transient]")])
+    head = HEAD.replace(str(BASE), str(base)).replace('"unbalance"', '"transient"')
+    path.write_text(head + body)
     with pytest.raises(StudyError, match=r"needs \[analysis.transient\]"):
         load_study(path)
 

@@ -103,8 +103,16 @@ def study(
     DIR/study.nc (all cases on the dim 'variant'), DIR/study_*.png, a table of
     changes against the base and DIR/report.html (`turborotor report`).
     """
+    import importlib.util
+
     from turborotor.store import StoreError
     from turborotor.study import StudyError, load_study, run_study
+
+    if importlib.util.find_spec("distributed") is None:
+        _refuse(
+            "turborotor study runs its cases on Dask, which is not installed: "
+            "pip install 'turborotor[study]'"
+        )
 
     try:
         loaded = load_study(study_file)
