@@ -52,7 +52,7 @@ def test_forces_option_runs_the_reynolds_films(tmp_path, held_thd):
     # a few revolutions at one speed: the Reynolds films solve at every evaluation
     model = tmp_path / "tc.toml"
     text = SHORT.replace('["60 krpm", "150 krpm"]', '["150 krpm"]')
-    text = text.replace('"0.02 s"', '"0.004 s"').replace('"0.01 s"', '"0.002 s"')
+    text = text.replace('"0.02 s"', '"0.008 s"').replace('"0.01 s"', '"0.004 s"')
     model.write_text((ROOT / "examples" / "tc_sfrb.toml").read_text() + text)
     thd = tmp_path / "thd.nc"
     held_thd(load_model(model), [30e3, 240e3]).to_netcdf(thd)
