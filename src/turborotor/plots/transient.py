@@ -179,9 +179,9 @@ def plot_ssv_shapes(spectra: xr.Dataset, *, max_speeds: int = 4) -> Figure:
             ax_p.plot(z[on], phase[s, on], marker, color=f"C{k}", ms=4)
     if not len(chosen):
         ax_a.text(0.5, 0.5, "no SSV at any speed", ha="center", transform=ax_a.transAxes)
-    ax_a.set_ylabel("SSV amplitude y, um 0-pk")
+    ax_a.set_ylabel("SSV amplitude y, µm 0-pk")
     ax_a.set_title(
-        "deflected shape at the SSV frequency "
+        "deflected shape at the SSV frequency\n"
         f"(phase against {spectra.attrs.get('ssv_shape_reference', 'the reference')}; "
         + ", ".join(f"{_MARKER_NAMES[m]}: {b}" for b, m in markers.items())
         + ")"
