@@ -46,7 +46,9 @@ def _node(ds: xr.Dataset, body: str, station: int) -> int:
 
 
 def _label(ds: xr.Dataset, node: int) -> str:
-    return f"{ds['body'].values[node]} {int(ds['station'].values[node])}"
+    number = f"{ds['body'].values[node]} {int(ds['station'].values[node])}"
+    name = str(ds["station_name"].values[node]) if "station_name" in ds.coords else ""
+    return f"{name} ({number})" if name and name != number else number
 
 
 def _krpm(ds: xr.Dataset) -> np.ndarray:
