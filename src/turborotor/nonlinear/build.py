@@ -216,29 +216,23 @@ def _film_element(
 ) -> FilmElement:
     n = reduced.n_dof
     inner = conn.kind is ConnectionKind.INNER_FILM
-    outer_map = None if conn.b is None else _station_rows(reduced, conn.b, n)
     if free:  # the ring's surfaces turn with spin state 0
-        return FilmElement(
-            inner_map=_station_rows(reduced, conn.a, n),
-            outer_map=outer_map,
-            radius=film.radius,
-            length=film.length,
-            clearance=film.clearance,
-            viscosity=film.viscosity,
-            inner_speed_ratio=1.0 if inner else 0.0,
-            outer_speed_ratio=0.0,
-            inner_spin=-1 if inner else 0,
-            outer_spin=0 if inner else -1,
-        )
+        speeds = (1.0 if inner else 0.0, 0.0)
+        spins = (-1, 0) if inner else (0, -1)
+    else:
+        speeds = (1.0, ratio) if inner else (ratio if ratio > 0 else pin, 0.0)
+        spins = (-1, -1)
     return FilmElement(
         inner_map=_station_rows(reduced, conn.a, n),
-        outer_map=outer_map,
+        outer_map=None if conn.b is None else _station_rows(reduced, conn.b, n),
         radius=film.radius,
         length=film.length,
         clearance=film.clearance,
         viscosity=film.viscosity,
-        inner_speed_ratio=1.0 if inner else (ratio if ratio > 0 else pin),
-        outer_speed_ratio=ratio if inner else 0.0,
+        inner_speed_ratio=speeds[0],
+        outer_speed_ratio=speeds[1],
+        inner_spin=spins[0],
+        outer_spin=spins[1],
     )
 
 
