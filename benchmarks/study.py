@@ -13,7 +13,9 @@ Runs a study (by default the short study of the reference turbocharger,
   first imports, study.nc), the wall time less the cases and their overheads;
 - the time of ``--direct`` cases run by calling the pipeline in this process (the
   same function the workers run), against their time in a worker;
-- the numba kernels each worker loaded per case (nonzero only for its first case).
+- the numba kernels each worker loaded per case (nonzero only for its first case);
+- the speed-up the machine itself gives two processes of pure arithmetic, the
+  bound on the study's.
 
 The compiled kernels are kept in ``--numba-cache`` (set as ``NUMBA_CACHE_DIR`` for
 this process and its workers, so that no other process of another source tree
@@ -36,11 +38,36 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
+#: a fixed amount of pure-Python arithmetic, a few seconds of one core
+_SPIN = "x = 0\nfor i in range(60_000_000):\n    x += i * i % 7\n"
+
+
+def _machine_speedup() -> float:
+    """The speed-up this machine itself gives two processes of pure arithmetic (no
+    memory traffic, no I/O): the bound on any 2-worker study, printed beside it."""
+    import subprocess
+    import sys
+
+    def wall(n: int) -> float:
+        start = time.perf_counter()
+        procs = [subprocess.Popen([sys.executable, "-c", _SPIN]) for _ in range(n)]
+        for p in procs:
+            p.wait()
+        return time.perf_counter() - start
+
+    one, two = wall(1), wall(2)
+    return 2 * one / two
+
+
 def _cluster_start(workers: int) -> float:
+    import dask
     from distributed import Client, LocalCluster
+
+    from turborotor.study.execute import QUIET_CLUSTER
 
     start = time.perf_counter()
     with (
+        dask.config.set(QUIET_CLUSTER),
         LocalCluster(n_workers=workers, threads_per_worker=1, dashboard_address=None) as cluster,
         Client(cluster) as client,
     ):
@@ -110,6 +137,8 @@ def main() -> None:
         if r["failed"]:
             print(f"  failed cases: {r['failed']}")
     work = {w: runs[w]["wall"] - start[w] for w in (1, 2)}
+    print(f"this machine, two processes of pure arithmetic: {_machine_speedup():.2f}x "
+          "the throughput of one")  # fmt: skip
     print(f"speed-up 1 -> 2 workers: {runs[1]['wall'] / runs[2]['wall']:.2f}x on the wall time, "
           f"{work[1] / work[2]:.2f}x without the cluster start")  # fmt: skip
     for case in study.cases[: args.direct]:

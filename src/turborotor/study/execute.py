@@ -104,9 +104,24 @@ class _Journal:
             os.fsync(f.fileno())
 
 
+#: Dask settings of the local cluster: its diagnostics off or slowed down (the
+#: workers' stack sampler every 10 ms, event-loop ticks every 20 ms, memory and system
+#: monitors every 0.1-0.5 s). With the defaults the scheduler and each idle worker
+#: burned about 0.03 s of CPU a second each, 5 % of this machine's two cores taken
+#: from the cases; with these 0.006 and 0.002 s a second (benchmarks/study.py).
+QUIET_CLUSTER = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.admin.system-monitor.gil.enabled": False,
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+
+
 @contextlib.contextmanager
 def _client(scheduler: str | None, workers: int | None) -> Iterator:
     """A Dask client: on ``scheduler``, or on a local cluster started and closed here."""
+    import dask
     from distributed import Client, LocalCluster
 
     if scheduler is not None:
@@ -115,6 +130,7 @@ def _client(scheduler: str | None, workers: int | None) -> Iterator:
         return
     n = workers or os.cpu_count() or 1
     with (
+        dask.config.set(QUIET_CLUSTER),
         LocalCluster(
             n_workers=n,
             threads_per_worker=1,
