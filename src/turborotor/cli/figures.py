@@ -1,25 +1,40 @@
 """The figures of each stage's result, drawn from its Dataset (and the model it ran on).
 
-:func:`figures` maps a finished stage to ``{file stem: Figure}``; :func:`save_figures`
-writes them in the formats and resolution of the command line's figure options
-(:mod:`turborotor.cli.figure_options`: ``--format``, ``--dpi`` and, where a
-Campbell diagram is drawn, ``--max-frequency`` and ``--orders``), each with the
-model's name on it, and the critical-speed table of a Campbell diagram as csv.
+:func:`figure_makers` maps a finished stage to ``{file stem: function drawing the
+Figure}`` (so that each figure can be drawn in a process of its own, see
+:mod:`turborotor.cli.drawing`), :func:`figures` draws them all; :func:`save_figure`
+and :func:`save_figures` write them in the formats and resolution of the command
+line's figure options (:mod:`turborotor.cli.figure_options`: ``--format``,
+``--dpi`` and, where a Campbell diagram is drawn, ``--max-frequency`` and
+``--orders``), each with the model's name on it, and the critical-speed table of a
+Campbell diagram as csv.
 Nothing here computes physics: every figure reads a result Dataset.
 """
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from pathlib import Path
-
-from matplotlib import rc_context
-from matplotlib.figure import Figure
+from typing import TYPE_CHECKING
 
 from turborotor.cli.figure_options import FigureOptions, current_options
 from turborotor.pipeline import Stage, StageResult
 
-__all__ = ["figures", "save_figures"]
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+__all__ = [
+    "figure_makers",
+    "figure_paths",
+    "figures",
+    "save_figure",
+    "save_figures",
+    "save_tables",
+]
+
+#: a function that draws one figure
+Maker = Callable[[], "Figure"]
 
 
 def _stamp(fig: Figure, name: str) -> None:
@@ -29,6 +44,34 @@ def _stamp(fig: Figure, name: str) -> None:
         return
     own = fig.get_suptitle()
     fig.suptitle(f"{name}\n{own}" if own else name, fontsize=10)
+
+
+def figure_paths(name: str, out: Path, options: FigureOptions) -> list[Path]:
+    """The files of the figure ``name`` in ``out``, one per format."""
+    return [out / f"{name}.{fmt.value}" for fmt in options.formats]
+
+
+def save_figure(
+    name: str, make: Maker, result: StageResult, out: Path, options: FigureOptions
+) -> list[Path]:
+    """Draw one figure, stamp the model's name on it and write it in every format."""
+    from matplotlib import rc_context
+
+    figure = make()
+    _stamp(figure, result.model.name)
+    paths = figure_paths(name, out, options)
+    for fmt, path in zip(options.formats, paths, strict=True):
+        # svg text stays text (editable, searchable), not outlines
+        with rc_context({"svg.fonttype": "none"}):
+            figure.savefig(path, dpi=options.dpi, format=fmt.value)
+    return paths
+
+
+def save_tables(result: StageResult, out: Path) -> list[Path]:
+    """The tables beside a stage's figures: ``critical_speeds.csv`` of a Campbell diagram."""
+    if result.stage is Stage.CAMPBELL and "critical_speed" in result.dataset:
+        return [_critical_csv(result.dataset, out / "critical_speeds.csv")]
+    return []
 
 
 def save_figures(
@@ -41,17 +84,9 @@ def save_figures(
     """
     options = options or current_options()
     written = []
-    for name, figure in figures(result, options).items():
-        _stamp(figure, result.model.name)
-        for fmt in options.formats:
-            path = out / f"{name}.{fmt.value}"
-            # svg text stays text (editable, searchable), not outlines
-            with rc_context({"svg.fonttype": "none"}):
-                figure.savefig(path, dpi=options.dpi, format=fmt.value)
-            written.append(path)
-    if result.stage is Stage.CAMPBELL and "critical_speed" in result.dataset:
-        written.append(_critical_csv(result.dataset, out / "critical_speeds.csv"))
-    return written
+    for name, make in figure_makers(result, options).items():
+        written += save_figure(name, make, result, out, options)
+    return written + save_tables(result, out)
 
 
 def _critical_csv(ds, path: Path) -> Path:
@@ -73,34 +108,36 @@ def _critical_csv(ds, path: Path) -> Path:
     return path
 
 
-def _free_free(result: StageResult, options: FigureOptions) -> dict[str, Figure]:
+def _free_free(result: StageResult, options: FigureOptions) -> dict[str, Maker]:
     from turborotor.plots import draw_model, plot_free_free_modes
 
     return {
-        "model": draw_model(result.model, station_names(result.model)),
-        "modes": plot_free_free_modes(result.dataset),
+        "model": lambda: draw_model(result.model, station_names(result.model)),
+        "modes": lambda: plot_free_free_modes(result.dataset),
     }
 
 
-def _calibration(result: StageResult, options: FigureOptions) -> dict[str, Figure]:
-    from turborotor.linear import free_free_modes
-    from turborotor.plots import plot_free_free_modes
+def _calibration(result: StageResult, options: FigureOptions) -> dict[str, Maker]:
+    def draw():
+        from turborotor.linear import free_free_modes
+        from turborotor.plots import plot_free_free_modes
 
-    settings = result.model.analysis.calibration
-    tuned = free_free_modes(result.model.system.rotor, max(2, len(settings.targets)))
-    return {"calibrated_modes": plot_free_free_modes(tuned)}
+        settings = result.model.analysis.calibration
+        tuned = free_free_modes(result.model.system.rotor, max(2, len(settings.targets)))
+        return plot_free_free_modes(tuned)
+
+    return {"calibrated_modes": draw}
 
 
-def _campbell(result: StageResult, options: FigureOptions) -> dict[str, Figure]:
+def _campbell(result: StageResult, options: FigureOptions) -> dict[str, Maker]:
     from turborotor.plots import plot_campbell, plot_mode_shapes
 
     settings = result.model.analysis.campbell
-    campbell = plot_campbell(
-        result.dataset, max_frequency=options.max_frequency, orders=options.orders
-    )
     return {
-        "campbell": campbell,
-        "mode_shapes": plot_mode_shapes(
+        "campbell": lambda: plot_campbell(
+            result.dataset, max_frequency=options.max_frequency, orders=options.orders
+        ),
+        "mode_shapes": lambda: plot_mode_shapes(
             result.dataset, settings.shape_speed, bearings=_bearing_stations(result)
         ),
     }
@@ -131,26 +168,26 @@ def station_names(model) -> dict[tuple[str, int], str]:
     return out
 
 
-def _unbalance(result: StageResult, options: FigureOptions) -> dict[str, Figure]:
+def _unbalance(result: StageResult, options: FigureOptions) -> dict[str, Maker]:
     from turborotor.plots import plot_deflected_shapes, plot_unbalance_response
 
     settings = result.model.analysis.unbalance
     ds = result.dataset
     return {
-        "unbalance": plot_unbalance_response(
+        "unbalance": lambda: plot_unbalance_response(
             ds,
             settings.output_stations,
             allowed_amplitude=settings.allowed_amplitude,
             allowed_station=settings.allowed_station,
             station_names=station_names(result.model),
         ),
-        "deflected_shapes": plot_deflected_shapes(
+        "deflected_shapes": lambda: plot_deflected_shapes(
             ds, settings.deflected_shape_speeds, bearings=_bearing_stations(result)
         ),
     }
 
 
-def _thd(result: StageResult, options: FigureOptions) -> dict[str, Figure]:
+def _thd(result: StageResult, options: FigureOptions) -> dict[str, Maker]:
     from turborotor.plots import thd as p
 
     ds = result.dataset
@@ -169,7 +206,7 @@ def _thd(result: StageResult, options: FigureOptions) -> dict[str, Figure]:
         "energy_flow": p.plot_energy_flow_diagram,
         "thrust_c_min": p.plot_thrust_c_min,
     }
-    return {f"thd_{name}": draw(ds) for name, draw in drawn.items()}
+    return {f"thd_{name}": functools.partial(draw, ds) for name, draw in drawn.items()}
 
 
 def _first_station(result: StageResult):
@@ -178,7 +215,7 @@ def _first_station(result: StageResult):
     return str(ds["body"].values[0]), int(ds["station"].values[0])
 
 
-def _transient(result: StageResult, options: FigureOptions) -> dict[str, Figure]:
+def _transient(result: StageResult, options: FigureOptions) -> dict[str, Maker]:
     from turborotor.model import StationRef
     from turborotor.plots.transient import plot_orbits
 
@@ -187,7 +224,7 @@ def _transient(result: StageResult, options: FigureOptions) -> dict[str, Figure]
         from turborotor.plots.transient import plot_runup_history
 
         body, station = _first_station(result)
-        return {"transient_history": plot_runup_history(ds, body=body, station=station)}
+        return {"transient_history": lambda: plot_runup_history(ds, body=body, station=station)}
     rpm = ds["speed"].values
     chosen = sorted({rpm[0], rpm[rpm.size // 2], rpm[-1]})
     body, station = _first_station(result)
@@ -196,10 +233,10 @@ def _transient(result: StageResult, options: FigureOptions) -> dict[str, Figure]
         if conn.kind.value == "inner_film":
             stations += [conn.a] + ([conn.b] if conn.b is not None else [])
             break
-    return {"transient_orbits": plot_orbits(ds, chosen, stations)}
+    return {"transient_orbits": lambda: plot_orbits(ds, chosen, stations)}
 
 
-def _spectra(result: StageResult, options: FigureOptions) -> dict[str, Figure]:
+def _spectra(result: StageResult, options: FigureOptions) -> dict[str, Maker]:
     from turborotor.plots import transient as p
 
     ds = result.dataset
@@ -209,17 +246,17 @@ def _spectra(result: StageResult, options: FigureOptions) -> dict[str, Figure]:
     if ds.attrs.get("mode") == "continuous":
         drawn = p.plot_spectrogram
     return {
-        "transient_waterfall": drawn(ds, body=body, station=station),
-        "transient_total_motion": p.plot_total_motion(
+        "transient_waterfall": lambda: drawn(ds, body=body, station=station),
+        "transient_total_motion": lambda: p.plot_total_motion(
             ds, allowed_amplitude=settings.allowed_amplitude, station=settings.allowed_station
         ),
-        "transient_components": p.plot_components(ds, body=body, station=station),
-        "transient_ssv_ratio": p.plot_ssv_ratio(ds, body=body, station=station),
-        "transient_ssv_shapes": p.plot_ssv_shapes(ds),
+        "transient_components": lambda: p.plot_components(ds, body=body, station=station),
+        "transient_ssv_ratio": lambda: p.plot_ssv_ratio(ds, body=body, station=station),
+        "transient_ssv_shapes": lambda: p.plot_ssv_shapes(ds),
     }
 
 
-_FIGURES: dict[Stage, Callable[[StageResult, FigureOptions], dict[str, Figure]]] = {
+_FIGURES: dict[Stage, Callable[[StageResult, FigureOptions], dict[str, Maker]]] = {
     Stage.FREE_FREE: _free_free,
     Stage.THD: _thd,
     Stage.CALIBRATION: _calibration,
@@ -230,7 +267,13 @@ _FIGURES: dict[Stage, Callable[[StageResult, FigureOptions], dict[str, Figure]]]
 }
 
 
+def figure_makers(result: StageResult, options: FigureOptions | None = None) -> dict[str, Maker]:
+    """Functions drawing the figures of one finished stage, by file stem (none for
+    ``balance``): nothing is drawn until one is called."""
+    makers = _FIGURES.get(result.stage)
+    return makers(result, options or FigureOptions()) if makers is not None else {}
+
+
 def figures(result: StageResult, options: FigureOptions | None = None) -> dict[str, Figure]:
     """The figures of one finished stage, by file stem (none for ``balance``)."""
-    draw = _FIGURES.get(result.stage)
-    return draw(result, options or FigureOptions()) if draw is not None else {}
+    return {name: make() for name, make in figure_makers(result, options).items()}

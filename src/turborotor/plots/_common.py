@@ -31,11 +31,13 @@ COMPRESSOR_END = "compressor end"
 BODY_COLOURS = {0: "tab:blue", 1: "tab:orange"}
 
 
-def new_figure(width: float = 7.5, height: float = 4.5) -> Figure:
-    """A Figure (inches) with constrained layout, detached from pyplot."""
+def new_figure(
+    width: float = 7.5, height: float = 4.5, *, layout: str | None = "constrained"
+) -> Figure:
+    """A Figure (inches) with constrained layout (or ``layout``), detached from pyplot."""
     from matplotlib.figure import Figure
 
-    return Figure(figsize=(width, height), layout="constrained", dpi=120)
+    return Figure(figsize=(width, height), layout=layout, dpi=120)
 
 
 def speed_krpm(ds: xr.Dataset) -> np.ndarray:

@@ -134,6 +134,46 @@ def _mark_bearings(ax, bearings: Mapping[str, float], text: bool) -> None:
             )  # fmt: skip
 
 
+#: the fixed layout of :func:`plot_mode_shapes`, inches: panel sizes, the margins that
+#: hold the tick labels, axis labels, two-line titles, the suptitle and the legend
+_PANEL_W, _SHAPE_H, _ORBIT_H = 2.75, 1.95, 1.35
+_LEFT, _RIGHT, _GAP_W = 0.66, 0.15, 0.74
+_TOP, _BOTTOM, _GAP_IN, _GAP_BLOCK = 1.0, 0.78, 0.12, 0.66
+
+
+def _shape_grid(nrows: int, ncols: int, n_modes: int):
+    """A Figure with a deflection panel above an orbit panel for each mode, x shared.
+
+    The panels are placed at fixed distances (no layout engine: the margins are
+    known from the font sizes, and a layout engine would measure every tick label
+    of the twelve panels twice before drawing them). Returns the Figure and the
+    axes, shape ``(2 nrows, ncols)``; the panels beyond ``n_modes`` are hidden.
+    """
+    block = _SHAPE_H + _GAP_IN + _ORBIT_H
+    width = _LEFT + ncols * _PANEL_W + (ncols - 1) * _GAP_W + _RIGHT
+    height = _TOP + nrows * block + (nrows - 1) * _GAP_BLOCK + _BOTTOM
+    fig = new_figure(width, height, layout=None)
+    axes = np.empty((2 * nrows, ncols), dtype=object)
+    first = None
+    for r in range(nrows):
+        top = height - _TOP - r * (block + _GAP_BLOCK)
+        for c in range(ncols):
+            x = (_LEFT + c * (_PANEL_W + _GAP_W)) / width
+            for j, (y0, h) in enumerate(((top - _SHAPE_H, _SHAPE_H), (top - block, _ORBIT_H))):
+                ax = fig.add_axes((x, y0 / height, _PANEL_W / width, h / height), sharex=first)
+                first = first or ax
+                axes[2 * r + j, c] = ax
+    for k in range(nrows * ncols):
+        r, c = divmod(k, ncols)
+        shown = k < n_modes
+        axes[2 * r, c].set_visible(shown)
+        axes[2 * r + 1, c].set_visible(shown)
+        lowest = k + ncols >= n_modes  # no mode beneath: this panel carries the z ticks
+        axes[2 * r, c].tick_params(labelbottom=False)
+        axes[2 * r + 1, c].tick_params(labelbottom=shown and lowest)
+    return fig, axes
+
+
 def plot_mode_shapes(
     ds: xr.Dataset,
     speed_rad_s: float | None = None,
@@ -173,10 +213,7 @@ def plot_mode_shapes(
     modes = [int(m) for m in found[np.argsort(freq[found])][:max_modes]]
     ncols = min(3, max(1, len(modes)))
     nrows = max(1, int(np.ceil(len(modes) / ncols)))
-    fig = new_figure(3.3 * ncols + 0.6, 3.9 * nrows + 0.8)
-    axes = fig.subplots(
-        2 * nrows, ncols, squeeze=False, sharex=True, height_ratios=[2.0, 1.4] * nrows
-    )
+    fig, axes = _shape_grid(nrows, ncols, len(modes))
     bodies = list(dict.fromkeys(np.asarray(ds["body"].values).tolist()))
     z_all = np.asarray(ds["z"].values) * _MM
     nodes = _orbit_nodes(ds, bearings)
@@ -209,11 +246,8 @@ def plot_mode_shapes(
         _draw_orbits(orbit_ax, ds, s, mode, nodes, orbit_scale)
         orbit_ax.set_ylabel("orbits", fontsize=7)
         orbit_ax.set_xlabel("z, mm", fontsize=7)
-    for k in range(len(modes), nrows * ncols):
-        axes[2 * (k // ncols), k % ncols].set_visible(False)
-        axes[2 * (k // ncols) + 1, k % ncols].set_visible(False)
     handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside lower center", ncols=len(bodies), fontsize=8)
+    fig.legend(handles, labels, loc="lower center", ncols=len(bodies), fontsize=8)
     speed_krpm = rad_s_to_rpm(float(ds["speed_rad_s"].isel(speed=s))) / 1e3
     fig.suptitle(
         f"Mode shapes at {speed_krpm:,.0f} krpm (compressor end left); orbits viewed from "

@@ -19,9 +19,13 @@ function                       figure
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 import xarray as xr
-from matplotlib.figure import Figure
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 __all__ = [
     "plot_components",
@@ -36,6 +40,13 @@ __all__ = [
 
 _UM = 1e6
 _MARKER_NAMES = {"s": "squares", "o": "circles", "^": "triangles", "D": "diamonds"}
+
+
+def _figure(**kwargs) -> Figure:
+    """A Figure detached from pyplot (matplotlib is imported on the first figure)."""
+    from matplotlib.figure import Figure
+
+    return Figure(**kwargs)
 
 
 def _node(ds: xr.Dataset, body: str, station: int) -> int:
@@ -57,7 +68,7 @@ def _krpm(ds: xr.Dataset) -> np.ndarray:
 
 def plot_waterfall(spectra: xr.Dataset, *, body: str, station: int, direction: str = "y") -> Figure:
     """Amplitude spectra stacked over speed (a 3-D waterfall) with the order lines."""
-    fig = Figure(figsize=(8.0, 6.0), layout="constrained")
+    fig = _figure(figsize=(8.0, 6.0), layout="constrained")
     ax = fig.add_subplot(projection="3d")
     node = _node(spectra, body, station)
     A = spectra["amplitude"].isel(node=node).sel(direction=direction).values * _UM
@@ -84,7 +95,7 @@ def plot_total_motion(
     spectra: xr.Dataset, *, allowed_amplitude: float | None = None, station=None
 ) -> Figure:
     """Total motion 0-pk (vertical, per station) versus speed, allowed amplitude dashed."""
-    fig = Figure(figsize=(7.0, 4.5), layout="constrained")
+    fig = _figure(figsize=(7.0, 4.5), layout="constrained")
     ax = fig.add_subplot()
     krpm = _krpm(spectra)
     top = 0.0
@@ -108,7 +119,7 @@ def plot_total_motion(
 
 def plot_components(spectra: xr.Dataset, *, body: str, station: int) -> Figure:
     """1X and largest SSV amplitudes (x and y) versus speed at one station."""
-    fig = Figure(figsize=(7.0, 4.5), layout="constrained")
+    fig = _figure(figsize=(7.0, 4.5), layout="constrained")
     ax = fig.add_subplot()
     node = _node(spectra, body, station)
     krpm = _krpm(spectra)
@@ -128,7 +139,7 @@ def plot_components(spectra: xr.Dataset, *, body: str, station: int) -> Figure:
 
 def plot_ssv_ratio(spectra: xr.Dataset, *, body: str, station: int) -> Figure:
     """SSV frequency ratio versus speed, with the linear forward-mode ratios overlaid."""
-    fig = Figure(figsize=(7.0, 4.5), layout="constrained")
+    fig = _figure(figsize=(7.0, 4.5), layout="constrained")
     ax = fig.add_subplot()
     node = _node(spectra, body, station)
     krpm = _krpm(spectra)
@@ -157,7 +168,7 @@ def plot_ssv_shapes(spectra: xr.Dataset, *, max_speeds: int = 4) -> Figure:
     Amplitude (0-pk, y) and phase against the reference station of each retained
     node, per body, at the speeds with SSV (spread over the SSV range).
     """
-    fig = Figure(figsize=(8.0, 5.5), layout="constrained")
+    fig = _figure(figsize=(8.0, 5.5), layout="constrained")
     ax_a, ax_p = fig.subplots(2, 1, sharex=True)
     amp = spectra["ssv_shape_amplitude"].sel(direction="y").values * _UM
     phase = spectra["ssv_shape_phase"].sel(direction="y").values
@@ -202,7 +213,7 @@ def plot_ssv_shapes(spectra: xr.Dataset, *, max_speeds: int = 4) -> Figure:
 def plot_orbits(transient: xr.Dataset, speeds_rpm, stations) -> Figure:
     """Orbits (x, y about the mean) of ``stations`` at each of ``speeds_rpm``."""
     speeds_rpm = list(speeds_rpm)
-    fig = Figure(figsize=(3.2 * len(speeds_rpm), 3.4), layout="constrained")
+    fig = _figure(figsize=(3.2 * len(speeds_rpm), 3.4), layout="constrained")
     axes = fig.subplots(1, len(speeds_rpm), squeeze=False)[0]
     for ax, rpm in zip(axes, speeds_rpm, strict=True):
         one = transient["displacement"].sel(speed=rpm)
@@ -226,7 +237,7 @@ def plot_spectrogram(
     spectra: xr.Dataset, *, body: str, station: int, direction: str = "y"
 ) -> Figure:
     """Amplitude (log colour) over frequency and speed, one row per window, order lines."""
-    fig = Figure(figsize=(7.5, 5.5), layout="constrained")
+    fig = _figure(figsize=(7.5, 5.5), layout="constrained")
     ax = fig.add_subplot()
     node = _node(spectra, body, station)
     A = spectra["amplitude"].isel(node=node).sel(direction=direction).values * _UM
@@ -252,7 +263,7 @@ def plot_spectrogram(
 
 def plot_runup_history(transient: xr.Dataset, *, body: str, station: int) -> Figure:
     """Displacement (x, y) of one station and the ring speed ratio versus shaft speed."""
-    fig = Figure(figsize=(7.5, 5.5), layout="constrained")
+    fig = _figure(figsize=(7.5, 5.5), layout="constrained")
     ax, ax_ring = fig.subplots(2, 1, sharex=True, height_ratios=(3, 1))
     node = _node(transient, body, station)
     krpm = np.asarray(transient["speed"].values, dtype=float) / 1e3
