@@ -206,3 +206,36 @@ def test_a_name_followed_by_digits_is_not_a_product_with_a_number(unit):
     from turborotor.unit_table import parse_unit
 
     assert parse_unit(unit) is None
+
+
+@pytest.mark.parametrize(
+    ("text", "dimension", "suggestion"),
+    [("6 mmm", "length", "'mm'"), ("3 kNN", "force", "'kN'"), ("2 barr", "pressure", "'bar'")],
+)
+def test_a_misspelt_unit_is_refused_with_a_did_you_mean_without_pint(text, dimension, suggestion):
+    # a fresh interpreter: pint must not be imported to refuse a spelling that
+    # neither the own table nor pint's definitions hold (a refusal stays fast)
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from turborotor.units import UnitError, parse_quantity\n"
+        "try:\n"
+        f"    parse_quantity({text!r}, {dimension!r})\n"
+        "except UnitError as exc:\n"
+        "    print(exc)\n"
+        "print('pint' in sys.modules)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    message, pint_imported = done.stdout.strip().splitlines()
+    assert message.startswith(f"unknown unit {text.split()[1]!r}")
+    assert f"did you mean {suggestion}" in message
+    assert pint_imported == "False"
+
+
+@pytest.mark.parametrize(("text", "dimension"), [("5 mbar", "pressure"), ("1 kgf", "force")])
+def test_units_only_pint_knows_are_still_read(text, dimension):
+    # kgf is not in the own table: pint still decides it (9.80665 N, its definition)
+    expected = {"5 mbar": 500.0, "1 kgf": 9.80665}[text]
+    assert parse_quantity(text, dimension) == pytest.approx(expected, rel=1e-12)

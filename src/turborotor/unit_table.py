@@ -17,10 +17,11 @@ Dimensions are exponent vectors over (m, kg, s, K, rad).
 
 from __future__ import annotations
 
+import difflib
 import math
 import re
 
-__all__ = ["DIMENSIONS", "parse_unit"]
+__all__ = ["DIMENSIONS", "close_spellings", "parse_unit", "unknown_symbols"]
 
 Dims = tuple[float, float, float, float, float]
 
@@ -313,3 +314,37 @@ def parse_unit(unit: str) -> tuple[Factor, Dims] | None:
     if not all(math.isfinite(f) and f > 0 for f in factor):
         return None
     return factor, tuple(float(d) for d in dims)  # type: ignore[return-value]
+
+
+def unknown_symbols(unit: str) -> list[str]:
+    """The unit symbols in ``unit`` that the table does not know (with or without a
+    prefix), in order; empty where every symbol is known.
+
+    Examples
+    --------
+    >>> unknown_symbols("mmm"), unknown_symbols("N*s/mm"), unknown_symbols("kg/furlong^3")
+    (['mmm'], [], ['furlong'])
+    """
+    tokens = _tokens(unit) or []
+    return [text for kind, text in tokens if kind == "name" and _symbol(text) is None]
+
+
+#: the prefixes offered in a did-you-mean (the others are rare in a model file)
+_SUGGESTED_PREFIXES = ("k", "M", "G", "m", "u", "µ", "n", "c")
+
+
+def close_spellings(symbol: str, n: int = 3) -> list[str]:
+    """Spellings the table knows that are close to ``symbol`` (a did-you-mean), best first.
+
+    Examples
+    --------
+    >>> close_spellings("mmm")[0]
+    'mm'
+    """
+    known = list(_UNITS)
+    known += [p + name for name, (_, _, prefixed) in _UNITS.items() if prefixed
+              for p in _SUGGESTED_PREFIXES]  # fmt: skip
+    exact_case = difflib.get_close_matches(symbol, known, n=n, cutoff=0.6)
+    folded = {k.lower(): k for k in known}
+    other_case = [folded[k] for k in difflib.get_close_matches(symbol.lower(), folded, n=n)]
+    return list(dict.fromkeys(exact_case + other_case))[:n]

@@ -19,7 +19,7 @@ import re
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
-from turborotor.unit_table import DIMENSIONS, parse_unit
+from turborotor.unit_table import DIMENSIONS, close_spellings, parse_unit, unknown_symbols
 
 if TYPE_CHECKING:
     import numpy as np
@@ -243,6 +243,7 @@ def parse_quantity(text: str | float | int, dimension: str) -> float:
     known = _from_table(value, unit, dimension, text)
     if known is not None:
         return known
+    _refuse_unknown_to_both(unit, text)
     ureg = registry()
     import pint
 
@@ -275,6 +276,62 @@ def parse_quantity(text: str | float | int, dimension: str) -> float:
         ) from None
     except (pint.errors.PintError, AttributeError, TypeError, ValueError) as exc:
         raise UnitError(f"cannot read {text!r}: {exc}") from None
+
+
+#: unit prefixes pint reads before a unit's name (its symbols and names)
+_PINT_PREFIXES = (
+    "Y", "Z", "E", "P", "T", "G", "M", "k", "h", "da", "d", "c", "m", "u", "µ", "μ", "n",
+    "p", "f", "a", "z", "y", "Ki", "Mi", "Gi", "yotta", "zetta", "exa", "peta", "tera",
+    "giga", "mega", "kilo", "hecto", "deca", "deka", "deci", "centi", "milli", "micro",
+    "nano", "pico", "femto", "atto",
+)  # fmt: skip
+
+
+@lru_cache(maxsize=1)
+def _pint_words() -> frozenset[str] | None:
+    """Every word of pint's unit definition files (names, symbols, aliases, and more),
+    read as text without importing pint; None where they cannot be found."""
+    import importlib.util
+    from pathlib import Path
+
+    try:
+        spec = importlib.util.find_spec("pint")
+    except (ImportError, ValueError):
+        return None
+    if spec is None or spec.origin is None:
+        return None
+    words: set[str] = set()
+    for name in ("default_en.txt", "constants_en.txt"):
+        try:
+            text = (Path(spec.origin).parent / name).read_text(encoding="utf-8")
+        except OSError:
+            return None
+        words.update(re.findall(r"[^\W\d][\w°µμΩ]*", text))
+    return frozenset(words)
+
+
+def _pint_may_know(symbol: str) -> bool:
+    """Whether pint could read ``symbol``: it, or it without a prefix or a plural
+    ``s``, is a word of pint's definitions (True where those cannot be read)."""
+    words = _pint_words()
+    if words is None:
+        return True
+    stems = {symbol, symbol[:-1] if symbol.endswith("s") else symbol}
+    for stem in list(stems):
+        stems.update(stem[len(p) :] for p in _PINT_PREFIXES if stem.startswith(p))
+    return any(stem in words for stem in stems if stem)
+
+
+def _refuse_unknown_to_both(unit: str, text: str) -> None:
+    """Refuse, without importing pint, a unit with a symbol that neither the own table
+    nor pint's definitions hold (a misspelling such as ``"mmm"``), with the table's
+    closest spellings as a did-you-mean."""
+    unknown = [s for s in unknown_symbols(unit) if not _pint_may_know(s)]
+    if not unknown:
+        return
+    close = close_spellings(unknown[0])
+    hint = f"; did you mean {' or '.join(repr(c) for c in close)}?" if close else ""
+    raise UnitError(f"unknown unit {unit!r} in {text!r}{hint}")
 
 
 _TEMPERATURES = {
