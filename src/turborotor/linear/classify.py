@@ -16,10 +16,24 @@ forward when the forward circle is the larger, i.e. when ``Im(conj(X) Y) < 0``
 The whirl of a mode is that of its dominant station, the node with the largest
 translational amplitude ``|X|^2 + |Y|^2``; a straight-line orbit has none (0).
 
-The shape label combines the body that holds most of the mode's kinetic
-energy ``Q_b^H M_b Q_b`` (rotor or ring) with a shape of that body's lateral
-motion ``w(z)`` (the dominant circle, ``X + iY`` for a forward mode,
-``X - iY`` for a backward one):
+The shape label combines the body whose motion makes the mode with a shape of
+that body's lateral motion ``w(z)`` (the dominant circle, ``X + iY`` for a
+forward mode, ``X - iY`` for a backward one). With a ring, a mode is the ring's
+when its dominant station (the one that decides the whirl) is on the ring and the
+ring moves relative to the journal it surrounds by more than the journal moves
+(mass-weighted over the ring's stations, the journal's motion interpolated at
+them):
+
+.. math::
+
+    \\sum_r m_r |w_{ring}(z_r) - w_{rotor}(z_r)|^2 > \\sum_r m_r |w_{rotor}(z_r)|^2,
+
+i.e. the ring oscillates between the two films instead of being carried by the
+journal; the rotor's otherwise. (The rotor is the heavier body: by kinetic
+energy ``Q^H M Q`` alone it would own nearly every mode, also those in which
+the ring swings several times as far as the rotor.) Without a ring the body
+holding most of the kinetic energy ``Q_b^H M_b Q_b`` owns the mode. The shape
+of the owning body is
 
 - ``bending`` when more than :data:`BENDING_FRACTION` of the mass-weighted
   norm of ``w`` lies outside its best rigid-body fit ``a + b (z - z_m)``
@@ -116,6 +130,50 @@ class ModeClassifier:
         e = np.stack(energies, axis=-1)
         return e / np.sum(e, axis=-1, keepdims=True)
 
+    def ring_relative_motion(self, shapes: np.ndarray, whirl: np.ndarray) -> np.ndarray:
+        """The ring's motion relative to the journal over the journal's own motion.
+
+        Parameters
+        ----------
+        shapes : ndarray, complex, shape (n_modes, n_dof)
+        whirl : ndarray of int, shape (n_modes,)
+
+        Returns
+        -------
+        ndarray, shape (n_modes,)
+            ``sqrt(sum m_r |w_ring - w_rotor|^2 / sum m_r |w_rotor|^2)`` over the ring's
+            stations r (``inf`` where the journal stands still); NaN without a ring.
+        """
+        roles = [b[0] for b in self._bodies]
+        if "ring" not in roles or "rotor" not in roles:
+            return np.full(shapes.shape[0], np.nan)
+        rotor, ring = self._bodies[roles.index("rotor")], self._bodies[roles.index("ring")]
+        w = {}
+        for role, dofs, _, _, _ in (rotor, ring):
+            w[role] = _circle(shapes[:, dofs].reshape(shapes.shape[0], -1, 4), whirl)
+        z_rotor, z_ring, m = rotor[3], ring[3], ring[4]
+        journal = np.stack(
+            [np.interp(z_ring, z_rotor, r.real) + 1j * np.interp(z_ring, z_rotor, r.imag)
+             for r in w["rotor"]]
+        )  # fmt: skip
+        relative = np.sum(m * np.abs(w["ring"] - journal) ** 2, axis=-1)
+        carried = np.sum(m * np.abs(journal) ** 2, axis=-1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.sqrt(np.where(carried > 0, relative / carried, np.inf))
+
+    def _owners(self, shapes: np.ndarray, whirl: np.ndarray) -> np.ndarray:
+        """Index (into the model's bodies) of the body each mode is named after."""
+        roles = [b[0] for b in self._bodies]
+        if "ring" in roles and "rotor" in roles:
+            ring = self._bodies[roles.index("ring")]
+            q = shapes.reshape(shapes.shape[0], -1, 4)
+            dominant = np.argmax(np.abs(q[..., 0]) ** 2 + np.abs(q[..., 1]) ** 2, axis=-1)
+            dofs = ring[1]  # a contiguous slice of 4 DOFs per node
+            on_ring = (dominant >= dofs.start // 4) & (dominant < dofs.stop // 4)
+            ring_moves = on_ring & (self.ring_relative_motion(shapes, whirl) > 1.0)
+            return np.where(ring_moves, roles.index("ring"), roles.index("rotor"))
+        return np.argmax(self.energy_shares(shapes), axis=-1)
+
     def shapes(self, shapes: np.ndarray, whirl: np.ndarray) -> np.ndarray:
         """Labels such as ``"rotor conical"`` or ``"ring cylindrical"``.
 
@@ -130,15 +188,14 @@ class ModeClassifier:
         -------
         ndarray of str, shape (n_modes,)
         """
-        owner = np.argmax(self.energy_shares(shapes), axis=-1)
+        owner = self._owners(shapes, whirl)
         labels = np.empty(shapes.shape[0], dtype=object)
         for b, (role, dofs, _, z, masses) in enumerate(self._bodies):
             sel = np.flatnonzero(owner == b)
             if sel.size == 0:
                 continue
             q = shapes[sel][:, dofs].reshape(sel.size, -1, 4)
-            sign = np.where(whirl[sel] < 0, -1.0, 1.0)[:, None]
-            elastic, ends = _rigid_shape(q[..., 0] + 1j * sign * q[..., 1], z, masses)
+            elastic, ends = _rigid_shape(_circle(q, whirl[sel]), z, masses)
             kind = np.where(
                 elastic > BENDING_FRACTION,
                 "bending",
@@ -146,6 +203,12 @@ class ModeClassifier:
             )
             labels[sel] = [f"{role} {k}" for k in kind]
         return labels.astype(str)
+
+
+def _circle(q: np.ndarray, whirl: np.ndarray) -> np.ndarray:
+    """The dominant circle ``X + i sign Y`` of node shapes ``q`` (n_modes, n_st, 4)."""
+    sign = np.where(whirl < 0, -1.0, 1.0)[:, None]
+    return q[..., 0] + 1j * sign * q[..., 1]
 
 
 def _rigid_shape(w: np.ndarray, z: np.ndarray, m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
