@@ -23,8 +23,15 @@ Rows: ``--help``; a refused model file of each kind (an unknown field at the end
 of the Case B file, read in full; a NaN, refused from the text alone; an unknown
 unit spelling, which asks pint); ``modes`` and ``campbell`` on
 ``examples/simple_rotor.toml``; ``thd examples/tc_sfrb.toml`` against its
-compute time; ``run examples/tc_sfrb.toml`` warm. The machine's load average is
-printed with the results: on a shared machine the walls grow with it.
+compute time; ``run`` warm on a temporary copy of ``examples/tc_sfrb.toml`` cut
+before its ``[analysis.transient]`` section (the analyses before the transient:
+free-free modes, THD, Campbell, imbalance response, balance, report). The
+machine's load average is printed with the results: on a shared machine the walls
+grow with it.
+
+Figures are drawn in processes of their own beside the numerical work
+(:mod:`turborotor.cli.drawing`); the CPU column counts theirs too, so on an idle
+machine with free cores the wall can be below the CPU time.
 """
 
 from __future__ import annotations
@@ -116,6 +123,15 @@ def _refused_files(folder: Path) -> dict[str, Path]:
     return out
 
 
+def _without_transient(folder: Path) -> Path:
+    """A copy in ``folder`` of the Case B file without its ``[analysis.transient]``
+    section, the file's last (the file names no other file, so it reads alike there)."""
+    text = CASE_B.read_text()
+    path = folder / "tc_sfrb_no_transient.toml"
+    path.write_text(text[: text.index("\n[analysis.transient]")] + "\n")
+    return path
+
+
 def _row(label: str, times: list[float], target: float | None, cpu: float | None = None) -> None:
     """One printed row; ``cpu`` defaults to the least of the last ``len(times)`` runs."""
     median, best = statistics.median(times), min(times)
@@ -189,8 +205,9 @@ def main() -> None:
                 f"  thd command / sweep compute = {ratio:.2f}  (target <= {THD_RATIO_TARGET}) "
                 f"{flag}"
             )
-            run_wall = _timed(_command("run", str(CASE_B), out=folder / "run-warm"), env, 0)
-            _row("run tc_sfrb (warm; no transient in the file)", [run_wall], TARGETS["run"])
+            cut = _without_transient(folder)
+            run_wall = _timed(_command("run", str(cut), out=folder / "run-warm"), env, 0)
+            _row("run tc_sfrb without [analysis.transient] (warm)", [run_wall], TARGETS["run"])
         print(
             f"load average at end {os.getloadavg()[0]:.1f} "
             f"(a shared machine: the walls grow with it)"
