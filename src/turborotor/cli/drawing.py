@@ -159,19 +159,48 @@ def _serve(jobs: int, report: int) -> None:
         os._exit(code)
 
 
+def _warm_up() -> None:
+    """Draw a small figure once, so that the fonts, the text layout and the colour
+    maps are loaded here, before the figures' processes fork (which then share them),
+    not once in each."""
+    import io
+
+    from matplotlib import colormaps
+    from matplotlib.figure import Figure
+    from matplotlib.patches import FancyArrowPatch
+
+    fig = Figure(figsize=(2.0, 1.5), layout="constrained")
+    ax = fig.add_subplot()
+    ax.plot([0.0, 1.0], [0.0, 1.0], "o-", label="ζ, µm, °C")
+    ax.pcolormesh([[0.0, 1.0], [1.0, 0.0]], cmap=colormaps["viridis"])
+    ax.add_patch(FancyArrowPatch((0.1, 0.1), (0.5, 0.5), arrowstyle="-|>"))
+    ax.set_title("warm-up")
+    ax.legend()
+    fig.savefig(io.BytesIO(), format="png", dpi=40)
+
+
+def _shares(names: list[str], parts: int) -> list[list[str]]:
+    """``names`` dealt round-robin into at most ``parts`` non-empty groups."""
+    parts = max(1, min(parts, len(names)))
+    return [names[k::parts] for k in range(parts)]
+
+
 def _draw_all(jobs: int) -> list[str]:
+    """Draw each job's figures in at most one process per core (each drawing its
+    share in turn); the names of those that failed."""
     from turborotor.cli.figures import figure_makers
 
-    running: dict[int, str] = {}
+    running: dict[int, list[str]] = {}
     failed: list[str] = []
     limit = max(1, os.cpu_count() or 1)
 
     def reap() -> None:
         pid, status = os.wait()
-        name = running.pop(pid)
+        names = running.pop(pid)
         if os.waitstatus_to_exitcode(status) != 0:
-            failed.append(name)
+            failed.extend(names)
 
+    _warm_up()
     with os.fdopen(jobs, "rb") as lines:
         for line in lines:
             path = line.decode().strip()
@@ -180,27 +209,34 @@ def _draw_all(jobs: int) -> list[str]:
             with open(path, "rb") as f:
                 result, out, options = pickle.load(f)
             os.unlink(path)
-            for name, make in figure_makers(result, options).items():
+            makers = figure_makers(result, options)
+            for share in _shares(list(makers), limit):
                 while len(running) >= limit:
                     reap()
                 pid = os.fork()
                 if pid == 0:
-                    _draw_one(name, make, result, out, options)
-                running[pid] = name
+                    _draw_share({n: makers[n] for n in share}, result, out, options)
+                running[pid] = share
     while running:
         reap()
     return failed
 
 
-def _draw_one(name, make, result, out, options) -> None:
-    """A figure's own process: draw, save, exit (status 1 and a traceback on failure)."""
+def _draw_share(makers, result, out, options) -> None:
+    """A process drawing some figures: draw and save each, exit (status 1, with the
+    tracebacks on stderr, if any failed)."""
     from turborotor.cli.figures import save_figure
 
     code = 0
     try:
-        save_figure(name, make, result, out, options)
+        for name, make in makers.items():
+            try:
+                save_figure(name, make, result, out, options)
+            except Exception:
+                print(f"error: figure {name}:", file=sys.stderr)
+                traceback.print_exc()
+                code = 1
     except BaseException:
-        print(f"error: figure {name}:", file=sys.stderr)
         traceback.print_exc()
         code = 1
     finally:

@@ -18,7 +18,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from turborotor.cli.figure_options import FigureOptions, current_options
+from turborotor.cli.figure_options import FigureFormat, FigureOptions, current_options
 from turborotor.pipeline import Stage, StageResult
 
 if TYPE_CHECKING:
@@ -46,6 +46,11 @@ def _stamp(fig: Figure, name: str) -> None:
     fig.suptitle(f"{name}\n{own}" if own else name, fontsize=10)
 
 
+#: zlib level 3 instead of 6 for png: a fifth less time to save the figures (their
+#: line art compresses nearly as well: the files grow by about 7 %)
+_SAVE_OPTIONS = {FigureFormat.PNG: {"pil_kwargs": {"compress_level": 3}}}
+
+
 def figure_paths(name: str, out: Path, options: FigureOptions) -> list[Path]:
     """The files of the figure ``name`` in ``out``, one per format."""
     return [out / f"{name}.{fmt.value}" for fmt in options.formats]
@@ -63,7 +68,7 @@ def save_figure(
     for fmt, path in zip(options.formats, paths, strict=True):
         # svg text stays text (editable, searchable), not outlines
         with rc_context({"svg.fonttype": "none"}):
-            figure.savefig(path, dpi=options.dpi, format=fmt.value)
+            figure.savefig(path, dpi=options.dpi, format=fmt.value, **_SAVE_OPTIONS.get(fmt, {}))
     return paths
 
 

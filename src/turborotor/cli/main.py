@@ -125,9 +125,12 @@ def _run_stages(
 ) -> None:
     """Run the pipeline's stages, and save, draw and print each as it finishes."""
     from turborotor.cli.drawing import Drawing
+    from turborotor.cli.lean import skip_pint_check
     from turborotor.cli.summaries import summary
     from turborotor.io import DirectoryStore, save_dataset
     from turborotor.pipeline import stages
+
+    skip_pint_check()
 
     _writable(out)
     results = stages(
