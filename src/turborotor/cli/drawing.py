@@ -34,10 +34,12 @@ if TYPE_CHECKING:
 
 __all__ = ["Drawing", "FigureError"]
 
-#: what the drawing process imports while the analyses run
+#: what the drawing process imports while the analyses run (turborotor.linear: the
+#: Campbell diagram's critical speeds and the calibrated modes' figure use it)
 _PRELOADED = (
     "matplotlib.figure",
     "matplotlib.backends.backend_agg",
+    "turborotor.linear",
     "turborotor.plots",
     "turborotor.cli.figures",
 )
@@ -134,10 +136,13 @@ class Drawing:
             os.write(self._jobs, b"\n")
         os.close(self._jobs)
         with os.fdopen(self._report, "rb") as f:
-            report = f.read()
-        os.waitpid(self._pid, 0)
+            report = f.read().decode().split("\n")[:-1]
+        _, status = os.waitpid(self._pid, 0)
         self._pid = None
-        return report.decode().split("\n")[:-1] if report else []
+        code = os.waitstatus_to_exitcode(status)
+        if code != 0 and not report:  # killed, or failed before it could say which
+            report = [f"(the drawing process ended with status {code})"]
+        return report
 
 
 def _serve(jobs: int, report: int) -> None:
@@ -152,7 +157,9 @@ def _serve(jobs: int, report: int) -> None:
 
         failed = _draw_all(jobs)
         os.write(report, "".join(f"{name}\n" for name in failed).encode())
-    except BaseException:  # anything, even ^C: the process must end here, not return
+    except KeyboardInterrupt:  # ^C reaches the whole process group: the command says so
+        code = 130
+    except BaseException:  # anything: the process must end here, not return
         traceback.print_exc()
         code = 1
     finally:
@@ -236,6 +243,8 @@ def _draw_share(makers, result, out, options) -> None:
                 print(f"error: figure {name}:", file=sys.stderr)
                 traceback.print_exc()
                 code = 1
+    except KeyboardInterrupt:
+        code = 130
     except BaseException:
         traceback.print_exc()
         code = 1

@@ -124,7 +124,7 @@ def _run_stages(
     allow_unconverged: bool = False,
 ) -> None:
     """Run the pipeline's stages, and save, draw and print each as it finishes."""
-    from turborotor.cli.drawing import Drawing
+    from turborotor.cli.drawing import Drawing, FigureError
     from turborotor.cli.lean import skip_pint_check
     from turborotor.cli.summaries import summary
     from turborotor.io import DirectoryStore, save_dataset
@@ -142,20 +142,21 @@ def _run_stages(
         progress=_Bars(),
     )
     last = None if analyses is None else analyses[-1]
-    with Drawing() as drawing:  # each stage's figures drawn beside the next stages
-        while True:
-            result = _guarded(lambda: next(results, None))
-            if result is None:
-                break
-            stem = _FILES.get(result.stage.value, result.stage.value)
-            files = drawing.submit(result, out)
-            files.insert(0, save_dataset(result.dataset, out / f"{stem}.nc", model))
-            for line in summary(result):
-                click.echo(line)
-            for path in files:
-                click.echo(f"  wrote {path}")
-            if result.stage.value in _CHANGES and result.stage.value != last:
-                click.echo(_CHANGES[result.stage.value])
+    try:
+        with Drawing() as drawing:  # each stage's figures drawn beside the next stages
+            while (result := _guarded(lambda: next(results, None))) is not None:
+                stem = _FILES.get(result.stage.value, result.stage.value)
+                files = drawing.submit(result, out)
+                files.insert(0, save_dataset(result.dataset, out / f"{stem}.nc", model))
+                for line in summary(result):
+                    click.echo(line)
+                for path in files:
+                    click.echo(f"  wrote {path}")
+                if result.stage.value in _CHANGES and result.stage.value != last:
+                    click.echo(_CHANGES[result.stage.value])
+    except FigureError as exc:
+        click.echo(f"error: {exc}", err=True)
+        sys.exit(1)
 
 
 model_argument = click.argument("model", type=click.Path(dir_okay=False))
