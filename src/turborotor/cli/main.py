@@ -146,8 +146,9 @@ def _run_stages(
         with Drawing() as drawing:  # each stage's figures drawn beside the next stages
             while (result := _guarded(lambda: next(results, None))) is not None:
                 stem = _FILES.get(result.stage.value, result.stage.value)
-                files = drawing.submit(result, out)
-                files.insert(0, save_dataset(result.dataset, out / f"{stem}.nc", model))
+                # the result first: the report takes a figure only if it is as new
+                files = [save_dataset(result.dataset, out / f"{stem}.nc", model)]
+                files += drawing.submit(result, out)
                 for line in summary(result):
                     click.echo(line)
                 for path in files:
