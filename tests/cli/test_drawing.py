@@ -45,3 +45,17 @@ def test_a_figure_that_fails_is_named(free_free, tmp_path, monkeypatch, parallel
     with refused, Drawing(FigureOptions(dpi=40), parallel=parallel) as drawing:
         drawing.submit(free_free, tmp_path)
     assert (tmp_path / "model.png").read_bytes()[:8] == PNG  # the others are drawn
+
+
+def test_figures_are_newer_than_their_result_file(tmp_path):
+    # the report takes the folder's figure of a result only when it is as new as the
+    # result file: a figure drawn beside the numerical work must still come after it
+    from click.testing import CliRunner
+
+    from turborotor.cli.main import main
+
+    done = CliRunner().invoke(main, ["campbell", str(SIMPLE), "--out", str(tmp_path)])
+    assert done.exit_code == 0, done.output
+    data = (tmp_path / "campbell.nc").stat().st_mtime_ns
+    for stem in ("campbell", "mode_shapes"):
+        assert (tmp_path / f"{stem}.png").stat().st_mtime_ns >= data
