@@ -20,8 +20,8 @@ time, measured in the same run from Python (``turborotor.pipeline.thd`` on the
 loaded model, warm kernels, no files and no figures).
 
 Rows: ``--help``; a refused model file of each kind (an unknown field at the end
-of the Case B file, read in full; a NaN, refused from the text alone; an unknown
-unit spelling, which asks pint); ``modes`` and ``campbell`` on
+of the Case B file, read in full; a NaN, refused from the text alone; a misspelt
+unit, refused with a did-you-mean without importing pint); ``modes`` and ``campbell`` on
 ``examples/simple_rotor.toml``; ``thd examples/tc_sfrb.toml`` against its
 compute time; ``run`` warm on a temporary copy of ``examples/tc_sfrb.toml`` cut
 before its ``[analysis.transient]`` section (the analyses before the transient:
@@ -113,7 +113,7 @@ def _refused_files(folder: Path) -> dict[str, Path]:
     files = {
         "refused (unknown field, last line of Case B)": text + "\n[analysis.campbel]\n",
         "refused (nan, text check)": text.replace("kxx = 0.1", "kxx = nan", 1),
-        "refused (unknown unit, asks pint)": text.replace('"6 mm"', '"6 mmm"', 1),
+        "refused (misspelt unit, did-you-mean)": text.replace('"6 mm"', '"6 mmm"', 1),
     }
     out = {}
     for n, (label, body) in enumerate(files.items()):
