@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import numpy as np
 import xarray as xr
-from scipy.optimize import linear_sum_assignment
 
 __all__ = ["DEFAULT_MIN_MAC", "mac_matrix", "track_modes"]
 
@@ -74,6 +73,10 @@ def _branches(phi: np.ndarray, found: np.ndarray, min_mac: float):
 
     Returns ``(branch, mac, n_branches)``, ``branch`` -1 where nothing was found.
     """
+    # imported here: scipy.optimize takes a quarter second, which the free-free
+    # modes (importing turborotor.linear, never tracking) need not wait for
+    from scipy.optimize import linear_sum_assignment
+
     n_s, n_m = found.shape
     branch = np.full((n_s, n_m), -1)
     mac = np.full((n_s, n_m), np.nan)
