@@ -32,6 +32,7 @@ import math
 import os
 import tempfile
 import time
+from collections.abc import Callable
 from functools import lru_cache
 from pathlib import Path
 
@@ -49,6 +50,7 @@ from turborotor.bearing.film.force_table import (
 from turborotor.bearing.film.geometry import FilmGeometry
 from turborotor.bearing.film.kernel import FilmKernel
 from turborotor.bearing.film.problem import check_viscosity
+from turborotor.bearing.film.reynolds import HALF_SOMMERFELD
 from turborotor.model.cavitation import Cavitation
 from turborotor.model.grids import FilmGrid
 
@@ -268,13 +270,12 @@ def _anchors(index: np.ndarray) -> np.ndarray:
     return anchors
 
 
-def _solve_nodes(kernel: FilmKernel, states: np.ndarray, anchors: np.ndarray):
+def _solve_nodes(kernel: FilmKernel, still: Callable[[], FilmKernel], states, anchors):
     """Loads at every state of the path; returns them and the number of rescued nodes.
 
-    A node whose warm start stalls is solved from scratch (nested grids) and finished
-    without a limit on damped steps; if that fails too, it is reached by continuation
-    from the node before it and then from its anchor (``anchors[i]``: the node at the
-    same position with ``u = 0``), in ever smaller steps of the state.
+    A node whose warm start stalls is rescued by :func:`_rescue` (``still``: the
+    film without surface speeds, built on first use); a node that no rescue solves
+    to the tolerance stops the build.
     """
     n = states.shape[0]
     loads = np.empty((n, 4))
@@ -288,21 +289,29 @@ def _solve_nodes(kernel: FilmKernel, states: np.ndarray, anchors: np.ndarray):
         if stop == n:
             break
         rescued += 1
-        if not _rescue(kernel, states, loads, stop, (stop - 1, int(anchors[stop]))):
+        if not _rescue(kernel, still, states, loads, stop, (stop - 1, int(anchors[stop]))):
             raise RuntimeError(
                 f"build_force_table: the film solve failed (status {status}) at the node "
                 f"e = ({states[stop, 0]:.4g}, {states[stop, 1]:.4g}) m, "
-                f"v = ({states[stop, 2]:.4g}, {states[stop, 3]:.4g}) m/s, also from scratch "
-                f"and by continuation from its neighbours"
+                f"v = ({states[stop, 2]:.4g}, {states[stop, 3]:.4g}) m/s: warm, from "
+                f"scratch, by continuation in the surface speeds from the film without "
+                f"them, and by continuation from its neighbours"
             )
         start = stop + 1
     return loads, rescued
 
 
-def _rescue(kernel: FilmKernel, states, loads, i: int, neighbours) -> bool:
-    """Solve node ``i`` from scratch, or by continuation from a neighbour; loads[i]."""
+def _rescue(kernel: FilmKernel, still, states, loads, i: int, neighbours) -> bool:
+    """Solve node ``i`` to the tolerance, or say it could not (``loads[i]``).
+
+    In turn: from scratch (nested grids); by continuation in the surface speeds
+    from the same state without them (:func:`_by_surface_speed`); by continuation
+    in the state from a neighbour, in ever smaller steps.
+    """
     kernel.start(states[i, :2], states[i, 2:])
     if _finish(kernel, states[i : i + 1], loads[i : i + 1]):
+        return True
+    if _by_surface_speed(kernel, still, states[i : i + 1], loads[i : i + 1]):
         return True
     for anchor in neighbours:
         if anchor < 0 or anchor == i:
@@ -317,6 +326,63 @@ def _rescue(kernel: FilmKernel, states, loads, i: int, neighbours) -> bool:
                 loads[i] = through[-1]
                 return True
     return False
+
+
+#: smallest step of the surface-speed continuation, a share of the film's speeds
+_SMALLEST_SPEED_STEP = 1.0 / 256.0
+
+
+def _by_surface_speed(kernel: FilmKernel, still, state: np.ndarray, load: np.ndarray) -> bool:
+    r"""Solve one state (``state``, shape (1, 4)) by continuation in the surface speeds.
+
+    The film without surface speeds (a pure squeeze film, ``still()``) is solved at
+    the state from scratch; then the speeds grow as ``s (omega_j, omega_b)`` from
+    ``s = 0`` to 1, each step warm from the last, the step doubled after a solve and
+    halved after a failure down to :data:`_SMALLEST_SPEED_STEP`. Only the solve at
+    ``s = 1``, the film itself, to its tolerance, gives the load.
+
+    A film of little Couette flow (the outer film of a pinned ring, which turns at
+    about 0.01 of the shaft speed) can stall from every start of its own near the
+    wall: in a cavitated cell the content equation's diagonal
+    ``U_m h + \dot h R d	heta`` is small or changes sign where the squeeze closes
+    the film, and the nested-grid start lands in a state from which the line
+    search finds no descent. The same state without rotation solves at once, and
+    its solution is a warm start close to the film's own.
+    """
+    prob = kernel.problem
+    if prob.u_mean == 0.0 and prob.u_rel == 0.0:
+        return False
+    squeeze = still()
+    try:
+        squeeze.start(state[0, :2], state[0, 2:])
+    except ValueError:
+        return False
+    if not _finish(squeeze, state, load):
+        return False
+    u = kernel.state
+    u[:] = squeeze.state
+    ratio = squeeze.problem.p_scale / prob.p_scale
+    if ratio != 1.0:  # u is p / P_s where the film is full (everywhere in a linear film)
+        linear = prob.model <= HALF_SOMMERFELD
+        u[:] = np.where((u >= 0.0) | linear, u * ratio, u)
+    done, step, last = 0.0, 1.0, u.copy()
+    while done < 1.0:
+        share = min(1.0, done + step)
+        staged = prob._replace(u_mean=share * prob.u_mean, u_rel=share * prob.u_rel)
+        kernel.work.flags[0] = 0  # a factorisation of other speeds is not current
+        stop, _ = _sweep(
+            staged, kernel.work, u, state, load, 0, 1, kernel.tol, 4 * kernel.max_iter, -1
+        )
+        if stop == 1:
+            done, step = share, min(1.0, 2.0 * step)
+            last[:] = u
+            continue
+        u[:] = last
+        step *= 0.5
+        if step < _SMALLEST_SPEED_STEP:
+            return False
+    kernel.work.flags[0] = 0
+    return True
 
 
 def _finish(kernel: FilmKernel, states: np.ndarray, loads: np.ndarray) -> bool:
@@ -415,11 +481,23 @@ def build_force_table(
         max_iter=max_iter,
         velocity_scale=axes.rho_max * v_scale,
     )
+    still = lru_cache(maxsize=1)(
+        lambda: FilmKernel(
+            geometry,
+            viscosity=viscosity,
+            omega_journal=0.0,
+            cavitation=cavitation,
+            grid=grid,
+            tol=tol,
+            max_iter=max_iter,
+            velocity_scale=axes.rho_max * v_scale,
+        )
+    )
     half_omega = 0.5 * (float(omega_journal) + float(omega_bearing))
     order = _symmetry(kernel, axes)
     states, index = _path(axes, axes.n_angle // order, clearance, v_scale, half_omega)
     anchors = _anchors(index)
-    loads, cold = _solve_nodes(kernel, states, anchors)
+    loads, cold = _solve_nodes(kernel, still, states, anchors)
     node_loads = _fill(axes, index, loads, order)
     force_scale = 2.0 * geometry.radius * geometry.length * kernel.problem.p_scale
     torque_scale = clearance * force_scale
