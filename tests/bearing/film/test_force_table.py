@@ -26,6 +26,7 @@ from turborotor.bearing.film import (
     short_bearing_force,
 )
 from turborotor.bearing.film import force_table_build as build_module
+from turborotor.bearing.film.force import NOT_CONVERGED, film_force
 from turborotor.bearing.film.force_table import (
     EXTRAPOLATED,
     INVALID,
@@ -418,3 +419,80 @@ def test_jacobian_is_continuous_through_the_centre(small_table):
     )
     spread = (jacs.max(axis=0) - jacs.min(axis=0)) / np.abs(jacs).max(axis=(0, 1))
     assert np.all(spread < 0.1)
+
+
+def case_b_outer() -> FilmGeometry:
+    """Case B's CB outer film (examples/tc_sfrb.toml at the THD's 120 krpm operating
+    clearance, tests/conftest.py): R 5.46 mm, L 5 mm, c 35.159 um; the 140 deg
+    half-moon casing groove centred at 270 deg over the middle half, at 3 bar."""
+    length = 5e-3
+    grooves = _axial((270,), 140.0, length, 0.5, 3e5)
+    return FilmGeometry(radius=5.46e-3, length=length, clearance=35.159e-6, grooves=grooves)
+
+
+def test_pinned_ring_outer_film_node_is_solved_to_tolerance():
+    """Case B's pinned ring turns its outer film at the equivalent spin 0.01 Omega
+    (spec page 02): at 60 krpm the table node e = (32.0, 0) um (eps 0.91),
+    v = (-11.9, 22.5) mm/s stalls from scratch (the line search finds no descent
+    from the nested-grid start), and the build reaches it by continuation in the
+    surface speed from the pure squeeze film. The node's state meets the Newton
+    tolerance at the film's own speeds: checked by a zero-step ``film_force`` of the
+    film itself (its residual, not the rescue's claim)."""
+    omega = rpm_to_rad_s(60e3)
+    c = 35.159e-6
+    inputs = {
+        "viscosity": 5.7e-3,
+        "omega_journal": 0.01 * omega,
+        "cavitation": Cavitation.JFO,
+        "grid": FilmGrid(72, 16),
+        "tol": 1e-8,
+    }
+    axes = TableAxes()
+    geometry = case_b_outer()
+    v_scale = axes.rho_max * c * omega
+    kernel = FilmKernel(geometry, velocity_scale=v_scale, **inputs)
+    still = FilmKernel(geometry, velocity_scale=v_scale, **{**inputs, "omega_journal": 0.0})
+    half_omega = 0.5 * 0.01 * omega
+    states, _ = build_module._path(axes, axes.n_angle, c, c * omega, half_omega)
+    node = int(np.argmin(np.abs(states - [32.0e-6, 0.0, -11.9e-3, 22.5e-3]).sum(axis=1)))
+    state = states[node : node + 1]
+    near = np.abs(state[0] - [32.0e-6, 0.0, -11.9e-3, 22.5e-3])
+    assert np.all(near <= [0.1e-6, 0.0, 1e-4, 1e-4])
+    out, k, cc = np.empty(4), np.empty((2, 2)), np.empty((2, 2))
+    # from scratch and then Newton without a limit on damped steps: it stalls
+    kernel.start(state[0, :2], state[0, 2:])
+    args = (kernel.tol, 4 * kernel.max_iter, 0, out, k, cc, False, False, -1)
+    status, _, _ = film_force(kernel.problem, kernel.work, kernel.state, *state[0], *args)
+    assert status == NOT_CONVERGED
+    # the build's rescue solves it
+    loads = np.full((len(states), 4), np.nan)
+    assert build_module._rescue(kernel, lambda: still, states, loads, node, (node - 1,))
+    check = (kernel.tol, 0, 0, out, k, cc, False, False, -1)
+    status, steps, residual = film_force(
+        kernel.problem, kernel.work, kernel.state, *state[0], *check
+    )
+    assert (status, steps) == (0, 0)
+    assert residual <= kernel.tol
+    assert np.array_equal(out, loads[node])
+    # the same film reached by small steps of the state from its centre agrees (to the
+    # tolerance: 1e-8 of the pressure scale moves the force by about 1e-8 of F)
+    kernel.start((0.0, 0.0), (0.0, 0.0))
+    path = np.linspace(0.0, 1.0, 65)[1:, None] * state
+    through = np.empty((64, 4))
+    assert build_module._finish(kernel, np.ascontiguousarray(path), through)
+    assert np.allclose(through[-1], loads[node], rtol=1e-6, atol=1e-6 * np.abs(out).max())
+
+
+def test_build_fails_loudly_at_a_node_no_rescue_solves(small_table, monkeypatch):
+    """A node that no start solves to the tolerance stops the build with its state."""
+    _, inputs = small_table
+    monkeypatch.setattr(build_module, "_rescue", lambda *args: False)
+    sweep = build_module._sweep
+
+    def stall_once(prob, work, u, states, loads, start, stop, *rest):
+        index, status = sweep(prob, work, u, states, loads, start, min(stop, 5), *rest)
+        return (index, status) if index < 5 else (5, 1)
+
+    monkeypatch.setattr(build_module, "_sweep", stall_once)
+    with pytest.raises(RuntimeError, match=r"the film solve failed .* at the node"):
+        build_force_table(**inputs, axes=SMALL_AXES)
