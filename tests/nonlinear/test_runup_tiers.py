@@ -4,12 +4,24 @@ The table interpolates the film the Reynolds tier solves at every evaluation (sa
 geometry, condition, grid and surface speeds, ``nonlinear/tiers.py``), so the two
 run-ups must agree to the table's accuracy: the asked 3 % in total motion and SSV
 amplitude (the table's force error is about 1 % over the envelope, up to 3 % at its
-worst states, docs/design/force-table.md). Slow: each film's table takes minutes to
-build (the outer films' most), and the Reynolds run solves four films per
-evaluation.
+worst states, docs/design/force-table.md).
+
+The statement is about the run-up's settled response, so the window must lie past
+the start transient: on the short-bearing tier (a minute to check) the last 0.025 s
+of 0.05 s still shows a total motion 1.8 times and an SSV amplitude 0.72 times the
+settled (0.5 s) values at 60 krpm, while the last 0.025 s of 0.1 s is within 0.3 %
+(SSV amplitude) and 2-5 % (total motion, x and y) of them. Hence 0.1 s per speed:
+the Reynolds tier costs about 10 s of CPU per 1 ms of motion here (four Newton film
+solves per evaluation), so 0.1 s is the most the check can afford.
+
+Slow: each film's table takes minutes to build (the outer films' most). Tables are
+kept between runs in pytest's cache folder (``force-tables``, one file per
+fingerprint of every input of the build, checked on load), so a rerun builds only
+those whose inputs changed; the run-ups themselves are always computed afresh.
 """
 
 import dataclasses
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -26,28 +38,45 @@ ROOT = Path(__file__).parents[2]
 TWO_SPEEDS = """
 [analysis.transient]
 speeds = ["60 krpm", "240 krpm"]
-duration = "0.05 s"
+duration = "0.1 s"
 window = "0.025 s"
-workers = 1
+workers = 2
 """
 
 
+def _copy_tables(source: Path, target: Path) -> None:
+    target.mkdir(parents=True, exist_ok=True)
+    for path in source.glob("force_table_*"):
+        if not (target / path.name).exists():
+            shutil.copy2(path, target / path.name)
+
+
 @pytest.mark.slow
-def test_table_and_reynolds_tiers_agree_on_case_b(held_thd, tmp_path):
+def test_table_and_reynolds_tiers_agree_on_case_b(held_thd, tmp_path, request):
     text = (ROOT / "examples" / "tc_sfrb.toml").read_text()
     # the example less its own [analysis.transient] (its last section)
     text = text[: text.index("\n[analysis.transient]")] + TWO_SPEEDS
     model = parse_model(text, path="tc_two_speeds.toml")
     thd = held_thd(model, [30e3, 240e3])
+    kept = Path(request.config.cache.mkdir("force-tables"))
     store = DirectoryStore(tmp_path / "store")
     spectra = {}
-    for forces in (FilmForces.TABLE, FilmForces.REYNOLDS):
+    for forces in (FilmForces.REYNOLDS, FilmForces.TABLE):
+        if forces is FilmForces.TABLE:
+            _copy_tables(kept, store.path)
         settings = dataclasses.replace(model.analysis.transient, forces=forces)
         ds = run_up(model, thd, settings, store=store)
         assert np.all(ds["integrator_ok"].values == 1)
         spectra[forces] = runup_spectra(ds).isel(node=0)  # the compressor nose
+        one = spectra[forces]
+        print(f"{forces.value}: total motion {one['total_motion'].values} m, SSV amplitude "
+              f"{one['amp_ssv'].values} m at {one['freq_ssv'].values} Hz; wall per speed "
+              f"{ds['wall_time'].values} s", flush=True)  # fmt: skip
+    _copy_tables(store.path, kept)
     table, reynolds = spectra[FilmForces.TABLE], spectra[FilmForces.REYNOLDS]
     for name in ("total_motion", "amp_ssv"):
         a, b = table[name].values, reynolds[name].values
         print(f"{name}: table {a}, Reynolds {b}, relative {(a - b) / b}")
+        # a component found by one tier must be found by the other (NaN: none found)
+        assert np.array_equal(np.isnan(a), np.isnan(b))
         np.testing.assert_allclose(a, b, rtol=0.03)
