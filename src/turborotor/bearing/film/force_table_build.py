@@ -5,8 +5,11 @@ compiled loop over the nodes) at every node of :class:`~.force_table.TableAxes` 
 ``xi >= 0`` and ``sigma >= 0``, each solve warm-started from the previous node
 along a path that runs out and back along the rays of ``u`` (consecutive nodes
 differ by one step of one coordinate); a solve whose warm start stalls is repeated
-from scratch (nested grids), or reached by continuation from a neighbour, and the
-loop goes on. The nodes at ``xi < 0`` are the same states seen from ``phi + pi``,
+from scratch (nested grids), or reached by continuation in the surface speeds from
+the same state without them (a pure squeeze film), or by continuation from a
+neighbour, and the loop goes on. Every node is solved to the Newton tolerance of
+the film itself; a node that none of these solves stops the build
+(``RuntimeError``), so no table holds an unconverged load. The nodes at ``xi < 0`` are the same states seen from ``phi + pi``,
 those at ``sigma < 0`` mirror ``sigma > 0``. A film that is invariant under a turn of
 ``2 pi / N`` (equal, equally spaced grooves with uniform clearance and viscosity)
 is solved over one sector only, and the rest of the table follows by turning
@@ -452,7 +455,8 @@ def build_force_table(
     Raises
     ------
     RuntimeError
-        If a node's film solve fails, warm, from scratch and by continuation.
+        If a node's film solve fails: warm, from scratch, by continuation in the
+        surface speeds and by continuation from its neighbours.
     """
     t0 = time.perf_counter()
     fingerprint, words = table_fingerprint(
