@@ -221,6 +221,7 @@ def table_dataset(table: ForceTable) -> xr.Dataset:
             "description": table.description,
             "build_seconds": float(table.build_seconds),
             "cold_starts": int(table.cold_starts),
+            "fallback_nodes": int(table.fallback_nodes),
         },
     )
 
@@ -243,6 +244,7 @@ def table_from_dataset(ds: xr.Dataset) -> ForceTable:
         description=str(ds.attrs["description"]),
         build_seconds=float(ds.attrs["build_seconds"]),
         cold_starts=int(ds.attrs["cold_starts"]),
+        fallback_nodes=int(ds.attrs.get("fallback_nodes", 0)),
     )
 
 

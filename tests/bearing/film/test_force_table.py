@@ -483,16 +483,79 @@ def test_pinned_ring_outer_film_node_is_solved_to_tolerance():
     assert np.allclose(through[-1], loads[node], rtol=1e-6, atol=1e-6 * np.abs(out).max())
 
 
-def test_build_fails_loudly_at_a_node_no_rescue_solves(small_table, monkeypatch):
-    """A node that no start solves to the tolerance stops the build with its state."""
-    _, inputs = small_table
-    monkeypatch.setattr(build_module, "_rescue", lambda *args: False)
-    sweep = build_module._sweep
+def _stall_at_node_5(monkeypatch):
+    """Make the warm sweep report a stall at path row 5 (and no rescue solve it)."""
+    rescue, sweep = build_module._rescue, build_module._sweep
+    monkeypatch.setattr(
+        build_module, "_rescue", lambda *args: False if args[4] == 5 else rescue(*args)
+    )
 
     def stall_once(prob, work, u, states, loads, start, stop, *rest):
-        index, status = sweep(prob, work, u, states, loads, start, min(stop, 5), *rest)
-        return (index, status) if index < 5 else (5, 1)
+        if start <= 5 < stop:  # the build's sweep over the path, not a one-row solve
+            index, status = sweep(prob, work, u, states, loads, start, 5, *rest)
+            return (index, status) if index < 5 else (5, 1)
+        return sweep(prob, work, u, states, loads, start, stop, *rest)
 
     monkeypatch.setattr(build_module, "_sweep", stall_once)
+
+
+def test_build_fails_loudly_at_a_node_nothing_solves(small_table, monkeypatch):
+    """A node that no start and no fallback solves stops the build with its state."""
+    _, inputs = small_table
+    _stall_at_node_5(monkeypatch)
+    monkeypatch.setattr(build_module, "_fallback", lambda *args: False)
     with pytest.raises(RuntimeError, match=r"the film solve failed .* at the node"):
         build_force_table(**inputs, axes=SMALL_AXES)
+
+
+def test_fallback_nodes_are_counted_and_announced(small_table, monkeypatch):
+    """A JFO node no rescue solves takes the Swift-Stieber film's loads, solved to
+    the tolerance; the build warns and the table counts it (and keeps the count
+    through save and load)."""
+    table, inputs = small_table
+    _stall_at_node_5(monkeypatch)
+    with pytest.warns(RuntimeWarning, match="Swift-Stieber"):
+        fell = build_force_table(**inputs, axes=SMALL_AXES)
+    assert (table.fallback_nodes, fell.fallback_nodes) == (0, 1)
+
+
+def test_jfo_film_without_solution_falls_back_to_swift_stieber():
+    """Case B's CB outer film at 240 krpm (equivalent spin 0.01 Omega), node
+    e = (-5.225, 32.99) um (eps 0.95), v = (-0.2552, -0.3027) m/s: no rescue solves
+    the JFO film (one cavitated cell's residual stays above 0.025 of its scale for
+    every value of its own variable), the Swift-Stieber film solves at once; its
+    state meets the tolerance of that film."""
+    omega = rpm_to_rad_s(240e3)
+    c = 35.159e-6
+    inputs = {
+        "viscosity": 5.7e-3,
+        "omega_journal": 0.01 * omega,
+        "grid": FilmGrid(72, 16),
+        "tol": 1e-8,
+    }
+    axes = TableAxes()
+    v_scale = axes.rho_max * c * omega
+
+    def alternates(model, scale):
+        spin = {**inputs, "omega_journal": scale * inputs["omega_journal"]}
+        return FilmKernel(case_b_outer(), velocity_scale=v_scale, cavitation=model, **spin)
+
+    kernel = alternates(Cavitation.JFO, 1.0)
+    states, _ = build_module._path(axes, axes.n_angle, c, c * omega, 0.5 * 0.01 * omega)
+    target = [-5.225e-6, 32.99e-6, -0.2552, -0.3027]
+    node = int(np.argmin(np.abs((states - target) / [1e-8, 1e-8, 1e-4, 1e-4]).max(axis=1)))
+    assert np.all(np.abs(states[node] - target) <= [1e-8, 1e-8, 1e-4, 1e-4])
+    loads = np.full((len(states), 4), np.nan)
+    still = lambda: alternates(Cavitation.JFO, 0.0)  # noqa: E731
+    assert not build_module._rescue(kernel, still, states, loads, node, (node - 1,))
+    row = loads[node : node + 1]
+    assert build_module._fallback(kernel, alternates, states[node : node + 1], row)
+    other = alternates(Cavitation.SWIFT_STIEBER, 1.0)
+    out, k, cc = np.empty(4), np.empty((2, 2)), np.empty((2, 2))
+    check = (other.tol, 0, 0, out, k, cc, False, False, -1)
+    status, steps, residual = film_force(
+        other.problem, other.work, other.state, *states[node], *check
+    )
+    assert (status, steps) == (0, 0)
+    assert residual <= other.tol
+    assert np.array_equal(out, row[0])

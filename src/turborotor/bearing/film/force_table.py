@@ -257,7 +257,11 @@ class ForceTable:
         Wall time of the build.
     cold_starts : int
         Nodes whose warm-started solve stalled and that were solved from scratch or
-        by continuation from a neighbour.
+        by continuation.
+    fallback_nodes : int
+        Nodes where the mass-conserving (JFO) film equations have no solution and
+        the table holds the Swift-Stieber film's loads instead
+        (:func:`~.force_table_build.build_force_table`).
     """
 
     axes: TableAxes
@@ -272,6 +276,7 @@ class ForceTable:
     description: str = ""
     build_seconds: float = math.nan
     cold_starts: int = 0
+    fallback_nodes: int = 0
 
     def __post_init__(self) -> None:
         n_xi, n_phi, n_sigma, n_psi = self.axes.shape
@@ -330,6 +335,7 @@ class ForceTable:
             "description": self.description,
             "build_seconds": self.build_seconds,
             "cold_starts": self.cold_starts,
+            "fallback_nodes": self.fallback_nodes,
         }
         with path.open("wb") as f:
             np.savez(f, node_loads=self.node_loads, coef=self.coef, meta=np.array(json.dumps(meta)))
@@ -367,6 +373,7 @@ def load_force_table(path: str | Path, *, fingerprint: str | None = None) -> For
             description=meta["description"],
             build_seconds=meta["build_seconds"],
             cold_starts=meta["cold_starts"],
+            fallback_nodes=meta.get("fallback_nodes", 0),
         )
 
 

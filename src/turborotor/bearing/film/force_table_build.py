@@ -8,8 +8,13 @@ differ by one step of one coordinate); a solve whose warm start stalls is repeat
 from scratch (nested grids), or reached by continuation in the surface speeds from
 the same state without them (a pure squeeze film), or by continuation from a
 neighbour, and the loop goes on. Every node is solved to the Newton tolerance of
-the film itself; a node that none of these solves stops the build
-(``RuntimeError``), so no table holds an unconverged load. The nodes at ``xi < 0`` are the same states seen from ``phi + pi``,
+the film itself, with one documented exception: where the JFO film equations have
+no solution at all (a cavitated cell the squeeze closes faster than the Couette
+flow fills, :func:`_fallback`) the node holds the Swift-Stieber film's loads,
+solved to the same tolerance, and the build warns and counts such nodes
+(``ForceTable.fallback_nodes``). A node that none of these solves stops the build
+(``RuntimeError``), so no table holds an unconverged load. The nodes at ``xi < 0``
+are the same states seen from ``phi + pi``,
 those at ``sigma < 0`` mirror ``sigma > 0``. A film that is invariant under a turn of
 ``2 pi / N`` (equal, equally spaced grooves with uniform clearance and viscosity)
 is solved over one sector only, and the rest of the table follows by turning
@@ -35,7 +40,7 @@ import math
 import os
 import tempfile
 import time
-from collections.abc import Callable
+import warnings
 from functools import lru_cache
 from pathlib import Path
 
@@ -273,17 +278,21 @@ def _anchors(index: np.ndarray) -> np.ndarray:
     return anchors
 
 
-def _solve_nodes(kernel: FilmKernel, still: Callable[[], FilmKernel], states, anchors):
-    """Loads at every state of the path; returns them and the number of rescued nodes.
+def _solve_nodes(kernel: FilmKernel, alternates, states, anchors):
+    """Loads at every state of the path; returns them, the number of rescued nodes
+    and the rows that hold the fallback film's loads.
 
-    A node whose warm start stalls is rescued by :func:`_rescue` (``still``: the
-    film without surface speeds, built on first use); a node that no rescue solves
-    to the tolerance stops the build.
+    A node whose warm start stalls is rescued by :func:`_rescue`; where no rescue
+    solves a JFO film, the Swift-Stieber film is solved there instead
+    (:func:`_fallback`); a node that neither solves to the tolerance stops the
+    build. ``alternates(cavitation, omega_scale)``: a kernel of the same film with
+    that cavitation model and surface speeds scaled (built on first use).
     """
     n = states.shape[0]
     loads = np.empty((n, 4))
-    start, rescued = 0, 0
+    start, rescued, fallbacks = 0, 0, []
     kernel.start(states[0, :2], states[0, 2:])
+    still = lambda: alternates(kernel.cavitation, 0.0)  # noqa: E731
     while start < n:
         stop, status = _sweep(
             kernel.problem, kernel.work, kernel.state, states, loads, start, n,
@@ -293,15 +302,39 @@ def _solve_nodes(kernel: FilmKernel, still: Callable[[], FilmKernel], states, an
             break
         rescued += 1
         if not _rescue(kernel, still, states, loads, stop, (stop - 1, int(anchors[stop]))):
-            raise RuntimeError(
-                f"build_force_table: the film solve failed (status {status}) at the node "
-                f"e = ({states[stop, 0]:.4g}, {states[stop, 1]:.4g}) m, "
-                f"v = ({states[stop, 2]:.4g}, {states[stop, 3]:.4g}) m/s: warm, from "
-                f"scratch, by continuation in the surface speeds from the film without "
-                f"them, and by continuation from its neighbours"
-            )
+            if not _fallback(kernel, alternates, states[stop : stop + 1], loads[stop : stop + 1]):
+                raise RuntimeError(
+                    f"build_force_table: the film solve failed (status {status}) at the node "
+                    f"e = ({states[stop, 0]:.4g}, {states[stop, 1]:.4g}) m, "
+                    f"v = ({states[stop, 2]:.4g}, {states[stop, 3]:.4g}) m/s: warm, from "
+                    f"scratch, by continuation in the surface speeds from the film without "
+                    f"them, and by continuation from its neighbours"
+                )
+            fallbacks.append(stop)
         start = stop + 1
-    return loads, rescued
+    return loads, rescued, fallbacks
+
+
+def _fallback(kernel: FilmKernel, alternates, state: np.ndarray, load: np.ndarray) -> bool:
+    r"""The Swift-Stieber film's loads at a state where the JFO film has no solution.
+
+    In a cavitated cell the JFO mass balance (quasi-static content) is
+    ``vartheta_j (U_m h_{j+1/2} dz + \dot h A) = U_m h_{j-1/2} vartheta_{j-1} dz``:
+    where the squeeze closes the film faster than the Couette flow fills it
+    (``\dot h R d\theta < -U_m h``) the bracket is negative, the cell's residual is
+    a V in ``u`` with its tip above zero (measured: Case B's outer film at
+    240 krpm, eps 0.95), and no content balances it. The Swift-Stieber film
+    (``p >= p_cav`` without content) has a solution there; its force differs from
+    the JFO film's by the reformation it ignores.
+    """
+    if kernel.cavitation is not Cavitation.JFO:
+        return False
+    other = alternates(Cavitation.SWIFT_STIEBER, 1.0)
+    try:
+        other.start(state[0, :2], state[0, 2:])
+    except ValueError:
+        return False
+    return _finish(other, state, load)
 
 
 def _rescue(kernel: FilmKernel, still, states, loads, i: int, neighbours) -> bool:
@@ -485,12 +518,13 @@ def build_force_table(
         max_iter=max_iter,
         velocity_scale=axes.rho_max * v_scale,
     )
-    still = lru_cache(maxsize=1)(
-        lambda: FilmKernel(
+    alternates = lru_cache(maxsize=2)(
+        lambda model, scale: FilmKernel(
             geometry,
             viscosity=viscosity,
-            omega_journal=0.0,
-            cavitation=cavitation,
+            omega_journal=scale * omega_journal,
+            omega_bearing=scale * omega_bearing,
+            cavitation=model,
             grid=grid,
             tol=tol,
             max_iter=max_iter,
@@ -501,7 +535,17 @@ def build_force_table(
     order = _symmetry(kernel, axes)
     states, index = _path(axes, axes.n_angle // order, clearance, v_scale, half_omega)
     anchors = _anchors(index)
-    loads, cold = _solve_nodes(kernel, still, states, anchors)
+    loads, cold, fallbacks = _solve_nodes(kernel, alternates, states, anchors)
+    if fallbacks:
+        first = states[fallbacks[0]]
+        warnings.warn(
+            f"build_force_table: at {len(fallbacks)} of {len(states)} nodes the JFO film "
+            f"has no solution; the table holds the Swift-Stieber film's loads there "
+            f"(first at e = ({first[0]:.4g}, {first[1]:.4g}) m, "
+            f"v = ({first[2]:.4g}, {first[3]:.4g}) m/s)",
+            RuntimeWarning,
+            stacklevel=2,
+        )
     node_loads = _fill(axes, index, loads, order)
     force_scale = 2.0 * geometry.radius * geometry.length * kernel.problem.p_scale
     torque_scale = clearance * force_scale
@@ -523,6 +567,7 @@ def build_force_table(
         description=words,
         build_seconds=time.perf_counter() - t0,
         cold_starts=cold,
+        fallback_nodes=len(fallbacks),
     )
 
 
