@@ -10,6 +10,7 @@ responds. The envelope is the one a whirl reaches: ``eps <= 0.9``,
 ``|v| <= 0.5 c omega_ref``, drawn uniformly over the disc of each.
 """
 
+import functools
 import json
 import math
 
@@ -536,6 +537,7 @@ def test_jfo_film_without_solution_falls_back_to_swift_stieber():
     axes = TableAxes()
     v_scale = axes.rho_max * c * omega
 
+    @functools.lru_cache(maxsize=2)  # the build's: one kernel per model and speed
     def alternates(model, scale):
         spin = {**inputs, "omega_journal": scale * inputs["omega_journal"]}
         return FilmKernel(case_b_outer(), velocity_scale=v_scale, cavitation=model, **spin)
