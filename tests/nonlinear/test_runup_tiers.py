@@ -53,9 +53,10 @@ def _copy_tables(source: Path, target: Path) -> None:
 
 @pytest.mark.slow
 @pytest.mark.xfail(
-    reason="the Reynolds tier's run-up at 240 krpm ends 'film failure (journal outside the "
-    "clearance)' after 2,756 steps (172 film failures; the outer films' static eccentricity "
-    "ratios 0.92 and 0.89); the table tier runs the same speed through",
+    reason="measured: at 60 krpm the table's SSV amplitude is 5.6 % and 7.2 % (x, y) below "
+    "the Reynolds tier's and its total motion -0.9 % and +3.7 %; at 240 krpm the Reynolds "
+    "tier's run-up ends 'film failure (journal outside the clearance)' after 2,756 steps "
+    "(the outer films' static eccentricity ratios 0.92 and 0.89), the table tier's runs through",
     strict=False,
 )
 def test_table_and_reynolds_tiers_agree_on_case_b(held_thd, tmp_path, request):
