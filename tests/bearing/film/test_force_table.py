@@ -10,6 +10,7 @@ responds. The envelope is the one a whirl reaches: ``eps <= 0.9``,
 ``|v| <= 0.5 c omega_ref``, drawn uniformly over the disc of each.
 """
 
+import functools
 import json
 import math
 
@@ -26,6 +27,7 @@ from turborotor.bearing.film import (
     short_bearing_force,
 )
 from turborotor.bearing.film import force_table_build as build_module
+from turborotor.bearing.film.force import NOT_CONVERGED, film_force
 from turborotor.bearing.film.force_table import (
     EXTRAPOLATED,
     INVALID,
@@ -418,3 +420,144 @@ def test_jacobian_is_continuous_through_the_centre(small_table):
     )
     spread = (jacs.max(axis=0) - jacs.min(axis=0)) / np.abs(jacs).max(axis=(0, 1))
     assert np.all(spread < 0.1)
+
+
+def case_b_outer() -> FilmGeometry:
+    """Case B's CB outer film (examples/tc_sfrb.toml at the THD's 120 krpm operating
+    clearance, tests/conftest.py): R 5.46 mm, L 5 mm, c 35.159 um; the 140 deg
+    half-moon casing groove centred at 270 deg over the middle half, at 3 bar."""
+    length = 5e-3
+    grooves = _axial((270,), 140.0, length, 0.5, 3e5)
+    return FilmGeometry(radius=5.46e-3, length=length, clearance=35.159e-6, grooves=grooves)
+
+
+def test_pinned_ring_outer_film_node_is_solved_to_tolerance():
+    """Case B's pinned ring turns its outer film at the equivalent spin 0.01 Omega
+    (spec page 02): at 60 krpm the table node e = (32.0, 0) um (eps 0.91),
+    v = (-11.9, 22.5) mm/s stalls from scratch (the line search finds no descent
+    from the nested-grid start), and the build reaches it by continuation in the
+    surface speed from the pure squeeze film. The node's state meets the Newton
+    tolerance at the film's own speeds: checked by a zero-step ``film_force`` of the
+    film itself (its residual, not the rescue's claim)."""
+    omega = rpm_to_rad_s(60e3)
+    c = 35.159e-6
+    inputs = {
+        "viscosity": 5.7e-3,
+        "omega_journal": 0.01 * omega,
+        "cavitation": Cavitation.JFO,
+        "grid": FilmGrid(72, 16),
+        "tol": 1e-8,
+    }
+    axes = TableAxes()
+    geometry = case_b_outer()
+    v_scale = axes.rho_max * c * omega
+    kernel = FilmKernel(geometry, velocity_scale=v_scale, **inputs)
+    still = FilmKernel(geometry, velocity_scale=v_scale, **{**inputs, "omega_journal": 0.0})
+    half_omega = 0.5 * 0.01 * omega
+    states, _ = build_module._path(axes, axes.n_angle, c, c * omega, half_omega)
+    node = int(np.argmin(np.abs(states - [32.0e-6, 0.0, -11.9e-3, 22.5e-3]).sum(axis=1)))
+    state = states[node : node + 1]
+    near = np.abs(state[0] - [32.0e-6, 0.0, -11.9e-3, 22.5e-3])
+    assert np.all(near <= [0.1e-6, 0.0, 1e-4, 1e-4])
+    out, k, cc = np.empty(4), np.empty((2, 2)), np.empty((2, 2))
+    # from scratch and then Newton without a limit on damped steps: it stalls
+    kernel.start(state[0, :2], state[0, 2:])
+    args = (kernel.tol, 4 * kernel.max_iter, 0, out, k, cc, False, False, -1)
+    status, _, _ = film_force(kernel.problem, kernel.work, kernel.state, *state[0], *args)
+    assert status == NOT_CONVERGED
+    # the build's rescue solves it
+    loads = np.full((len(states), 4), np.nan)
+    assert build_module._rescue(kernel, lambda: still, states, loads, node, (node - 1,))
+    check = (kernel.tol, 0, 0, out, k, cc, False, False, -1)
+    status, steps, residual = film_force(
+        kernel.problem, kernel.work, kernel.state, *state[0], *check
+    )
+    assert (status, steps) == (0, 0)
+    assert residual <= kernel.tol
+    assert np.array_equal(out, loads[node])
+    # the same film reached by small steps of the state from its centre agrees (to the
+    # tolerance: 1e-8 of the pressure scale moves the force by about 1e-8 of F)
+    kernel.start((0.0, 0.0), (0.0, 0.0))
+    path = np.linspace(0.0, 1.0, 65)[1:, None] * state
+    through = np.empty((64, 4))
+    assert build_module._finish(kernel, np.ascontiguousarray(path), through)
+    assert np.allclose(through[-1], loads[node], rtol=1e-6, atol=1e-6 * np.abs(out).max())
+
+
+def _stall_at_node_5(monkeypatch):
+    """Make the warm sweep report a stall at path row 5 (and no rescue solve it)."""
+    rescue, sweep = build_module._rescue, build_module._sweep
+    monkeypatch.setattr(
+        build_module, "_rescue", lambda *args: False if args[4] == 5 else rescue(*args)
+    )
+
+    def stall_once(prob, work, u, states, loads, start, stop, *rest):
+        if start <= 5 < stop:  # the build's sweep over the path, not a one-row solve
+            index, status = sweep(prob, work, u, states, loads, start, 5, *rest)
+            return (index, status) if index < 5 else (5, 1)
+        return sweep(prob, work, u, states, loads, start, stop, *rest)
+
+    monkeypatch.setattr(build_module, "_sweep", stall_once)
+
+
+def test_build_fails_loudly_at_a_node_nothing_solves(small_table, monkeypatch):
+    """A node that no start and no fallback solves stops the build with its state."""
+    _, inputs = small_table
+    _stall_at_node_5(monkeypatch)
+    monkeypatch.setattr(build_module, "_fallback", lambda *args: False)
+    with pytest.raises(RuntimeError, match=r"the film solve failed .* at the node"):
+        build_force_table(**inputs, axes=SMALL_AXES)
+
+
+def test_fallback_nodes_are_counted_and_announced(small_table, monkeypatch):
+    """A JFO node no rescue solves takes the Swift-Stieber film's loads, solved to
+    the tolerance; the build warns and the table counts it (and keeps the count
+    through save and load)."""
+    table, inputs = small_table
+    _stall_at_node_5(monkeypatch)
+    with pytest.warns(RuntimeWarning, match="Swift-Stieber"):
+        fell = build_force_table(**inputs, axes=SMALL_AXES)
+    assert (table.fallback_nodes, fell.fallback_nodes) == (0, 1)
+
+
+def test_jfo_film_without_solution_falls_back_to_swift_stieber():
+    """Case B's CB outer film at 240 krpm (equivalent spin 0.01 Omega), node
+    e = (-5.225, 32.99) um (eps 0.95), v = (-0.2552, -0.3027) m/s: no rescue solves
+    the JFO film (one cavitated cell's residual stays above 0.025 of its scale for
+    every value of its own variable), the Swift-Stieber film solves at once; its
+    state meets the tolerance of that film."""
+    omega = rpm_to_rad_s(240e3)
+    c = 35.159e-6
+    inputs = {
+        "viscosity": 5.7e-3,
+        "omega_journal": 0.01 * omega,
+        "grid": FilmGrid(72, 16),
+        "tol": 1e-8,
+    }
+    axes = TableAxes()
+    v_scale = axes.rho_max * c * omega
+
+    @functools.lru_cache(maxsize=2)  # the build's: one kernel per model and speed
+    def alternates(model, scale):
+        spin = {**inputs, "omega_journal": scale * inputs["omega_journal"]}
+        return FilmKernel(case_b_outer(), velocity_scale=v_scale, cavitation=model, **spin)
+
+    kernel = alternates(Cavitation.JFO, 1.0)
+    states, _ = build_module._path(axes, axes.n_angle, c, c * omega, 0.5 * 0.01 * omega)
+    target = [-5.225e-6, 32.99e-6, -0.2552, -0.3027]
+    node = int(np.argmin(np.abs((states - target) / [1e-8, 1e-8, 1e-4, 1e-4]).max(axis=1)))
+    assert np.all(np.abs(states[node] - target) <= [1e-8, 1e-8, 1e-4, 1e-4])
+    loads = np.full((len(states), 4), np.nan)
+    still = lambda: alternates(Cavitation.JFO, 0.0)  # noqa: E731
+    assert not build_module._rescue(kernel, still, states, loads, node, (node - 1,))
+    row = loads[node : node + 1]
+    assert build_module._fallback(kernel, alternates, states[node : node + 1], row)
+    other = alternates(Cavitation.SWIFT_STIEBER, 1.0)
+    out, k, cc = np.empty(4), np.empty((2, 2)), np.empty((2, 2))
+    check = (other.tol, 0, 0, out, k, cc, False, False, -1)
+    status, steps, residual = film_force(
+        other.problem, other.work, other.state, *states[node], *check
+    )
+    assert (status, steps) == (0, 0)
+    assert residual <= other.tol
+    assert np.array_equal(out, row[0])

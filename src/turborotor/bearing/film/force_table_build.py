@@ -5,8 +5,16 @@ compiled loop over the nodes) at every node of :class:`~.force_table.TableAxes` 
 ``xi >= 0`` and ``sigma >= 0``, each solve warm-started from the previous node
 along a path that runs out and back along the rays of ``u`` (consecutive nodes
 differ by one step of one coordinate); a solve whose warm start stalls is repeated
-from scratch (nested grids), or reached by continuation from a neighbour, and the
-loop goes on. The nodes at ``xi < 0`` are the same states seen from ``phi + pi``,
+from scratch (nested grids), or reached by continuation in the surface speeds from
+the same state without them (a pure squeeze film), or by continuation from a
+neighbour, and the loop goes on. Every node is solved to the Newton tolerance of
+the film itself, with one documented exception: where the JFO film equations have
+no solution at all (a cavitated cell the squeeze closes faster than the Couette
+flow fills, :func:`_fallback`) the node holds the Swift-Stieber film's loads,
+solved to the same tolerance, and the build warns and counts such nodes
+(``ForceTable.fallback_nodes``). A node that none of these solves stops the build
+(``RuntimeError``), so no table holds an unconverged load. The nodes at ``xi < 0``
+are the same states seen from ``phi + pi``,
 those at ``sigma < 0`` mirror ``sigma > 0``. A film that is invariant under a turn of
 ``2 pi / N`` (equal, equally spaced grooves with uniform clearance and viscosity)
 is solved over one sector only, and the rest of the table follows by turning
@@ -32,6 +40,7 @@ import math
 import os
 import tempfile
 import time
+import warnings
 from functools import lru_cache
 from pathlib import Path
 
@@ -49,6 +58,7 @@ from turborotor.bearing.film.force_table import (
 from turborotor.bearing.film.geometry import FilmGeometry
 from turborotor.bearing.film.kernel import FilmKernel
 from turborotor.bearing.film.problem import check_viscosity
+from turborotor.bearing.film.reynolds import HALF_SOMMERFELD
 from turborotor.model.cavitation import Cavitation
 from turborotor.model.grids import FilmGrid
 
@@ -268,18 +278,21 @@ def _anchors(index: np.ndarray) -> np.ndarray:
     return anchors
 
 
-def _solve_nodes(kernel: FilmKernel, states: np.ndarray, anchors: np.ndarray):
-    """Loads at every state of the path; returns them and the number of rescued nodes.
+def _solve_nodes(kernel: FilmKernel, alternates, states, anchors):
+    """Loads at every state of the path; returns them, the number of rescued nodes
+    and the rows that hold the fallback film's loads.
 
-    A node whose warm start stalls is solved from scratch (nested grids) and finished
-    without a limit on damped steps; if that fails too, it is reached by continuation
-    from the node before it and then from its anchor (``anchors[i]``: the node at the
-    same position with ``u = 0``), in ever smaller steps of the state.
+    A node whose warm start stalls is rescued by :func:`_rescue`; where no rescue
+    solves a JFO film, the Swift-Stieber film is solved there instead
+    (:func:`_fallback`); a node that neither solves to the tolerance stops the
+    build. ``alternates(cavitation, omega_scale)``: a kernel of the same film with
+    that cavitation model and surface speeds scaled (built on first use).
     """
     n = states.shape[0]
     loads = np.empty((n, 4))
-    start, rescued = 0, 0
+    start, rescued, fallbacks = 0, 0, []
     kernel.start(states[0, :2], states[0, 2:])
+    still = lambda: alternates(kernel.cavitation, 0.0)  # noqa: E731
     while start < n:
         stop, status = _sweep(
             kernel.problem, kernel.work, kernel.state, states, loads, start, n,
@@ -288,21 +301,53 @@ def _solve_nodes(kernel: FilmKernel, states: np.ndarray, anchors: np.ndarray):
         if stop == n:
             break
         rescued += 1
-        if not _rescue(kernel, states, loads, stop, (stop - 1, int(anchors[stop]))):
-            raise RuntimeError(
-                f"build_force_table: the film solve failed (status {status}) at the node "
-                f"e = ({states[stop, 0]:.4g}, {states[stop, 1]:.4g}) m, "
-                f"v = ({states[stop, 2]:.4g}, {states[stop, 3]:.4g}) m/s, also from scratch "
-                f"and by continuation from its neighbours"
-            )
+        if not _rescue(kernel, still, states, loads, stop, (stop - 1, int(anchors[stop]))):
+            if not _fallback(kernel, alternates, states[stop : stop + 1], loads[stop : stop + 1]):
+                raise RuntimeError(
+                    f"build_force_table: the film solve failed (status {status}) at the node "
+                    f"e = ({states[stop, 0]:.4g}, {states[stop, 1]:.4g}) m, "
+                    f"v = ({states[stop, 2]:.4g}, {states[stop, 3]:.4g}) m/s: warm, from "
+                    f"scratch, by continuation in the surface speeds from the film without "
+                    f"them, and by continuation from its neighbours"
+                )
+            fallbacks.append(stop)
         start = stop + 1
-    return loads, rescued
+    return loads, rescued, fallbacks
 
 
-def _rescue(kernel: FilmKernel, states, loads, i: int, neighbours) -> bool:
-    """Solve node ``i`` from scratch, or by continuation from a neighbour; loads[i]."""
+def _fallback(kernel: FilmKernel, alternates, state: np.ndarray, load: np.ndarray) -> bool:
+    r"""The Swift-Stieber film's loads at a state where the JFO film has no solution.
+
+    In a cavitated cell the JFO mass balance (quasi-static content) is
+    ``vartheta_j (U_m h_{j+1/2} dz + \dot h A) = U_m h_{j-1/2} vartheta_{j-1} dz``:
+    where the squeeze closes the film faster than the Couette flow fills it
+    (``\dot h R d\theta < -U_m h``) the bracket is negative, the cell's residual is
+    a V in ``u`` with its tip above zero (measured: Case B's outer film at
+    240 krpm, eps 0.95), and no content balances it. The Swift-Stieber film
+    (``p >= p_cav`` without content) has a solution there; its force differs from
+    the JFO film's by the reformation it ignores.
+    """
+    if kernel.cavitation is not Cavitation.JFO:
+        return False
+    other = alternates(Cavitation.SWIFT_STIEBER, 1.0)
+    try:
+        other.start(state[0, :2], state[0, 2:])
+    except ValueError:
+        return False
+    return _finish(other, state, load)
+
+
+def _rescue(kernel: FilmKernel, still, states, loads, i: int, neighbours) -> bool:
+    """Solve node ``i`` to the tolerance, or say it could not (``loads[i]``).
+
+    In turn: from scratch (nested grids); by continuation in the surface speeds
+    from the same state without them (:func:`_by_surface_speed`); by continuation
+    in the state from a neighbour, in ever smaller steps.
+    """
     kernel.start(states[i, :2], states[i, 2:])
     if _finish(kernel, states[i : i + 1], loads[i : i + 1]):
+        return True
+    if _by_surface_speed(kernel, still, states[i : i + 1], loads[i : i + 1]):
         return True
     for anchor in neighbours:
         if anchor < 0 or anchor == i:
@@ -317,6 +362,63 @@ def _rescue(kernel: FilmKernel, states, loads, i: int, neighbours) -> bool:
                 loads[i] = through[-1]
                 return True
     return False
+
+
+#: smallest step of the surface-speed continuation, a share of the film's speeds
+_SMALLEST_SPEED_STEP = 1.0 / 256.0
+
+
+def _by_surface_speed(kernel: FilmKernel, still, state: np.ndarray, load: np.ndarray) -> bool:
+    r"""Solve one state (``state``, shape (1, 4)) by continuation in the surface speeds.
+
+    The film without surface speeds (a pure squeeze film, ``still()``) is solved at
+    the state from scratch; then the speeds grow as ``s (omega_j, omega_b)`` from
+    ``s = 0`` to 1, each step warm from the last, the step doubled after a solve and
+    halved after a failure down to :data:`_SMALLEST_SPEED_STEP`. Only the solve at
+    ``s = 1``, the film itself, to its tolerance, gives the load.
+
+    A film of little Couette flow (the outer film of a pinned ring, which turns at
+    about 0.01 of the shaft speed) can stall from every start of its own near the
+    wall: in a cavitated cell the content equation's diagonal
+    ``U_m h + \dot h R d	heta`` is small or changes sign where the squeeze closes
+    the film, and the nested-grid start lands in a state from which the line
+    search finds no descent. The same state without rotation solves at once, and
+    its solution is a warm start close to the film's own.
+    """
+    prob = kernel.problem
+    if prob.u_mean == 0.0 and prob.u_rel == 0.0:
+        return False
+    squeeze = still()
+    try:
+        squeeze.start(state[0, :2], state[0, 2:])
+    except ValueError:
+        return False
+    if not _finish(squeeze, state, load):
+        return False
+    u = kernel.state
+    u[:] = squeeze.state
+    ratio = squeeze.problem.p_scale / prob.p_scale
+    if ratio != 1.0:  # u is p / P_s where the film is full (everywhere in a linear film)
+        linear = prob.model <= HALF_SOMMERFELD
+        u[:] = np.where((u >= 0.0) | linear, u * ratio, u)
+    done, step, last = 0.0, 1.0, u.copy()
+    while done < 1.0:
+        share = min(1.0, done + step)
+        staged = prob._replace(u_mean=share * prob.u_mean, u_rel=share * prob.u_rel)
+        kernel.work.flags[0] = 0  # a factorisation of other speeds is not current
+        stop, _ = _sweep(
+            staged, kernel.work, u, state, load, 0, 1, kernel.tol, 4 * kernel.max_iter, -1
+        )
+        if stop == 1:
+            done, step = share, min(1.0, 2.0 * step)
+            last[:] = u
+            continue
+        u[:] = last
+        step *= 0.5
+        if step < _SMALLEST_SPEED_STEP:
+            return False
+    kernel.work.flags[0] = 0
+    return True
 
 
 def _finish(kernel: FilmKernel, states: np.ndarray, loads: np.ndarray) -> bool:
@@ -386,7 +488,8 @@ def build_force_table(
     Raises
     ------
     RuntimeError
-        If a node's film solve fails, warm, from scratch and by continuation.
+        If a node's film solve fails: warm, from scratch, by continuation in the
+        surface speeds and by continuation from its neighbours.
     """
     t0 = time.perf_counter()
     fingerprint, words = table_fingerprint(
@@ -415,11 +518,34 @@ def build_force_table(
         max_iter=max_iter,
         velocity_scale=axes.rho_max * v_scale,
     )
+    alternates = lru_cache(maxsize=2)(
+        lambda model, scale: FilmKernel(
+            geometry,
+            viscosity=viscosity,
+            omega_journal=scale * omega_journal,
+            omega_bearing=scale * omega_bearing,
+            cavitation=model,
+            grid=grid,
+            tol=tol,
+            max_iter=max_iter,
+            velocity_scale=axes.rho_max * v_scale,
+        )
+    )
     half_omega = 0.5 * (float(omega_journal) + float(omega_bearing))
     order = _symmetry(kernel, axes)
     states, index = _path(axes, axes.n_angle // order, clearance, v_scale, half_omega)
     anchors = _anchors(index)
-    loads, cold = _solve_nodes(kernel, states, anchors)
+    loads, cold, fallbacks = _solve_nodes(kernel, alternates, states, anchors)
+    if fallbacks:
+        first = states[fallbacks[0]]
+        warnings.warn(
+            f"build_force_table: at {len(fallbacks)} of {len(states)} nodes the JFO film "
+            f"has no solution; the table holds the Swift-Stieber film's loads there "
+            f"(first at e = ({first[0]:.4g}, {first[1]:.4g}) m, "
+            f"v = ({first[2]:.4g}, {first[3]:.4g}) m/s)",
+            RuntimeWarning,
+            stacklevel=2,
+        )
     node_loads = _fill(axes, index, loads, order)
     force_scale = 2.0 * geometry.radius * geometry.length * kernel.problem.p_scale
     torque_scale = clearance * force_scale
@@ -441,6 +567,7 @@ def build_force_table(
         description=words,
         build_seconds=time.perf_counter() - t0,
         cold_starts=cold,
+        fallback_nodes=len(fallbacks),
     )
 
 
