@@ -23,9 +23,22 @@ error-controlled step to their period (about a hundred times more steps, measure
 on the reference turbocharger). With ``start = "previous"`` a speed starts from
 the end state of the speed before.
 
-Independent speeds run in parallel processes; each finished speed is kept in a
-:class:`~turborotor.store.Store` under ``transient_<index>_<rpm>rpm`` with the
-fingerprint of its inputs, so a rerun loads it bit for bit.
+Independent speeds run in parallel threads of this process, the longest first:
+the compiled step loop releases the GIL, so the threads share the cores with no
+process start, no imports and no load of the compiled code per worker (on Case B
+about 2.5 s of CPU time per worker process, an eighth of the whole run-up), and the
+Python around each integration (the system's build, the equilibrium, the result,
+some 0.1 s a speed) is short beside it. Each system's compiled arrays and scratch
+buffers are its own (:meth:`~.system.TransientSystem.arrays`), so the threads
+share nothing that they write. The dense algebra of the run-up (the equilibrium's
+and the start's solves, a few hundred DOFs at most) runs on one BLAS thread:
+threaded BLAS at these sizes spends more in its threads' start and spin than it
+saves (on Case B 0.21 s of CPU time per speed against 0.04 s), and one thread per
+worker keeps the results the same whatever the number of workers.
+
+Each finished speed is kept in a :class:`~turborotor.store.Store` under
+``transient_<index>_<rpm>rpm`` with the fingerprint of its inputs, so a rerun loads
+it bit for bit.
 """
 
 from __future__ import annotations
@@ -33,7 +46,6 @@ from __future__ import annotations
 import concurrent.futures as cf
 import dataclasses
 import hashlib
-import multiprocessing
 import os
 import pickle
 import time
@@ -42,6 +54,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
+from threadpoolctl import threadpool_limits
 
 from turborotor.model import (
     FilmForces,
@@ -344,7 +357,7 @@ def run_up(
     progress : callable, optional
         ``progress(done, total, note)`` at the start and after each speed.
     workers : int, optional
-        Processes for independent speeds (default: the settings'; 1 runs here).
+        Threads for independent speeds (default: the settings'; 1 runs them in turn).
 
     Returns
     -------
@@ -386,13 +399,14 @@ def run_up(
         progress(len(parts), total, f"{rad_s_to_rpm(jobs[i].speed) / 1e3:.0f} krpm")
 
     todo, _ = _job_tables(model, settings, [j for j in jobs if j.index not in parts], store)
-    if chained:
-        for job in todo:
-            prev = parts.get(job.index - 1)
-            y0 = None if prev is None else prev["end_state"].values[0]
-            finished(job.index, _one_speed(dataclasses.replace(job, y0=y0)))
-    else:
-        _run_parallel(todo, _worker_count(settings, len(todo), workers), finished)
+    with threadpool_limits(limits=1, user_api="blas"):  # module notes: one BLAS thread
+        if chained:
+            for job in todo:
+                prev = parts.get(job.index - 1)
+                y0 = None if prev is None else prev["end_state"].values[0]
+                finished(job.index, _one_speed(dataclasses.replace(job, y0=y0)))
+        else:
+            _run_parallel(todo, _worker_count(settings, len(todo), workers), finished)
     ds = xr.concat([parts[i] for i in range(total)], dim="speed", join="outer")
     ds.attrs.update(_attrs(settings, thd_hash))
     return ds
@@ -403,9 +417,8 @@ def _run_parallel(jobs: list[_Job], workers: int, finished) -> None:
         for job in jobs:
             finished(job.index, _one_speed(job))
         return
-    context = multiprocessing.get_context("spawn")
-    with cf.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-        futures = {pool.submit(_one_speed, job): job.index for job in jobs}
+    with cf.ThreadPoolExecutor(max_workers=workers) as pool:
+        futures = {pool.submit(_one_speed, job): job.index for job in _longest_first(jobs)}
         try:
             for fut in cf.as_completed(futures):
                 finished(futures[fut], fut.result())
@@ -413,6 +426,14 @@ def _run_parallel(jobs: list[_Job], workers: int, finished) -> None:
             for fut in futures:
                 fut.cancel()
             raise
+
+
+def _longest_first(jobs: list[_Job]) -> list[_Job]:
+    """The jobs by falling cost, for a short tail on the workers (longest processing
+    time first). A speed's steps follow its revolutions (tens of steps per revolution
+    at any speed, the error control resolving the synchronous orbit), so its cost
+    grows with the speed at a common duration."""
+    return sorted(jobs, key=lambda job: -job.speed * job.settings.duration)
 
 
 def _attrs(settings: TransientSettings, thd_hash: str) -> dict:
