@@ -83,7 +83,7 @@ def _run(model, thd, settings, store) -> None:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--speeds", type=int, default=15, help="speeds from 30 to 240 krpm")
-    parser.add_argument("--workers", type=int, default=0, help="processes (0: the cores)")
+    parser.add_argument("--workers", type=int, default=0, help="threads (0: the cores)")
     parser.add_argument(
         "--forces", nargs="+", default=["short", "table"], choices=[f.value for f in FilmForces]
     )

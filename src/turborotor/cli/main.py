@@ -260,7 +260,7 @@ def calibrate(model: str, out: Path) -> None:
     "workers",
     type=click.IntRange(min=0),
     default=None,
-    help="Processes for independent speeds (0: one per core; 1: none).",
+    help="Threads for independent speeds (0: one per core; 1: none).",
 )
 def transient(
     model: str, out: Path, thd: Path | None, forces: str | None, workers: int | None

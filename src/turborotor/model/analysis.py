@@ -354,7 +354,7 @@ class TransientSettings:
     allowed_station : StationRef, optional
         Where the allowed amplitude applies.
     workers : int
-        Processes for independent speeds; 0 picks ``min(cores, speeds)``. It does
+        Threads for independent speeds; 0 picks ``min(cores, speeds)``. It does
         not change the results.
     ramp : TransientRamp, optional
         A continuous run-up at constant acceleration instead of speed steps.
