@@ -126,24 +126,36 @@ def _run_stages(
     """Run the pipeline's stages, and save, draw and print each as it finishes."""
     from turborotor.cli.drawing import Drawing, FigureError
     from turborotor.cli.lean import skip_pint_check
+    from turborotor.cli.precompiling import RunupPrecompiling
     from turborotor.cli.summaries import summary
     from turborotor.io import DirectoryStore, save_dataset
-    from turborotor.pipeline import stages
+    from turborotor.pipeline import Stage, requested, stages
 
     skip_pint_check()
 
     _writable(out)
+    thd_result = _thd_result(thd)
+    names = [s.value for s in requested(model)] if analyses is None else list(analyses)
+    compiling = RunupPrecompiling(model, names if thd_result is None else [])
+    bars = _Bars()
+
+    def progress(stage, done: int, total: int, note: str = "") -> None:
+        if stage is Stage.TRANSIENT:
+            compiling.wait()
+        bars(stage, done, total, note)
+
     results = stages(
         model,
         analyses,
         store=DirectoryStore(out / "thd_parts"),
-        thd_result=_thd_result(thd),
+        thd_result=thd_result,
         allow_unconverged=allow_unconverged,
-        progress=_Bars(),
+        progress=progress,
     )
     last = None if analyses is None else analyses[-1]
     try:
-        with Drawing() as drawing:  # each stage's figures drawn beside the next stages
+        # the run-up's kernels compiled, and each stage's figures drawn, beside the stages
+        with compiling, Drawing() as drawing:
             while (result := _guarded(lambda: next(results, None))) is not None:
                 stem = _FILES.get(result.stage.value, result.stage.value)
                 # the result first: the report takes a figure only if it is as new
