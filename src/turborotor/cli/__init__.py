@@ -1,11 +1,13 @@
 """The ``turborotor`` command line.
 
-==========  ================================================================
-module      contents
-==========  ================================================================
-``main``    the click commands ``modes``, ``campbell``, ``unbalance``,
-            ``calibrate`` and ``run`` (entry point :func:`main`)
-``jobs``    one function per analysis: compute, save netCDF and PNG, summarise
-``study``   the command ``study`` (a parametric study on Dask)
-==========  ================================================================
+================  ==================================================================
+module            contents
+================  ==================================================================
+``main``          the click commands and the stages' loop (entry point :func:`main`)
+``summaries``     what the console prints of each stage's result
+``figures``       each stage's figures and their file names
+``drawing``       the figures drawn in forked processes beside the stages
+``precompiling``  the run-up's kernels compiled in a forked process beside the THD
+``study``         the command ``study`` (a parametric study on Dask)
+================  ==================================================================
 """

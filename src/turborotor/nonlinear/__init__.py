@@ -25,6 +25,8 @@ module               contents
                      run-up from sliding Hann windows, each at its mean speed
 ``held_films``       :func:`~.held_films.held_films`: a film state held at given clearances
                      and viscosities (in a THD result's layout); the Petroff ring ratio
+``precompile``       :func:`~.precompile.precompile_runup`: the run-up's kernels compiled
+                     on a run of 64 samples (a command does it beside the THD)
 ===================  ===========================================================================
 """
 
