@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from turborotor.linear import campbell, critical_speeds, mac_matrix, separation_margin, track_modes
+from turborotor.linear.tracking import best_pairing
 from turborotor.rotor import assemble
 
 # A short, thick rigid cylinder (L = D = 0.1 m, I_p = 0.86 I_t) on two anisotropic
@@ -114,3 +115,25 @@ def test_separation_margin_on_both_sides():
     np.testing.assert_allclose(separation_margin(np.array([150.0]), 0.0, 200.0), [-25.0])
     with pytest.raises(ValueError, match="operating range"):
         separation_margin(np.array([1.0]), 2.0, 1.0)
+
+
+@pytest.mark.parametrize("shape", [(6, 6), (4, 7), (7, 4), (1, 3), (12, 12)])
+def test_best_pairing_is_the_optimal_assignment(shape):
+    # the optimum of scipy's Hungarian method, on random scores (rows' best columns
+    # collide: the general path) and on near-diagonal ones (each row's best column
+    # its own: the fast path, exact because it attains the sum of the row maxima)
+    from scipy.optimize import linear_sum_assignment
+
+    rng = np.random.default_rng(sum(shape))
+    scores = [rng.random(shape) for _ in range(20)]  # ties too: scores in tenths
+    scores += [np.round(rng.random(shape), 1) for _ in range(20)]
+    scores += [np.eye(*shape) + 0.3 * rng.random(shape)]
+    for score in scores:
+        rows, cols = best_pairing(score)
+        ref_rows, ref_cols = linear_sum_assignment(-score)
+        # the same total (with ties another optimum may pair other rows), as many
+        # pairs, rows ascending, no row or column twice
+        assert score[rows, cols].sum() == pytest.approx(score[ref_rows, ref_cols].sum(), rel=1e-12)
+        assert rows.size == ref_rows.size == min(shape)
+        assert np.all(np.diff(rows) > 0)
+        assert np.unique(cols).size == cols.size

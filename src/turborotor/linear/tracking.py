@@ -30,7 +30,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-__all__ = ["DEFAULT_MIN_MAC", "mac_matrix", "track_modes"]
+__all__ = ["DEFAULT_MIN_MAC", "best_pairing", "mac_matrix", "track_modes"]
 
 #: pairs below this MAC are not the same mode: 0.5 is half-way between a mode
 #: and an orthogonal one; neighbouring speeds of a sweep give MAC > 0.9 for one mode
@@ -68,15 +68,77 @@ def _translations(ds: xr.Dataset) -> np.ndarray:
     return values.reshape(values.shape[0], values.shape[1], -1)
 
 
+def best_pairing(score: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    r"""The pairing of rows and columns with the largest total ``score`` (each row and
+    column used at most once): ``(rows, cols)``, rows ascending, as
+    ``scipy.optimize.linear_sum_assignment(-score)`` gives them.
+
+    Where every row's best column is a different column (with at most as many rows as
+    columns; the transposed case likewise), that pairing attains the sum of the row
+    maxima, which no pairing exceeds, so it is the optimum: the case along
+    well-separated mode branches. Otherwise the Hungarian method with row and column
+    potentials and shortest augmenting paths [1]_, :math:`O(n^2 m)`, vectorised over
+    the columns (a dozen modes: a millisecond; importing scipy.optimize for it would
+    take a quarter second of a short command).
+
+    References
+    ----------
+    .. [1] H. W. Kuhn, "The Hungarian method for the assignment problem", Naval
+       Research Logistics Quarterly 2 (1955) 83-97; J. Munkres, "Algorithms for the
+       assignment and transportation problems", J. SIAM 5 (1957) 32-38.
+    """
+    score = np.asarray(score, dtype=float)
+    if score.shape[0] > score.shape[1]:
+        cols, rows = best_pairing(score.T)
+        order = np.argsort(rows)
+        return rows[order], cols[order]
+    best = np.argmax(score, axis=1)
+    if np.unique(best).size == best.size:
+        return np.arange(score.shape[0]), best
+    return _hungarian(-score)
+
+
+def _hungarian(cost: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Least-cost assignment of every row of ``cost`` (n <= m) to a distinct column."""
+    n, m = cost.shape
+    u, v = np.zeros(n + 1), np.zeros(m + 1)
+    owner = np.zeros(m + 1, dtype=int)  # row (1-based) assigned to column j; 0: none
+    way = np.zeros(m + 1, dtype=int)
+    for i in range(1, n + 1):
+        owner[0], j0 = i, 0
+        minv = np.full(m + 1, np.inf)
+        used = np.zeros(m + 1, dtype=bool)
+        while True:  # grow the tree of shortest alternating paths from row i
+            used[j0] = True
+            i0 = owner[j0]
+            reduced = cost[i0 - 1] - u[i0] - v[1:]
+            better = ~used[1:] & (reduced < minv[1:])
+            minv[1:][better] = reduced[better]
+            way[1:][better] = j0
+            open_ = np.where(used[1:], np.inf, minv[1:])
+            j1 = int(np.argmin(open_)) + 1
+            delta = open_[j1 - 1]
+            u[owner[used]] += delta
+            v[used] -= delta
+            minv[~used] -= delta
+            j0 = j1
+            if owner[j0] == 0:
+                break
+        while j0:  # augment along the path
+            j1 = way[j0]
+            owner[j0] = owner[j1]
+            j0 = j1
+    cols = np.flatnonzero(owner[1:])
+    rows = owner[1:][cols] - 1
+    order = np.argsort(rows)
+    return rows[order], cols[order]
+
+
 def _branches(phi: np.ndarray, found: np.ndarray, min_mac: float):
     """Branch index of every found (speed, mode) entry, and its MAC with the speed before.
 
     Returns ``(branch, mac, n_branches)``, ``branch`` -1 where nothing was found.
     """
-    # imported here: scipy.optimize takes a quarter second, which the free-free
-    # modes (importing turborotor.linear, never tracking) need not wait for
-    from scipy.optimize import linear_sum_assignment
-
     n_s, n_m = found.shape
     branch = np.full((n_s, n_m), -1)
     mac = np.full((n_s, n_m), np.nan)
@@ -87,7 +149,7 @@ def _branches(phi: np.ndarray, found: np.ndarray, min_mac: float):
         taken = np.zeros(now.size, dtype=bool)
         if before.size and now.size:
             m = mac_matrix(phi[s - 1, before], phi[s, now])
-            rows, cols = linear_sum_assignment(-m)
+            rows, cols = best_pairing(m)
             for r, c in zip(rows, cols, strict=True):
                 if m[r, c] >= min_mac:
                     branch[s, now[c]] = branch[s - 1, before[r]]
