@@ -60,17 +60,11 @@ def _machine_speedup() -> float:
 
 
 def _cluster_start(workers: int) -> float:
-    import dask
-    from distributed import Client, LocalCluster
-
-    from turborotor.study.execute import QUIET_CLUSTER
+    """Seconds to start (and have ready) the local cluster ``run_study`` starts."""
+    from turborotor.study.execute import _client
 
     start = time.perf_counter()
-    with (
-        dask.config.set(QUIET_CLUSTER),
-        LocalCluster(n_workers=workers, threads_per_worker=1, dashboard_address=None) as cluster,
-        Client(cluster) as client,
-    ):
+    with _client(None, workers) as client:
         client.wait_for_workers(workers)
         return time.perf_counter() - start
 

@@ -34,6 +34,7 @@ References
 from __future__ import annotations
 
 import dataclasses
+import functools
 import hashlib
 import json
 import math
@@ -292,7 +293,7 @@ def _solve_nodes(kernel: FilmKernel, alternates, states, anchors):
     loads = np.empty((n, 4))
     start, rescued, fallbacks = 0, 0, []
     kernel.start(states[0, :2], states[0, 2:])
-    still = lambda: alternates(kernel.cavitation, 0.0)  # noqa: E731
+    still = functools.partial(alternates, kernel.cavitation, 0.0)
     while start < n:
         stop, status = _sweep(
             kernel.problem, kernel.work, kernel.state, states, loads, start, n,
@@ -507,19 +508,12 @@ def build_force_table(
     omega_ref = _reference_speed(omega_journal, omega_bearing, reference_speed)
     clearance = geometry.min_clearance(grid)
     v_scale = clearance * omega_ref
-    kernel = FilmKernel(
-        geometry,
-        viscosity=viscosity,
-        omega_journal=omega_journal,
-        omega_bearing=omega_bearing,
-        cavitation=cavitation,
-        grid=grid,
-        tol=tol,
-        max_iter=max_iter,
-        velocity_scale=axes.rho_max * v_scale,
-    )
-    alternates = lru_cache(maxsize=2)(
-        lambda model, scale: FilmKernel(
+
+    @lru_cache(maxsize=3)
+    def film(model: Cavitation, scale: float) -> FilmKernel:
+        """A kernel of this film with cavitation ``model`` and surface speeds times
+        ``scale`` (the film itself, and the alternates of the rescues)."""
+        return FilmKernel(
             geometry,
             viscosity=viscosity,
             omega_journal=scale * omega_journal,
@@ -530,12 +524,13 @@ def build_force_table(
             max_iter=max_iter,
             velocity_scale=axes.rho_max * v_scale,
         )
-    )
+
+    kernel = film(cavitation, 1.0)
     half_omega = 0.5 * (float(omega_journal) + float(omega_bearing))
     order = _symmetry(kernel, axes)
     states, index = _path(axes, axes.n_angle // order, clearance, v_scale, half_omega)
     anchors = _anchors(index)
-    loads, cold, fallbacks = _solve_nodes(kernel, alternates, states, anchors)
+    loads, cold, fallbacks = _solve_nodes(kernel, film, states, anchors)
     if fallbacks:
         first = states[fallbacks[0]]
         warnings.warn(
