@@ -74,6 +74,9 @@ print(time.perf_counter() - start)
 def _environment(cache: Path) -> dict[str, str]:
     env = dict(os.environ)
     env["NUMBA_CACHE_DIR"] = str(cache)
+    # as a user's Python: it writes the modules' bytecode (pip compiles it at the
+    # install); a shell with this set makes every command compile them all again
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
     env["PYTHONPATH"] = os.pathsep.join([str(ROOT / "src"), env.get("PYTHONPATH", "")])
     env.setdefault("MPLBACKEND", "Agg")
     return env

@@ -45,6 +45,10 @@ _PRELOADED = (
 )
 
 
+#: how much less the drawing processes get of a busy core than the analyses
+_NICENESS = 10
+
+
 class FigureError(RuntimeError):
     """Figures that could not be drawn (their tracebacks went to stderr)."""
 
@@ -151,6 +155,9 @@ def _serve(jobs: int, report: int) -> None:
     figures that failed and exit."""
     code = 0
     try:
+        # the analyses go first: figures are needed only at the end, while each
+        # stage's result feeds the next (and the figures' processes inherit this)
+        os.nice(_NICENESS)
         # imported once here, not in each figure's process: the canvas and the plots
         for name in _PRELOADED:
             importlib.import_module(name)

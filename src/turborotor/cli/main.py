@@ -8,7 +8,10 @@ traceback.
 
 from __future__ import annotations
 
+import contextlib
+import os
 import sys
+import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -21,7 +24,7 @@ from turborotor.cli.figure_options import figure_options
 if TYPE_CHECKING:
     from turborotor.model import Turbocharger
 
-__all__ = ["main"]
+__all__ = ["console", "main"]
 
 EXIT_BAD_INPUT = 2
 
@@ -122,16 +125,18 @@ def _run_stages(
     thd: Path | None = None,
     *,
     allow_unconverged: bool = False,
-) -> None:
-    """Run the pipeline's stages, and save, draw and print each as it finishes."""
+    meanwhile: Callable[[], object] | None = None,
+) -> object:
+    """Run the pipeline's stages, and save, draw and print each as it finishes;
+    ``meanwhile()``'s value, called after the last stage while its figures are drawn."""
     from turborotor.cli.drawing import Drawing, FigureError
-    from turborotor.cli.lean import skip_pint_check
+    from turborotor.cli.lean import skip_duck_array_checks
     from turborotor.cli.precompiling import RunupPrecompiling
     from turborotor.cli.summaries import summary
     from turborotor.io import DirectoryStore, save_dataset
     from turborotor.pipeline import Stage, requested, stages
 
-    skip_pint_check()
+    skip_duck_array_checks()
 
     _writable(out)
     thd_result = _thd_result(thd)
@@ -158,18 +163,24 @@ def _run_stages(
         with compiling, Drawing() as drawing:
             while (result := _guarded(lambda: next(results, None))) is not None:
                 stem = _FILES.get(result.stage.value, result.stage.value)
-                # the result first: the report takes a figure only if it is as new
-                files = [save_dataset(result.dataset, out / f"{stem}.nc", model)]
-                files += drawing.submit(result, out)
+                # the figures are drawn while the result is written; the report takes
+                # a figure only if it is not older than its result file, whose time is
+                # therefore that of the hand-over
+                handed = time.time()
+                figures = drawing.submit(result, out)
+                files = [save_dataset(result.dataset, out / f"{stem}.nc", model), *figures]
+                os.utime(files[0], (handed, handed))
                 for line in summary(result):
                     click.echo(line)
                 for path in files:
                     click.echo(f"  wrote {path}")
                 if result.stage.value in _CHANGES and result.stage.value != last:
                     click.echo(_CHANGES[result.stage.value])
+            opened = None if meanwhile is None else meanwhile()
     except FigureError as exc:
         click.echo(f"error: {exc}", err=True)
         sys.exit(1)
+    return opened
 
 
 model_argument = click.argument("model", type=click.Path(dir_okay=False))
@@ -327,11 +338,25 @@ def run(model: str, out: Path, allow_unconverged: bool, no_report: bool) -> None
     """
     loaded = _load(model)
     click.echo(f"model {loaded.name!r} from {model}")
-    _run_stages(loaded, out, None, allow_unconverged=allow_unconverged)
+
+    def open_results():
+        from turborotor.report import read_results
+
+        return read_results(out)
+
+    # the report's modules are imported and its results opened while the last
+    # figures are drawn
+    opened = _run_stages(
+        loaded,
+        out,
+        None,
+        allow_unconverged=allow_unconverged,
+        meanwhile=None if no_report else open_results,
+    )
     if not no_report:
         from turborotor.cli.report import write_run_report
 
-        write_run_report(out)
+        write_run_report(out, results=opened)
 
 
 def _add_report_command() -> None:
@@ -351,5 +376,32 @@ def _add_study_command() -> None:
 
 _add_study_command()
 
+
+def console() -> None:
+    """The ``turborotor`` program: :func:`main`, then an exit without the
+    interpreter's teardown.
+
+    Freeing every module and object at exit (numpy, numba's dispatchers, xarray,
+    matplotlib) takes about 0.3 s, a seventh of a short command, and saves nothing:
+    every file is closed and every process started is waited for when a command
+    returns. The streams are flushed, and the exit status is click's.
+    """
+    try:
+        main()
+    except SystemExit as exc:  # click ends every command with one
+        code = exc.code
+    else:
+        code = 0
+    if code is None:
+        code = 0
+    elif not isinstance(code, int):
+        print(code, file=sys.stderr)
+        code = 1
+    for stream in (sys.stdout, sys.stderr):
+        with contextlib.suppress(OSError, ValueError):  # a closed pipe or stream
+            stream.flush()
+    os._exit(code)
+
+
 if __name__ == "__main__":
-    main()
+    console()

@@ -17,13 +17,14 @@ __all__ = ["REPORT_FILE", "report", "write_run_report"]
 REPORT_FILE = "report.html"
 
 
-def write_run_report(folder: Path, out: Path | None = None) -> Path:
-    """Write the report of ``folder`` (to ``folder/report.html`` by default) and say so."""
+def write_run_report(folder: Path, out: Path | None = None, *, results=None) -> Path:
+    """Write the report of ``folder`` (to ``folder/report.html`` by default) and say so
+    (``results``: the folder's :class:`~turborotor.report.Results`, where opened already)."""
     from turborotor.report import write_report
 
     out = folder / REPORT_FILE if out is None else out
     start = time.perf_counter()
-    write_report(folder, out)
+    write_report(folder, out, results=results)
     seconds = time.perf_counter() - start
     click.echo(f"  wrote {out} ({out.stat().st_size / 1e6:.1f} MB, {seconds:.1f} s)")
     return out

@@ -44,9 +44,10 @@ def _header(results: Results) -> list[str]:
     return lines
 
 
-def build_report(folder: str | Path) -> str:
+def build_report(folder: str | Path, *, results: Results | None = None) -> str:
     """The HTML text of the report of ``folder`` (see :func:`write_report`)."""
-    results = read_results(folder)
+    if results is None:
+        results = read_results(folder)
     try:
         sections = [s for s in (make(results) for make in SECTIONS) if s is not None]
         title = results.model.name if results.model is not None else Path(folder).resolve().name
@@ -55,7 +56,7 @@ def build_report(folder: str | Path) -> str:
         results.close()
 
 
-def write_report(folder: str | Path, out: str | Path) -> Path:
+def write_report(folder: str | Path, out: str | Path, *, results: Results | None = None) -> Path:
     """Write the self-contained HTML report of a results folder.
 
     Parameters
@@ -64,6 +65,8 @@ def write_report(folder: str | Path, out: str | Path) -> Path:
         Written by ``turborotor run`` (or ``study``, or the single commands).
     out : str or Path
         The HTML file; its folder is created if needed.
+    results : Results, optional
+        ``read_results(folder)``, where it was opened already (it is closed here).
 
     Returns
     -------
@@ -72,5 +75,5 @@ def write_report(folder: str | Path, out: str | Path) -> Path:
     """
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(build_report(folder), encoding="utf-8")
+    out.write_text(build_report(folder, results=results), encoding="utf-8")
     return out
