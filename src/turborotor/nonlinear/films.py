@@ -22,7 +22,11 @@ tier                   code  model
 The data of the tiers (tables, film problems, work arrays, Reynolds states) travel
 in one :class:`FilmTierData` (numba typed lists, so that films of different table
 sizes and grids share one compiled type whatever their number); ``slot[f]`` is
-film ``f``'s index into its tier's lists.
+film ``f``'s index into its tier's lists. Where no film is of tier ``REYNOLDS``,
+its list of film problems is None, and the dispatcher is compiled without that
+tier: the Reynolds solve (Newton, factorisation, linearisation) is most of what
+the transient's kernels cost to compile, over a minute of a cold run-up on the
+other tiers.
 
 Rule for the tier that carries a state (the Reynolds film's warm start, its
 pressure field): a trial evaluation starts Newton from the *committed* state and
@@ -55,6 +59,7 @@ from typing import NamedTuple
 
 import numba as nb
 import numpy as np
+from numba.extending import overload
 from numba.typed import List
 
 from turborotor.bearing.film.force import NOT_CONVERGED as _FILM_NOT_CONVERGED
@@ -107,7 +112,7 @@ class FilmTierData(NamedTuple):
 
     slot: np.ndarray  # (m,) int64
     tables: List  # ListType[TableData]
-    problems: List  # ListType[FilmProblem]
+    problems: List | None  # ListType[FilmProblem]; None without a Reynolds film
     works: List  # ListType[FilmWork]: scratch of every Newton solve
     committed: List  # ListType[(n_theta, n_z)] state at the last accepted point
     trial: List  # ListType[(n_theta, n_z)] state of the last evaluation
@@ -192,7 +197,7 @@ def tier_data(films) -> FilmTierData:
     return FilmTierData(
         slot=slot,
         tables=tables,
-        problems=problems,
+        problems=problems if len(problems) else None,
         works=works,
         committed=committed,
         trial=trial,
@@ -318,5 +323,20 @@ def film_loads(tier, params, data, f, ex, ey, vx, vy, omega_j, omega_b, out, jac
     if tier == _TABLE:
         return _table_loads(data, f, ex, ey, vx, vy, out, jac, want_jac)
     if tier == _REYNOLDS:
-        return _reynolds_loads(data, f, ex, ey, vx, vy, out, jac, want_jac)
+        return _reynolds_tier(data, f, ex, ey, vx, vy, out, jac, want_jac)
     return UNSUPPORTED_TIER
+
+
+def _reynolds_tier(data, f, ex, ey, vx, vy, out, jac, want_jac):
+    """Tier ``REYNOLDS`` where the data hold Reynolds films (compiled only then)."""
+    raise NotImplementedError("compiled code only")
+
+
+@overload(_reynolds_tier, jit_options={"cache": True, "nogil": True})
+def _reynolds_tier_typed(data, f, ex, ey, vx, vy, out, jac, want_jac):
+    """Chosen by the type of ``data``: without film problems, the tier is unsupported."""
+    if isinstance(data.types[data.fields.index("problems")], nb.types.NoneType):
+        return lambda data, f, ex, ey, vx, vy, out, jac, want_jac: UNSUPPORTED_TIER
+    return lambda data, f, ex, ey, vx, vy, out, jac, want_jac: _reynolds_loads(
+        data, f, ex, ey, vx, vy, out, jac, want_jac
+    )
