@@ -32,15 +32,48 @@ i.e. the ring oscillates between the two films instead of being carried by the
 journal; the rotor's otherwise. (The rotor is the heavier body: by kinetic
 energy ``Q^H M Q`` alone it would own nearly every mode, also those in which
 the ring swings several times as far as the rotor.) Without a ring the body
-holding most of the kinetic energy ``Q_b^H M_b Q_b`` owns the mode. The shape
-of the owning body is
+holding most of the kinetic energy ``Q_b^H M_b Q_b`` owns the mode.
 
-- ``bending`` when more than :data:`BENDING_FRACTION` of the mass-weighted
-  norm of ``w`` lies outside its best rigid-body fit ``a + b (z - z_m)``
-  (mass-weighted least squares, ``z_m`` the centre of mass);
-- otherwise ``cylindrical`` when the rigid fit moves the two ends of the body in
+The shape of the owning body follows from how far its centreline ``w(z)`` departs
+from a straight line. With ``a + b (z - z_c)`` the least-squares line through
+``w`` over the body's length (``z_c`` the middle of its stations' span, weights
+``l_s`` the length each station stands for: half of each element beside it), the
+elastic share of the shape is
+
+.. math::
+
+    \\epsilon = \\frac{\\sum_s l_s \\, |w_s - a - b (z_s - z_c)|^2}
+                     {\\sum_s l_s \\, |w_s|^2},
+
+and the body is
+
+- ``bending`` when ``epsilon`` exceeds :data:`BENDING_FRACTION`;
+- otherwise ``cylindrical`` when the line moves the two ends of the body in
   phase (``Re(w_0 conj(w_1)) > 0``: no node between the ends), and ``conical``
   when it moves them in opposition (a node between the ends).
+
+A rigid body's centreline is straight whatever its mass distribution, so
+``epsilon`` is zero for every rigid-body mode on any supports; the weights
+decide only how a bent line is measured. Length weights measure it as it is
+drawn: a free-free elastic mode of a uniform beam is orthogonal to every straight
+line (``epsilon = 1``), the first mode of a pinned-pinned beam, a half sine, has
+``epsilon = 1 - 8 / pi^2 = 0.19``, and a V with its node at mid-span has
+``epsilon = 1/4``. Mass weights (the kinetic energy outside the rigid fit) would
+let heavy wheels at the ends of a thin shaft hide the bend: the line through the
+wheels carries nearly all the kinetic energy even when the shaft between them is
+V-shaped or arched, as in the modes of a turbocharger rotor whose journals stand
+nearly still while both wheels swing.
+
+The share of the mode's potential energy held by the body's own stiffness,
+``Q_b^H K_b Q_b / (Q_b^H K_b Q_b + Q^H K_{c,sym} Q)``, is no better a test on
+oil films: their direct stiffness is small and can be negative (the inner films
+of a semi-floating ring bearing at speed), so the supports store next to no
+energy, or less than none, in any mode, and the share is near or above 1 also
+for the straight-line (rigid-body) modes. Counting the films' damping and
+cross-coupled forces instead (``|Q^H (K_c + \\lambda C_c) Q|``) moves heavily
+damped modes in which the journal bends the shaft against still wheels below
+rigid-body ones. Such energy shares say how the mode is held; the label says
+what it looks like.
 
 These rules name the usual modes of a rotor on bearings and of a floating ring;
 they are labels for plots and tables, not a modal decomposition.
@@ -48,15 +81,21 @@ they are labels for plots and tables, not a modal decomposition.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
 import numpy as np
+import scipy.sparse as sp
 
 from turborotor.rotor import AssembledModel
 
 __all__ = ["BENDING_FRACTION", "PLANAR_TOL", "ModeClassifier", "whirl_direction"]
 
-#: share of the mass-weighted squared norm of w outside the rigid fit above which
-#: a shape is called bending (0.25: a quarter of the kinetic energy is elastic)
-BENDING_FRACTION = 0.25
+#: elastic share epsilon (length-weighted squared norm of w outside its straight
+#: line) above which a shape is called bending. 0.1: the bend's rms is a third of
+#: the line's. A pinned-pinned half sine has 0.19 and a V with its node at mid-span
+#: 0.25; the rigid-body modes of examples/tc_sfrb.toml (THD films, 30-240 krpm) have
+#: at most 0.023, its V- and arch-shaped modes at least 0.24
+BENDING_FRACTION = 0.1
 
 
 #: an orbit whose swept area 2 |Im(conj(X) Y)| is below this share of
@@ -89,6 +128,39 @@ def whirl_direction(shapes: np.ndarray) -> np.ndarray:
     return np.where(planar, 0, np.where(h < 0.0, 1, -1))
 
 
+@dataclass(frozen=True, slots=True, kw_only=True)
+class _BodyData:
+    """What the labels need of one body, in the model's DOF numbering.
+
+    Attributes
+    ----------
+    role : str
+        ``"rotor"``, ``"ring"`` or the body's name.
+    dofs : slice
+        The body's DOFs (4 per station, contiguous).
+    M : scipy.sparse.csr_matrix, shape (4 n_st, 4 n_st)
+    z : ndarray, shape (n_st,)
+        Station positions, m, ascending.
+    masses : ndarray, shape (n_st,)
+        Each station's share of the translating mass (row sums of the x-x block of M), kg.
+    lengths : ndarray, shape (n_st,)
+        The length each station stands for (half of each element beside it), m.
+    """
+
+    role: str
+    dofs: slice
+    M: sp.csr_matrix = field(repr=False)
+    z: np.ndarray = field(repr=False)
+    masses: np.ndarray = field(repr=False)
+    lengths: np.ndarray = field(repr=False)
+
+
+def _station_lengths(z: np.ndarray) -> np.ndarray:
+    """Trapezoid weights of stations ``z`` (n_st,): half of each element beside each."""
+    h = np.diff(z)
+    return np.concatenate([h, [0.0]]) / 2 + np.concatenate([[0.0], h]) / 2
+
+
 class ModeClassifier:
     """Whirl and shape labels of the modes of one model (body data computed once).
 
@@ -106,10 +178,17 @@ class ModeClassifier:
         for name in dm.bodies:
             M = model.body_matrices(name).M.tocsr()
             x = np.arange(0, M.shape[0], 4)
-            # row sums of the x-x block: each station's share of the translating mass
-            masses = np.asarray(M[x][:, x].sum(axis=1)).ravel()
             z = dm.node_z[dm.body_nodes(name)]
-            self._bodies.append((roles.get(name, name), dm.body_dofs(name), M, z, masses))
+            self._bodies.append(
+                _BodyData(
+                    role=roles.get(name, name),
+                    dofs=dm.body_dofs(name),
+                    M=M,
+                    z=z,
+                    masses=np.asarray(M[x][:, x].sum(axis=1)).ravel(),
+                    lengths=_station_lengths(z),
+                )
+            )
 
     def energy_shares(self, shapes: np.ndarray) -> np.ndarray:
         """Share of each body in ``Q^H M Q`` for each mode.
@@ -124,9 +203,9 @@ class ModeClassifier:
             Rows sum to 1; columns in the order of the model's bodies.
         """
         energies = []
-        for _, dofs, M, _, _ in self._bodies:
-            q = shapes[:, dofs]
-            energies.append(np.real(np.sum(np.conj(q) * (M @ q.T).T, axis=-1)))
+        for body in self._bodies:
+            q = shapes[:, body.dofs]
+            energies.append(np.real(np.sum(np.conj(q) * (body.M @ q.T).T, axis=-1)))
         e = np.stack(energies, axis=-1)
         return e / np.sum(e, axis=-1, keepdims=True)
 
@@ -144,16 +223,16 @@ class ModeClassifier:
             ``sqrt(sum m_r |w_ring - w_rotor|^2 / sum m_r |w_rotor|^2)`` over the ring's
             stations r (``inf`` where the journal stands still); NaN without a ring.
         """
-        roles = [b[0] for b in self._bodies]
+        roles = [b.role for b in self._bodies]
         if "ring" not in roles or "rotor" not in roles:
             return np.full(shapes.shape[0], np.nan)
         rotor, ring = self._bodies[roles.index("rotor")], self._bodies[roles.index("ring")]
         w = {}
-        for role, dofs, _, _, _ in (rotor, ring):
-            w[role] = _circle(shapes[:, dofs].reshape(shapes.shape[0], -1, 4), whirl)
-        z_rotor, z_ring, m = rotor[3], ring[3], ring[4]
+        for body in (rotor, ring):
+            w[body.role] = _circle(shapes[:, body.dofs].reshape(shapes.shape[0], -1, 4), whirl)
+        m = ring.masses
         journal = np.stack(
-            [np.interp(z_ring, z_rotor, r.real) + 1j * np.interp(z_ring, z_rotor, r.imag)
+            [np.interp(ring.z, rotor.z, r.real) + 1j * np.interp(ring.z, rotor.z, r.imag)
              for r in w["rotor"]]
         )  # fmt: skip
         relative = np.sum(m * np.abs(w["ring"] - journal) ** 2, axis=-1)
@@ -163,16 +242,35 @@ class ModeClassifier:
 
     def _owners(self, shapes: np.ndarray, whirl: np.ndarray) -> np.ndarray:
         """Index (into the model's bodies) of the body each mode is named after."""
-        roles = [b[0] for b in self._bodies]
+        roles = [b.role for b in self._bodies]
         if "ring" in roles and "rotor" in roles:
-            ring = self._bodies[roles.index("ring")]
+            dofs = self._bodies[roles.index("ring")].dofs  # a contiguous slice, 4 per node
             q = shapes.reshape(shapes.shape[0], -1, 4)
             dominant = np.argmax(np.abs(q[..., 0]) ** 2 + np.abs(q[..., 1]) ** 2, axis=-1)
-            dofs = ring[1]  # a contiguous slice of 4 DOFs per node
             on_ring = (dominant >= dofs.start // 4) & (dominant < dofs.stop // 4)
             ring_moves = on_ring & (self.ring_relative_motion(shapes, whirl) > 1.0)
             return np.where(ring_moves, roles.index("ring"), roles.index("rotor"))
         return np.argmax(self.energy_shares(shapes), axis=-1)
+
+    def elastic_shares(self, shapes: np.ndarray, whirl: np.ndarray) -> np.ndarray:
+        """The elastic share epsilon of each body's shape (see the module docstring).
+
+        Parameters
+        ----------
+        shapes : ndarray, complex, shape (n_modes, n_dof)
+        whirl : ndarray of int, shape (n_modes,)
+
+        Returns
+        -------
+        ndarray, shape (n_modes, n_bodies)
+            In [0, 1]; 0 for a straight line (and for a body that does not move);
+            columns in the order of the model's bodies.
+        """
+        out = []
+        for body in self._bodies:
+            q = shapes[:, body.dofs].reshape(shapes.shape[0], -1, 4)
+            out.append(_rigid_shape(_circle(q, whirl), body.z, body.lengths)[0])
+        return np.stack(out, axis=-1)
 
     def shapes(self, shapes: np.ndarray, whirl: np.ndarray) -> np.ndarray:
         """Labels such as ``"rotor conical"`` or ``"ring cylindrical"``.
@@ -190,18 +288,18 @@ class ModeClassifier:
         """
         owner = self._owners(shapes, whirl)
         labels = np.empty(shapes.shape[0], dtype=object)
-        for b, (role, dofs, _, z, masses) in enumerate(self._bodies):
+        for b, body in enumerate(self._bodies):
             sel = np.flatnonzero(owner == b)
             if sel.size == 0:
                 continue
-            q = shapes[sel][:, dofs].reshape(sel.size, -1, 4)
-            elastic, ends = _rigid_shape(_circle(q, whirl[sel]), z, masses)
+            q = shapes[sel][:, body.dofs].reshape(sel.size, -1, 4)
+            elastic, ends = _rigid_shape(_circle(q, whirl[sel]), body.z, body.lengths)
             kind = np.where(
                 elastic > BENDING_FRACTION,
                 "bending",
                 np.where(ends > 0.0, "cylindrical", "conical"),
             )
-            labels[sel] = [f"{role} {k}" for k in kind]
+            labels[sel] = [f"{body.role} {k}" for k in kind]
         return labels.astype(str)
 
 
@@ -211,15 +309,20 @@ def _circle(q: np.ndarray, whirl: np.ndarray) -> np.ndarray:
     return q[..., 0] + 1j * sign * q[..., 1]
 
 
-def _rigid_shape(w: np.ndarray, z: np.ndarray, m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Elastic fraction and end-phase product of lateral shapes ``w`` (n_modes, n_st)."""
-    z_m = np.sum(m * z) / np.sum(m)
-    basis = np.stack([np.ones_like(z), z - z_m], axis=-1)  # (n_st, 2)
-    sw = np.sqrt(m)[:, None]
+def _rigid_shape(
+    w: np.ndarray, z: np.ndarray, weights: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Elastic share epsilon and end-phase product of lateral shapes ``w`` (n_modes, n_st).
+
+    ``weights`` (n_st,) are the station weights of the least-squares line.
+    """
+    z_c = np.sum(weights * z) / np.sum(weights)
+    basis = np.stack([np.ones_like(z), z - z_c], axis=-1)  # (n_st, 2)
+    sw = np.sqrt(weights)[:, None]
     coef, *_ = np.linalg.lstsq(sw * basis, (sw * w.T), rcond=None)  # (2, n_modes)
     fit = (basis @ coef).T
-    norm = np.sum(m * np.abs(w) ** 2, axis=-1)
-    resid = np.sum(m * np.abs(w - fit) ** 2, axis=-1)
+    norm = np.sum(weights * np.abs(w) ** 2, axis=-1)
+    resid = np.sum(weights * np.abs(w - fit) ** 2, axis=-1)
     with np.errstate(invalid="ignore", divide="ignore"):
         elastic = np.where(norm > 0.0, resid / norm, 0.0)
     ends = np.real(fit[:, 0] * np.conj(fit[:, -1]))
