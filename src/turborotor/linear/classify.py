@@ -34,46 +34,56 @@ energy ``Q^H M Q`` alone it would own nearly every mode, also those in which
 the ring swings several times as far as the rotor.) Without a ring the body
 holding most of the kinetic energy ``Q_b^H M_b Q_b`` owns the mode.
 
-The shape of the owning body follows from how far its centreline ``w(z)`` departs
-from a straight line. With ``a + b (z - z_c)`` the least-squares line through
-``w`` over the body's length (``z_c`` the middle of its stations' span, weights
-``l_s`` the length each station stands for: half of each element beside it), the
-elastic share of the shape is
+The owning body b is ``bending`` when it is held by its own elasticity or when its
+centreline is visibly bent, i.e. when either of two shares exceeds its limit:
 
-.. math::
+- the strain-energy share (limit :data:`STRAIN_ENERGY_FRACTION`)
 
-    \\epsilon = \\frac{\\sum_s l_s \\, |w_s - a - b (z_s - z_c)|^2}
-                     {\\sum_s l_s \\, |w_s|^2},
+  .. math::
 
-and the body is
+      \\eta = \\frac{Q_b^H K_b Q_b}
+                   {Q_b^H K_b Q_b + \\sum_c |u_c^H (K_c + \\lambda C_c)\\, u_c|},
 
-- ``bending`` when ``epsilon`` exceeds :data:`BENDING_FRACTION`;
-- otherwise ``cylindrical`` when the line moves the two ends of the body in
-  phase (``Re(w_0 conj(w_1)) > 0``: no node between the ends), and ``conical``
-  when it moves them in opposition (a node between the ends).
+  with ``K_b`` the body's assembled element stiffness, ``u_c`` the relative
+  translations ``(x, y)`` across connection c (``a - b``, or ``a`` for one to
+  ground) and ``K_c``, ``C_c`` its coefficients at the mode's speed; gyroscopic
+  moments are not counted. For springs (``K_c`` symmetric, undamped mode
+  ``lambda = i omega``) the denominator is twice the mode's mean potential energy,
+  body plus supports, and ``eta`` is the body's share of it: 0 for a rigid body on
+  springs, 1 for a free-free elastic mode, close to 1 for a mode of a shaft on
+  stiff supports near its nodes (pinned-pinned), which store almost nothing.
+  Oil films hold a rotor less by stored energy than by damping and cross-coupled
+  forces (the THD inner films of examples/tc_sfrb.toml at 150 krpm: direct
+  stiffness -0.15 MN/m, cross-coupled 3.5 MN/m), so their potential energy alone,
+  ``Re u^H K_c u``, is next to nothing or negative in every mode and would call
+  every mode elastic; the modulus of the film's dynamic stiffness
+  ``K_c + lambda C_c`` counts the forces by which it holds the mode.
+- the elastic share of the centreline (limit :data:`BENDING_FRACTION`)
 
-A rigid body's centreline is straight whatever its mass distribution, so
-``epsilon`` is zero for every rigid-body mode on any supports; the weights
-decide only how a bent line is measured. Length weights measure it as it is
-drawn: a free-free elastic mode of a uniform beam is orthogonal to every straight
-line (``epsilon = 1``), the first mode of a pinned-pinned beam, a half sine, has
-``epsilon = 1 - 8 / pi^2 = 0.19``, and a V with its node at mid-span has
-``epsilon = 1/4``. Mass weights (the kinetic energy outside the rigid fit) would
-let heavy wheels at the ends of a thin shaft hide the bend: the line through the
-wheels carries nearly all the kinetic energy even when the shaft between them is
-V-shaped or arched, as in the modes of a turbocharger rotor whose journals stand
-nearly still while both wheels swing.
+  .. math::
 
-The share of the mode's potential energy held by the body's own stiffness,
-``Q_b^H K_b Q_b / (Q_b^H K_b Q_b + Q^H K_{c,sym} Q)``, is no better a test on
-oil films: their direct stiffness is small and can be negative (the inner films
-of a semi-floating ring bearing at speed), so the supports store next to no
-energy, or less than none, in any mode, and the share is near or above 1 also
-for the straight-line (rigid-body) modes. Counting the films' damping and
-cross-coupled forces instead (``|Q^H (K_c + \\lambda C_c) Q|``) moves heavily
-damped modes in which the journal bends the shaft against still wheels below
-rigid-body ones. Such energy shares say how the mode is held; the label says
-what it looks like.
+      \\epsilon = \\frac{\\sum_s l_s \\, |w_s - a - b (z_s - z_c)|^2}
+                       {\\sum_s l_s \\, |w_s|^2},
+
+  with ``a + b (z - z_c)`` the least-squares line through ``w`` over the body's
+  length (weights ``l_s`` the length each station stands for, half of each element
+  beside it; ``z_c`` their centre). A rigid body's centreline is straight whatever
+  its mass distribution, so ``epsilon`` is zero in every rigid-body mode; the
+  weights decide only how a bent line is measured, and length weights measure it
+  as it is drawn: a free-free elastic mode of a uniform beam is orthogonal to every
+  line (``epsilon = 1``), a pinned-pinned half sine has ``1 - 8 / pi^2 = 0.19``, a
+  V with its node at mid-span ``1/4``. (Mass weights, the kinetic energy outside
+  the rigid fit, let heavy wheels at the ends of a thin shaft hide the bend: the
+  line through the wheels carries nearly all the kinetic energy also when the
+  shaft between them is V-shaped or arched.) ``epsilon`` names the modes that
+  ``eta`` misses on films: a heavily damped mode in which the journal swings in
+  its film and bends the shaft against nearly still wheels (film damping forces
+  large, ``eta`` about 0.25), or a forward V whose wheels are held partly by
+  gyroscopic moments (``eta`` about 0.5).
+
+Otherwise the body is ``cylindrical`` when its line moves the two ends of the body
+in phase (``Re(w_0 conj(w_1)) > 0``: no node between the ends), and ``conical``
+when it moves them in opposition (a node between the ends).
 
 These rules name the usual modes of a rotor on bearings and of a floating ring;
 they are labels for plots and tables, not a modal decomposition.
@@ -88,14 +98,27 @@ import scipy.sparse as sp
 
 from turborotor.rotor import AssembledModel
 
-__all__ = ["BENDING_FRACTION", "PLANAR_TOL", "ModeClassifier", "whirl_direction"]
+__all__ = [
+    "BENDING_FRACTION",
+    "PLANAR_TOL",
+    "STRAIN_ENERGY_FRACTION",
+    "ModeClassifier",
+    "whirl_direction",
+]
 
 #: elastic share epsilon (length-weighted squared norm of w outside its straight
-#: line) above which a shape is called bending. 0.1: the bend's rms is a third of
-#: the line's. A pinned-pinned half sine has 0.19 and a V with its node at mid-span
-#: 0.25; the rigid-body modes of examples/tc_sfrb.toml (THD films, 30-240 krpm) have
-#: at most 0.023, its V- and arch-shaped modes at least 0.24
+#: line) above which a shape is bending. 0.1: the bend's rms is a third of the
+#: line's; a pinned-pinned half sine has 0.19, a V with its node at mid-span 0.25.
+#: In examples/tc_sfrb.toml (THD films) at 30, 150 and 240 krpm the straight-line
+#: modes have at most 0.023, the V- and arch-shaped ones at least 0.24; between
+#: 50 and 110 krpm the forward cylindrical mode bends into the V continuously
+#: (epsilon 0.05 -> 0.19) and changes its label at 70 krpm
 BENDING_FRACTION = 0.1
+
+#: strain-energy share eta above which a body is bending: 1/2, the body's own
+#: stiffness holds more of the mode than its supports do. In examples/tc_sfrb.toml
+#: (THD films or the file's tables, 30-240 krpm) no straight-line mode exceeds 0.37
+STRAIN_ENERGY_FRACTION = 0.5
 
 
 #: an orbit whose swept area 2 |Im(conj(X) Y)| is below this share of
@@ -138,7 +161,8 @@ class _BodyData:
         ``"rotor"``, ``"ring"`` or the body's name.
     dofs : slice
         The body's DOFs (4 per station, contiguous).
-    M : scipy.sparse.csr_matrix, shape (4 n_st, 4 n_st)
+    M, K : scipy.sparse.csr_matrix, shape (4 n_st, 4 n_st)
+        The body's inertia and element stiffness.
     z : ndarray, shape (n_st,)
         Station positions, m, ascending.
     masses : ndarray, shape (n_st,)
@@ -150,6 +174,7 @@ class _BodyData:
     role: str
     dofs: slice
     M: sp.csr_matrix = field(repr=False)
+    K: sp.csr_matrix = field(repr=False)
     z: np.ndarray = field(repr=False)
     masses: np.ndarray = field(repr=False)
     lengths: np.ndarray = field(repr=False)
@@ -176,7 +201,8 @@ class ModeClassifier:
             roles[model.system.ring.name] = "ring"
         self._bodies = []
         for name in dm.bodies:
-            M = model.body_matrices(name).M.tocsr()
+            mats = model.body_matrices(name)
+            M = mats.M.tocsr()
             x = np.arange(0, M.shape[0], 4)
             z = dm.node_z[dm.body_nodes(name)]
             self._bodies.append(
@@ -184,11 +210,19 @@ class ModeClassifier:
                     role=roles.get(name, name),
                     dofs=dm.body_dofs(name),
                     M=M,
+                    K=mats.K.tocsr(),
                     z=z,
                     masses=np.asarray(M[x][:, x].sum(axis=1)).ravel(),
                     lengths=_station_lengths(z),
                 )
             )
+        # x DOFs of the two ends of each connection (-1: ground)
+        self._ends = np.full((len(model.system.connections), 2), -1, dtype=int)
+        for c, conn in enumerate(model.system.connections):
+            self._ends[c, 0] = dm.dof(conn.a.body, conn.a.station, 0)
+            if conn.b is not None:
+                self._ends[c, 1] = dm.dof(conn.b.body, conn.b.station, 0)
+        self._pattern = model.pattern
 
     def energy_shares(self, shapes: np.ndarray) -> np.ndarray:
         """Share of each body in ``Q^H M Q`` for each mode.
@@ -252,6 +286,43 @@ class ModeClassifier:
             return np.where(ring_moves, roles.index("ring"), roles.index("rotor"))
         return np.argmax(self.energy_shares(shapes), axis=-1)
 
+    def strain_energy_shares(
+        self, shapes: np.ndarray, eigenvalues: np.ndarray, speeds: np.ndarray
+    ) -> np.ndarray:
+        """The strain-energy share eta of each body (see the module docstring).
+
+        Parameters
+        ----------
+        shapes : ndarray, complex, shape (n_modes, n_dof)
+        eigenvalues : ndarray, complex, shape (n_modes,)
+            lambda of each mode, 1/s.
+        speeds : ndarray, shape (n_modes,)
+            Shaft speed of each mode, rad/s (the connections' coefficients are taken
+            there).
+
+        Returns
+        -------
+        ndarray, shape (n_modes, n_bodies)
+            In [0, 1]; columns in the order of the model's bodies (NaN for a body
+            and mode with neither strain nor connection forces).
+        """
+        speeds = np.asarray(speeds, dtype=float)
+        grid, at = np.unique(speeds, return_inverse=True)
+        K, C = self._pattern.coefficients(grid)  # (n_grid, n_conn, 2, 2)
+        Z = K[at] + np.asarray(eigenvalues)[:, None, None, None] * C[at]
+        padded = np.concatenate([shapes, np.zeros((shapes.shape[0], 2))], axis=1)
+        a, b = self._ends[:, 0], np.where(self._ends[:, 1] < 0, shapes.shape[1], self._ends[:, 1])
+        xy = np.arange(2)
+        u = padded[:, a[:, None] + xy] - padded[:, b[:, None] + xy]  # (n_modes, n_conn, 2)
+        supports = np.sum(np.abs(np.einsum("mci,mcij,mcj->mc", np.conj(u), Z, u)), axis=-1)
+        out = []
+        for body in self._bodies:
+            q = shapes[:, body.dofs]
+            strain = np.real(np.sum(np.conj(q) * (body.K @ q.T).T, axis=-1))
+            with np.errstate(invalid="ignore", divide="ignore"):
+                out.append(strain / (strain + supports))
+        return np.stack(out, axis=-1)
+
     def elastic_shares(self, shapes: np.ndarray, whirl: np.ndarray) -> np.ndarray:
         """The elastic share epsilon of each body's shape (see the module docstring).
 
@@ -272,7 +343,13 @@ class ModeClassifier:
             out.append(_rigid_shape(_circle(q, whirl), body.z, body.lengths)[0])
         return np.stack(out, axis=-1)
 
-    def shapes(self, shapes: np.ndarray, whirl: np.ndarray) -> np.ndarray:
+    def shapes(
+        self,
+        shapes: np.ndarray,
+        whirl: np.ndarray,
+        eigenvalues: np.ndarray,
+        speeds: np.ndarray,
+    ) -> np.ndarray:
         """Labels such as ``"rotor conical"`` or ``"ring cylindrical"``.
 
         Parameters
@@ -281,12 +358,17 @@ class ModeClassifier:
         whirl : ndarray of int, shape (n_modes,)
             +1 forward, -1 backward, 0 planar (selects the circle ``X + iY`` or
             ``X - iY`` that describes each station).
+        eigenvalues : ndarray, complex, shape (n_modes,)
+            lambda of each mode, 1/s.
+        speeds : ndarray, shape (n_modes,)
+            Shaft speed of each mode, rad/s.
 
         Returns
         -------
         ndarray of str, shape (n_modes,)
         """
         owner = self._owners(shapes, whirl)
+        held = self.strain_energy_shares(shapes, eigenvalues, speeds)
         labels = np.empty(shapes.shape[0], dtype=object)
         for b, body in enumerate(self._bodies):
             sel = np.flatnonzero(owner == b)
@@ -294,11 +376,8 @@ class ModeClassifier:
                 continue
             q = shapes[sel][:, body.dofs].reshape(sel.size, -1, 4)
             elastic, ends = _rigid_shape(_circle(q, whirl[sel]), body.z, body.lengths)
-            kind = np.where(
-                elastic > BENDING_FRACTION,
-                "bending",
-                np.where(ends > 0.0, "cylindrical", "conical"),
-            )
+            bent = (elastic > BENDING_FRACTION) | (held[sel, b] > STRAIN_ENERGY_FRACTION)
+            kind = np.where(bent, "bending", np.where(ends > 0.0, "cylindrical", "conical"))
             labels[sel] = [f"{body.role} {k}" for k in kind]
         return labels.astype(str)
 

@@ -324,7 +324,10 @@ def damped_modes(
         if np.any(found):
             Q = shapes[found]
             whirl[found] = whirl_direction(Q)
-            labels[found] = classifier.shapes(Q.reshape(Q.shape[0], -1), whirl[found])
+            at = np.broadcast_to(speeds[:, None], found.shape)[found]
+            labels[found] = classifier.shapes(
+                Q.reshape(Q.shape[0], -1), whirl[found], lam_all[found], at
+            )
     result = (lam_all, shapes, whirl, labels, n_found, radii)
     return _dataset(model, speeds, result, method, shifts)
 
