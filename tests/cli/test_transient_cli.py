@@ -58,7 +58,7 @@ def test_forces_option_runs_the_reynolds_films(tmp_path, held_thd):
     model = tmp_path / "tc.toml"
     text = SHORT.replace('["60 krpm", "150 krpm"]', '["150 krpm"]')
     text = text.replace('"0.02 s"', '"0.008 s"').replace('"0.01 s"', '"0.004 s"')
-    model.write_text((ROOT / "examples" / "tc_sfrb.toml").read_text() + text)
+    model.write_text(_without_transient((ROOT / "examples" / "tc_sfrb.toml").read_text()) + text)
     thd = tmp_path / "thd.nc"
     held_thd(load_model(model), [30e3, 240e3]).to_netcdf(thd)
     out = tmp_path / "out"
