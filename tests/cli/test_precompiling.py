@@ -1,11 +1,12 @@
-"""The run-up's kernels compiled in a forked process while the THD runs."""
+"""The thrust pads' and the run-up's kernels compiled in a forked process beside the THD."""
 
 import sys
 from pathlib import Path
 
 import pytest
 
-from turborotor.cli.precompiling import RunupPrecompiling
+from turborotor.bearing.thd import precompile as thd_precompile
+from turborotor.cli.precompiling import Precompiling
 from turborotor.io import load_model
 from turborotor.nonlinear import precompile
 
@@ -21,28 +22,42 @@ def model():
 
 def test_the_kernels_compile_into_the_cache_in_a_process_of_their_own(model, monkeypatch):
     monkeypatch.setattr(precompile, "runup_kernels_cached", lambda: False)  # as if cold
-    with RunupPrecompiling(model, ["free_free", "thd", "campbell", "transient"]) as compiling:
+    monkeypatch.setattr(thd_precompile, "thrust_kernels_cached", lambda: False)
+    with Precompiling(model, ["free_free", "thd", "campbell", "transient"]) as compiling:
         assert compiling.started
         compiling.wait()
     # the run-up of a few milliseconds ran to its end in the forked process ...
     assert compiling.status == 0
     monkeypatch.undo()
-    # ... and left the integrator's step loop in numba's cache for the real run-up
+    # ... and left the integrator's step loop and the thrust pads' solve in numba's
+    # cache for the real run-up and the THD
     assert precompile.runup_kernels_cached()
+    assert thd_precompile.thrust_kernels_cached()
+
+
+def test_a_thd_without_a_run_up_has_its_thrust_kernels_compiled(model, monkeypatch):
+    monkeypatch.setattr(thd_precompile, "thrust_kernels_cached", lambda: False)
+    with Precompiling(model, ["free_free", "thd", "campbell"]) as compiling:
+        assert compiling.started
+        compiling.wait()
+    # the thrust pads solved once at the first speed, to the end, in the forked process
+    assert compiling.status == 0
 
 
 @pytest.mark.parametrize(
     "stages",
     [["thd", "campbell"], ["campbell", "transient", "spectra"]],
-    ids=["no run-up", "no THD to run beside"],
+    ids=["no run-up, thrust cached", "no THD to run beside"],
 )
 def test_nothing_is_forked_where_nothing_is_gained(model, monkeypatch, stages):
     monkeypatch.setattr(precompile, "runup_kernels_cached", lambda: False)
-    with RunupPrecompiling(model, stages) as compiling:
+    monkeypatch.setattr(thd_precompile, "thrust_kernels_cached", lambda: True)
+    with Precompiling(model, stages) as compiling:
         assert not compiling.started
 
 
 def test_nothing_is_forked_where_the_cache_holds_the_kernels(model, monkeypatch):
     monkeypatch.setattr(precompile, "runup_kernels_cached", lambda: True)
-    with RunupPrecompiling(model, ["thd", "transient"]) as compiling:
+    monkeypatch.setattr(thd_precompile, "thrust_kernels_cached", lambda: True)
+    with Precompiling(model, ["thd", "transient"]) as compiling:
         assert not compiling.started

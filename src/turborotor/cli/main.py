@@ -131,7 +131,7 @@ def _run_stages(
     ``meanwhile()``'s value, called after the last stage while its figures are drawn."""
     from turborotor.cli.drawing import Drawing, FigureError
     from turborotor.cli.lean import skip_duck_array_checks
-    from turborotor.cli.precompiling import RunupPrecompiling
+    from turborotor.cli.precompiling import Precompiling
     from turborotor.cli.summaries import summary
     from turborotor.io import DirectoryStore, save_dataset
     from turborotor.pipeline import Stage, requested, stages
@@ -141,7 +141,7 @@ def _run_stages(
     _writable(out)
     thd_result = _thd_result(thd)
     names = [s.value for s in requested(model)] if analyses is None else list(analyses)
-    compiling = RunupPrecompiling(model, names if thd_result is None else [])
+    compiling = Precompiling(model, names if thd_result is None else [])
     bars = _Bars()
 
     def progress(stage, done: int, total: int, note: str = "") -> None:
@@ -159,7 +159,8 @@ def _run_stages(
     )
     last = None if analyses is None else analyses[-1]
     try:
-        # the run-up's kernels compiled, and each stage's figures drawn, beside the stages
+        # the thrust pads' and the run-up's kernels compiled, and each stage's figures
+        # drawn, beside the stages
         with compiling, Drawing() as drawing:
             while (result := _guarded(lambda: next(results, None))) is not None:
                 stem = _FILES.get(result.stage.value, result.stage.value)

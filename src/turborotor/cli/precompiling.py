@@ -1,15 +1,19 @@
-"""The run-up's kernels compiled in a process of their own while the THD runs.
+"""Kernels compiled in a process of their own while the THD runs.
 
-With an empty numba cache (a fresh install, a new version) the run-up's kernels
-take over a minute to compile, and they would compile only when the run-up starts,
-after the THD and the linear stages. Where the run-up follows the THD in the same
-command, the kernels are not cached yet and the system forks cheaply (Linux),
-:class:`RunupPrecompiling` forks a process at the start that runs
-:func:`~turborotor.nonlinear.precompile.precompile_runup` (a run-up of a few
-milliseconds that compiles every kernel into the cache) on the second core, and
-:meth:`~RunupPrecompiling.wait` makes the run-up wait for it, saying so if it is
-still compiling. The run-up then loads the kernels from the cache. If that process
-fails, the run-up compiles what is missing itself (and reports its own errors).
+With an empty numba cache (a fresh install, a new version) the THD and the run-up
+compile their kernels as they first call them: the THD's over a minute before its
+first speed is solved, the run-up's half a minute, and only when the run-up starts,
+after the THD and the linear stages. Where the command runs the THD, the kernels
+are not cached yet and the system forks cheaply (Linux), :class:`Precompiling`
+forks a process at the start that compiles, on the second core, first the THD's
+thrust-pad kernels (:func:`~turborotor.bearing.thd.precompile.precompile_thrust`,
+which the THD reaches only after its films) and then, where a run-up follows, the
+run-up's (:func:`~turborotor.nonlinear.precompile.precompile_runup`, a run-up of a
+few milliseconds). The THD loads the thrust kernels from the cache when it reaches
+them (or compiles them itself if they are not there yet); :meth:`~Precompiling.wait`
+makes the run-up wait for the process, saying so if it is still compiling. If
+that process fails, the stages compile what is missing themselves (and report
+their own errors).
 """
 
 from __future__ import annotations
@@ -23,11 +27,11 @@ import click
 
 from turborotor.model import Turbocharger
 
-__all__ = ["RunupPrecompiling"]
+__all__ = ["Precompiling"]
 
 
-class RunupPrecompiling:
-    """Compile the run-up's kernels beside the stages before it (a context manager).
+class Precompiling:
+    """Compile the thrust pads' and the run-up's kernels beside the THD (a context manager).
 
     Parameters
     ----------
@@ -38,12 +42,10 @@ class RunupPrecompiling:
 
     def __init__(self, model: Turbocharger, stages) -> None:
         names = list(stages)
-        self._wanted = (
-            ("transient" in names or "spectra" in names)
-            and "thd" in names
-            and sys.platform.startswith("linux")
-            and hasattr(os, "fork")
-        )
+        forks = sys.platform.startswith("linux") and hasattr(os, "fork")
+        beside = forks and "thd" in names and model.bearing is not None
+        self._thrust = beside
+        self._runup = beside and ("transient" in names or "spectra" in names)
         self._model = model
         self._pid: int | None = None
         #: the compiling process's exit status once waited for (0: compiled); None if
@@ -55,12 +57,16 @@ class RunupPrecompiling:
         """Whether a compiling process runs (or ran, and was not waited for yet)."""
         return self._pid is not None
 
-    def __enter__(self) -> RunupPrecompiling:
-        if not self._wanted:
-            return self
-        from turborotor.nonlinear.precompile import runup_kernels_cached
+    def __enter__(self) -> Precompiling:
+        if self._thrust:
+            from turborotor.bearing.thd.precompile import thrust_kernels_cached
 
-        if runup_kernels_cached():
+            self._thrust = not thrust_kernels_cached()
+        if self._runup:
+            from turborotor.nonlinear.precompile import runup_kernels_cached
+
+            self._runup = not runup_kernels_cached()
+        if not (self._thrust or self._runup):
             return self
         sys.stdout.flush()
         sys.stderr.flush()
@@ -69,7 +75,7 @@ class RunupPrecompiling:
         except OSError:
             return self
         if pid == 0:  # the compiling process: never returns
-            _compile(self._model)
+            _compile(self._model, thrust=self._thrust, runup=self._runup)
         self._pid = pid
         return self
 
@@ -85,23 +91,44 @@ class RunupPrecompiling:
         self._pid = None
 
     def __exit__(self, *exc) -> None:
-        if self._pid is not None:  # the command ended before its run-up
+        if self._pid is not None:  # the command ended before its run-up (or has none)
             with contextlib.suppress(OSError):
                 os.kill(self._pid, signal.SIGTERM)
                 os.waitpid(self._pid, 0)
             self._pid = None
 
 
-def _compile(model: Turbocharger) -> None:
+def _compile(model: Turbocharger, *, thrust: bool, runup: bool) -> None:
+    """The compiling process: the thrust pads first (the THD reaches them a minute
+    from now), then the run-up; exit status 1 if either failed."""
     code = 0
     try:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, 1)
         os.dup2(devnull, 2)
-        from turborotor.nonlinear.precompile import precompile_runup
-
-        precompile_runup(model)
-    except BaseException:  # anything: the run-up itself reports what fails
+        for wanted, part in ((thrust, _thrust), (runup, _runup)):
+            if not wanted:
+                continue
+            try:
+                part(model)
+            except Exception:  # the stages themselves report what fails
+                code = 1
+    except BaseException:  # anything: the process must end here, not return
         code = 1
     finally:
         os._exit(code)
+
+
+def _thrust(model: Turbocharger) -> None:
+    from turborotor.bearing.thd import THDSettings
+    from turborotor.bearing.thd.precompile import precompile_thrust
+
+    b = model.bearing
+    settings = b.settings or THDSettings()
+    precompile_thrust(b.system, b.lubricant, b.conditions, float(b.speeds[0]), settings)
+
+
+def _runup(model: Turbocharger) -> None:
+    from turborotor.nonlinear.precompile import precompile_runup
+
+    precompile_runup(model)

@@ -1,26 +1,5 @@
 """Coupled thermohydrodynamic (THD) solution of the (semi) floating ring bearing system.
 
-module               contents
-===================  ===========================================================
-``settings``         :class:`THDSettings`, :class:`ThermalModel`, :class:`RingGrowth`
-``reference``        :func:`case_a` (spec page 05 inputs), :data:`CASE_A_SPEEDS_RPM`
-``layout``           films, grooves, ring grid and the film <-> ring maps
-``grooves``          land share of the cells a groove edge crosses, their shear
-``state``            :class:`THDState`: the typed iteration state
-``films``            viscosity, Reynolds equilibrium, ring position and speed,
-                     film energy
-``equilibrium``      load equilibrium near the wall with a varying clearance
-``thrust_faces``     thrust land film for the load and thrust film energy
-``ring``             ring conduction with transmission conditions
-``acceleration``     Anderson acceleration of the temperature fixed point
-``heat_flows``       every heat path, balance and share (:class:`HeatAccount`)
-``results``          the results Dataset of one operating point
-``operating_point``  :func:`solve_thd`, :func:`solve_operating_point`
-``continuation``     :class:`Continuation`: what a sweep hands to its next speed
-``sweep``            :func:`thd_sweep` (kept per speed in a store, resumable)
-``coefficients``     :func:`coefficient_tables` for the rotor model
-===================  ===========================================================
-=======
 =======================  ========================================================
 module                   contents
 =======================  ========================================================
@@ -52,6 +31,7 @@ module                   contents
 ``coefficient_tables``   :func:`coefficient_tables` for the rotor model
 ``bridge``               :func:`operating_films`: the films of a result at a speed,
                          as the transient evaluates them (:class:`OperatingFilm`)
+``precompile``           the thrust pads' kernels compiled ahead of the THD
 =======================  ========================================================
 
 The settings (:class:`THDSettings`, :class:`ThermalModel`, :class:`RingGrowth`,

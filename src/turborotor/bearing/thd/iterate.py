@@ -276,7 +276,7 @@ def _energies(p: Problem, state: THDState, pairs, inputs, ratio: float):
     return tuple(inner), tuple(outer)
 
 
-def _thrusts(p: Problem, state: THDState, inner, ratio: float):
+def thrust_faces(p: Problem, state: THDState, inner, ratio: float):
     """Thrust faces: land film for the load, film energy (THD)."""
     if p.thrust_load <= 0:
         return tuple(bs.thrust for bs in state.bearings)
@@ -432,7 +432,7 @@ def iterate(p: Problem, state: THDState) -> tuple[THDState, Iterate, Changes]:
     heat_miss = 0.0
     if p.thermal:
         inner, outer = _energies(p, state, pairs, inputs, ratio)
-    thrusts = _thrusts(p, state, inner, ratio)
+    thrusts = thrust_faces(p, state, inner, ratio)
     coupling = state.coupling
     if p.thermal:
         coupling = _coupling(p, state, pairs, thrusts)
