@@ -159,8 +159,7 @@ def _run_stages(
     )
     last = None if analyses is None else analyses[-1]
     try:
-        # the thrust pads' and the run-up's kernels compiled, and each stage's figures
-        # drawn, beside the stages
+        # THD and run-up kernels compiled, and each stage's figures drawn, beside the stages
         with compiling, Drawing() as drawing:
             while (result := _guarded(lambda: next(results, None))) is not None:
                 stem = _FILES.get(result.stage.value, result.stage.value)

@@ -1,19 +1,20 @@
 """Kernels compiled in a process of their own while the THD runs.
 
 With an empty numba cache (a fresh install, a new version) the THD and the run-up
-compile their kernels as they first call them: the THD's over a minute before its
-first speed is solved, the run-up's half a minute, and only when the run-up starts,
-after the THD and the linear stages. Where the command runs the THD, the kernels
-are not cached yet and the system forks cheaply (Linux), :class:`Precompiling`
-forks a process at the start that compiles, on the second core, first the THD's
-thrust-pad kernels (:func:`~turborotor.bearing.thd.precompile.precompile_thrust`,
-which the THD reaches only after its films) and then, where a run-up follows, the
-run-up's (:func:`~turborotor.nonlinear.precompile.precompile_runup`, a run-up of a
-few milliseconds). The THD loads the thrust kernels from the cache when it reaches
-them (or compiles them itself if they are not there yet); :meth:`~Precompiling.wait`
-makes the run-up wait for the process, saying so if it is still compiling. If
-that process fails, the stages compile what is missing themselves (and report
-their own errors).
+compile their kernels as they first call them: the THD's for over a minute before
+its first speed is solved, the run-up's for half a minute, and only when the
+run-up starts, after the THD and the linear stages. Where the command runs the
+THD, the kernels are not cached yet and the system forks cheaply (Linux),
+:class:`Precompiling` forks a process at the start that compiles, on the second
+core, first the THD kernels that need no solved journal film (film energy, thrust
+pads: :func:`~turborotor.bearing.thd.precompile.precompile_thd`; the THD reaches
+them after its films' Reynolds solve, which it compiles meanwhile) and then, where
+a run-up follows, the run-up's (:func:`~turborotor.nonlinear.precompile.precompile_runup`,
+a run-up of a few milliseconds). The THD loads those kernels from the cache when it
+reaches them (or compiles them itself if they are not there yet);
+:meth:`~Precompiling.wait` makes the run-up wait for the process, saying so if it
+is still compiling. If that process fails, the stages compile what is missing
+themselves (and report their own errors).
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ __all__ = ["Precompiling"]
 
 
 class Precompiling:
-    """Compile the thrust pads' and the run-up's kernels beside the THD (a context manager).
+    """Compile THD and run-up kernels beside the THD (a context manager).
 
     Parameters
     ----------
@@ -44,7 +45,7 @@ class Precompiling:
         names = list(stages)
         forks = sys.platform.startswith("linux") and hasattr(os, "fork")
         beside = forks and "thd" in names and model.bearing is not None
-        self._thrust = beside
+        self._thd = beside
         self._runup = beside and ("transient" in names or "spectra" in names)
         self._model = model
         self._pid: int | None = None
@@ -58,15 +59,15 @@ class Precompiling:
         return self._pid is not None
 
     def __enter__(self) -> Precompiling:
-        if self._thrust:
-            from turborotor.bearing.thd.precompile import thrust_kernels_cached
+        if self._thd:
+            from turborotor.bearing.thd.precompile import thd_kernels_cached
 
-            self._thrust = not thrust_kernels_cached()
+            self._thd = not thd_kernels_cached()
         if self._runup:
             from turborotor.nonlinear.precompile import runup_kernels_cached
 
             self._runup = not runup_kernels_cached()
-        if not (self._thrust or self._runup):
+        if not (self._thd or self._runup):
             return self
         sys.stdout.flush()
         sys.stderr.flush()
@@ -75,7 +76,7 @@ class Precompiling:
         except OSError:
             return self
         if pid == 0:  # the compiling process: never returns
-            _compile(self._model, thrust=self._thrust, runup=self._runup)
+            _compile(self._model, thd=self._thd, runup=self._runup)
         self._pid = pid
         return self
 
@@ -98,15 +99,15 @@ class Precompiling:
             self._pid = None
 
 
-def _compile(model: Turbocharger, *, thrust: bool, runup: bool) -> None:
-    """The compiling process: the thrust pads first (the THD reaches them a minute
-    from now), then the run-up; exit status 1 if either failed."""
+def _compile(model: Turbocharger, *, thd: bool, runup: bool) -> None:
+    """The compiling process: the THD's kernels first (the THD reaches them after
+    its films), then the run-up's; exit status 1 if either failed."""
     code = 0
     try:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, 1)
         os.dup2(devnull, 2)
-        for wanted, part in ((thrust, _thrust), (runup, _runup)):
+        for wanted, part in ((thd, _thd), (runup, _runup)):
             if not wanted:
                 continue
             try:
@@ -119,13 +120,13 @@ def _compile(model: Turbocharger, *, thrust: bool, runup: bool) -> None:
         os._exit(code)
 
 
-def _thrust(model: Turbocharger) -> None:
+def _thd(model: Turbocharger) -> None:
     from turborotor.bearing.thd import THDSettings
-    from turborotor.bearing.thd.precompile import precompile_thrust
+    from turborotor.bearing.thd.precompile import precompile_thd
 
     b = model.bearing
     settings = b.settings or THDSettings()
-    precompile_thrust(b.system, b.lubricant, b.conditions, float(b.speeds[0]), settings)
+    precompile_thd(b.system, b.lubricant, b.conditions, float(b.speeds[0]), settings)
 
 
 def _runup(model: Turbocharger) -> None:

@@ -31,7 +31,7 @@ module                   contents
 ``coefficient_tables``   :func:`coefficient_tables` for the rotor model
 ``bridge``               :func:`operating_films`: the films of a result at a speed,
                          as the transient evaluates them (:class:`OperatingFilm`)
-``precompile``           the thrust pads' kernels compiled ahead of the THD
+``precompile``           film-energy and thrust kernels compiled ahead of the THD
 =======================  ========================================================
 
 The settings (:class:`THDSettings`, :class:`ThermalModel`, :class:`RingGrowth`,

@@ -1,17 +1,19 @@
-"""Compile the THD's thrust-pad kernels ahead of the THD, on one solve of the pads.
+"""Compile THD kernels ahead of the THD that need no journal film solved first.
 
 With an empty numba cache the THD compiles its kernels as its first speed reaches
-them: the journal films' Reynolds solve first, then the films' energy, then the
-thrust pads' film (the complementarity solve of the land film and its pressure
-operator, about a third of the THD's compile time). The thrust pads need nothing
-of the journal films to be solved once: :func:`precompile_thrust` solves the pads
-of each face at the first speed from the THD's cold start state, which compiles
-(or loads) every thrust kernel with the argument types the THD gives it, and
-throws the result away. Run in a process of its own at the start of a command
+them: the journal films' Reynolds solve (about 40 s of Case B's 70 s), then the
+films' energy transport (about 14 s), then the thrust pads' land film (about 9 s).
+Neither of the last two needs a solved journal film to be compiled:
+:func:`precompile_thd` solves the thrust pads of each face at the first speed from
+the THD's cold start state, and the energy transport of each journal film on a
+centred film in plain Couette flow (uniform thickness, the wall speeds, no
+pressure flow, no cavitation) with the film's grid, grooves and land; this compiles
+(or loads) those kernels with the argument types the THD gives them, and the results
+are thrown away. Run in a process of its own at the start of a command
 (``turborotor run``, ``turborotor thd``), it fills the cache on a second core while
-the THD compiles its film kernels, and the THD then loads the thrust kernels.
+the THD compiles its film solve, and the THD then loads the rest.
 
-:func:`thrust_kernels_cached` tells whether the cache holds them already.
+:func:`thd_kernels_cached` tells whether the cache holds them already.
 """
 
 from __future__ import annotations
@@ -19,41 +21,88 @@ from __future__ import annotations
 import contextlib
 import os
 
+import numpy as np
+
+from turborotor.bearing.energy import FilmFlow, FilmThermalConditions, solve_film_energy
+from turborotor.bearing.film.geometry import groove_map
 from turborotor.bearing.thd.iterate import problem, thrust_faces
 from turborotor.bearing.thd.state import THDState
 from turborotor.bearing.thrust import ThrustSolveError
 from turborotor.model.bearing import BearingSystem, OperatingConditions
+from turborotor.model.cavitation import Cavitation, CavitationExchange
 from turborotor.model.lubricant import Lubricant
 from turborotor.model.thd_settings import THDSettings
 
-__all__ = ["precompile_thrust", "thrust_kernels_cached"]
+__all__ = ["precompile_thd", "thd_kernels_cached"]
 
 
-def thrust_kernels_cached() -> bool:
-    """Whether numba's cache holds the thrust pads' complementarity solve."""
-    from turborotor.bearing.thrust import complementarity
-
+def _cached(dispatcher) -> bool:
     # numba's cache index file of the dispatcher (private: absent, assume not cached)
-    cache_file = getattr(getattr(complementarity.active_set, "_cache", None), "_cache_file", None)
+    cache_file = getattr(getattr(dispatcher, "_cache", None), "_cache_file", None)
     index = getattr(cache_file, "_index_path", None)
     return index is not None and os.path.exists(index)
 
 
-def precompile_thrust(
+def thd_kernels_cached() -> bool:
+    """Whether numba's cache holds the thrust pads' complementarity solve and the
+    energy transport's assembly."""
+    from turborotor.bearing.energy import network
+    from turborotor.bearing.thrust import complementarity
+
+    return _cached(complementarity.active_set) and _cached(network._assemble)
+
+
+def precompile_thd(
     system: BearingSystem,
     oil: Lubricant,
     conditions: OperatingConditions,
     speed: float,
     settings: THDSettings,
 ) -> None:
-    """Solve the thrust pads once at ``speed`` (rad/s) from the THD's cold start.
-
-    Does nothing where the bearings carry no thrust load.
-    """
+    """Solve the thrust pads and each journal film's energy once at ``speed`` (rad/s)."""
     p = problem(system, oil, conditions, speed, settings)
-    if p.thrust_load <= 0:
-        return
     state = THDState.initial(p.layout, p.conditions)
-    # a start far from the solution may carry no load: compiled all the same
-    with contextlib.suppress(ThrustSolveError):
-        thrust_faces(p, state, None, state.ring_speed_ratio)
+    if p.thermal:
+        for b in p.layout.bearings:
+            for film in (b.inner, b.outer):
+                _couette_energy(film, p, state)
+    if p.thrust_load > 0:
+        # a start far from the solution may carry no load: compiled all the same
+        with contextlib.suppress(ThrustSolveError):
+            thrust_faces(p, state, None, state.ring_speed_ratio)
+
+
+def _couette_energy(film, p, state: THDState) -> None:
+    """The energy transport of ``film`` (a :class:`~.layout.FilmLayout`) centred, in
+    Couette flow at the shaft's surface speed, between walls at the supply temperature."""
+    geometry, grid = film.template, film.grid
+    shape = grid.shape
+    h = np.full(shape, geometry.clearance)
+    speed = geometry.radius * p.speed
+    flow = FilmFlow(
+        radius=geometry.radius,
+        length=geometry.length,
+        thickness=h,
+        flux_theta=0.5 * speed * h,
+        flux_z=np.zeros((shape[0], shape[1] + 1)),
+        viscosity=np.full(shape, p.oil.reference_viscosity),
+        speed_1=speed,
+        speed_2=0.0,
+        fraction=np.ones(shape),
+        cavitated=np.zeros(shape, dtype=bool),
+        grooves=groove_map(geometry, grid),
+        land=film.land,
+        dz=None if grid.uniform else grid.dz(geometry.length),
+    )
+    exchange = p.settings.cavitation_exchange
+    if exchange is CavitationExchange.INSULATED and p.settings.cavitation is Cavitation.JFO:
+        exchange = CavitationExchange.SCALED  # as the THD passes a JFO film
+    t = p.conditions.supply_temperature
+    solve_film_energy(
+        flow,
+        FilmThermalConditions(wall_temperature_1=t, wall_temperature_2=t, supply_temperature=t),
+        p.oil,
+        convection=p.settings.convection,
+        cavitation=exchange,
+        dissipation=np.zeros(shape),
+    )
