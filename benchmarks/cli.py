@@ -23,9 +23,11 @@ Rows: ``--help``; a refused model file of each kind (an unknown field at the end
 of the Case B file, read in full; a NaN, refused from the text alone; a misspelt
 unit, refused with a did-you-mean without importing pint); ``modes`` and ``campbell`` on
 ``examples/simple_rotor.toml``; ``thd examples/tc_sfrb.toml`` against its
-compute time; ``run`` warm on a temporary copy of ``examples/tc_sfrb.toml`` cut
+compute time; ``run`` on a temporary copy of ``examples/tc_sfrb.toml`` cut
 before its ``[analysis.transient]`` section (the analyses before the transient:
-free-free modes, THD, Campbell, imbalance response, balance, report). The
+free-free modes, THD, Campbell, imbalance response, balance, report), cold in a
+numba cache folder of its own (a fresh install: every kernel compiles), then warm
+in the same folder. The
 machine's load average is printed with the results: on a shared machine the walls
 grow with it.
 
@@ -57,6 +59,7 @@ TARGETS = {
     "modes": 2.0,
     "campbell": 2.0,
     "run": 15.0,
+    "run cold": 60.0,
 }
 THD_RATIO_TARGET = 1.5
 
@@ -209,8 +212,15 @@ def main() -> None:
                 f"{flag}"
             )
             cut = _without_transient(folder)
-            run_wall = _timed(_command("run", str(cut), out=folder / "run-warm"), env, 0)
-            _row("run tc_sfrb without [analysis.transient] (warm)", [run_wall], TARGETS["run"])
+            # a cache of its own: cold for every kernel the run calls, then warm for all
+            run_env = _environment(folder / "numba-cache-run")
+            cold = _timed(_command("run", str(cut), out=folder / "run-cold"), run_env, 0)
+            _row("run tc_sfrb without [analysis.transient] (cold)", [cold], TARGETS["run cold"])
+            times = [
+                _timed(_command("run", str(cut), out=folder / f"run-warm-{k}"), run_env, 0)
+                for k in range(max(1, args.reps // 2))
+            ]
+            _row("run tc_sfrb without [analysis.transient] (warm)", times, TARGETS["run"])
         print(
             f"load average at end {os.getloadavg()[0]:.1f} "
             f"(a shared machine: the walls grow with it)"
