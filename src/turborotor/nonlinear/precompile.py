@@ -2,7 +2,7 @@
 
 numba compiles a kernel at its first call and keeps it in its on-disk cache; with
 an empty cache the stepped run-up's kernels (films, equations, integrator, static
-equilibrium) take over a minute to compile, and they would compile only when the
+equilibrium) take about 40 s to compile, and they would compile only when the
 run-up starts, after the THD and the linear analyses. :func:`precompile_runup` runs
 the same run-up code, on the same model and settings, at the first speed only, for
 a few milliseconds of motion and on films held at the bearings' nominal clearances
