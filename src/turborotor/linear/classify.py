@@ -180,6 +180,11 @@ class _BodyData:
     lengths: np.ndarray = field(repr=False)
 
 
+def _quadratic(A, q: np.ndarray) -> np.ndarray:
+    """``Re(q_i^H A q_i)`` of each row ``q_i`` of ``q`` (n_modes, n), ``A`` sparse (n, n)."""
+    return np.real(np.sum(np.conj(q) * (A @ q.T).T, axis=-1))
+
+
 def _station_lengths(z: np.ndarray) -> np.ndarray:
     """Trapezoid weights of stations ``z`` (n_st,): half of each element beside each."""
     h = np.diff(z)
@@ -239,7 +244,7 @@ class ModeClassifier:
         energies = []
         for body in self._bodies:
             q = shapes[:, body.dofs]
-            energies.append(np.real(np.sum(np.conj(q) * (body.M @ q.T).T, axis=-1)))
+            energies.append(_quadratic(body.M, q))
         e = np.stack(energies, axis=-1)
         return e / np.sum(e, axis=-1, keepdims=True)
 
@@ -318,7 +323,7 @@ class ModeClassifier:
         out = []
         for body in self._bodies:
             q = shapes[:, body.dofs]
-            strain = np.real(np.sum(np.conj(q) * (body.K @ q.T).T, axis=-1))
+            strain = _quadratic(body.K, q)
             with np.errstate(invalid="ignore", divide="ignore"):
                 out.append(strain / (strain + supports))
         return np.stack(out, axis=-1)
