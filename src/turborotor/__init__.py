@@ -58,4 +58,13 @@ def _numba_cache_folder() -> None:
     os.environ["NUMBA_CACHE_DIR"] = str(folder)
 
 
+def _kernel_cached(dispatcher) -> bool:
+    """Whether numba's on-disk cache holds ``dispatcher`` (an ``njit(cache=True)``
+    function) compiled: its cache index file exists. numba's attributes for it are
+    private; where they are absent, False (as if not cached)."""
+    cache_file = getattr(getattr(dispatcher, "_cache", None), "_cache_file", None)
+    index = getattr(cache_file, "_index_path", None)
+    return index is not None and os.path.exists(index)
+
+
 _numba_cache_folder()

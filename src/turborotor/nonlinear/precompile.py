@@ -19,10 +19,10 @@ loop already (then there is nothing to gain).
 from __future__ import annotations
 
 import dataclasses
-import os
 
 import numpy as np
 
+from turborotor import _kernel_cached
 from turborotor.model import FilmForces, Turbocharger
 from turborotor.nonlinear.held_films import held_films
 
@@ -36,10 +36,7 @@ def runup_kernels_cached() -> bool:
     """Whether numba's cache holds the run-up's compiled step loop (ROS34PW2)."""
     from turborotor.nonlinear.integrate import rosenbrock
 
-    # numba's cache index file of the dispatcher (private: absent, assume not cached)
-    cache_file = getattr(getattr(rosenbrock.solve, "_cache", None), "_cache_file", None)
-    index = getattr(cache_file, "_index_path", None)
-    return index is not None and os.path.exists(index)
+    return _kernel_cached(rosenbrock.solve)
 
 
 def precompile_runup(model: Turbocharger) -> None:

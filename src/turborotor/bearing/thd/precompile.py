@@ -19,10 +19,10 @@ the THD compiles its film solve, and the THD then loads the rest.
 from __future__ import annotations
 
 import contextlib
-import os
 
 import numpy as np
 
+from turborotor import _kernel_cached
 from turborotor.bearing.energy import FilmFlow, FilmThermalConditions, solve_film_energy
 from turborotor.bearing.film.geometry import groove_map
 from turborotor.bearing.thd.iterate import problem, thrust_faces
@@ -36,20 +36,13 @@ from turborotor.model.thd_settings import THDSettings
 __all__ = ["precompile_thd", "thd_kernels_cached"]
 
 
-def _cached(dispatcher) -> bool:
-    # numba's cache index file of the dispatcher (private: absent, assume not cached)
-    cache_file = getattr(getattr(dispatcher, "_cache", None), "_cache_file", None)
-    index = getattr(cache_file, "_index_path", None)
-    return index is not None and os.path.exists(index)
-
-
 def thd_kernels_cached() -> bool:
     """Whether numba's cache holds the thrust pads' complementarity solve and the
     energy transport's assembly."""
     from turborotor.bearing.energy import network
     from turborotor.bearing.thrust import complementarity
 
-    return _cached(complementarity.active_set) and _cached(network._assemble)
+    return _kernel_cached(complementarity.active_set) and _kernel_cached(network._assemble)
 
 
 def precompile_thd(
