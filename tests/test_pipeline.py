@@ -1,5 +1,6 @@
 """The pipeline: stages in order, film coefficients carried from THD, provenance recorded."""
 
+import itertools
 from pathlib import Path
 
 import numpy as np
@@ -63,7 +64,38 @@ def test_progress_is_told_at_the_start_and_at_the_end_of_each_stage():
     assert calls[0][:2] == (Stage.CAMPBELL, 0)
     _, done, total, *_ = calls[-1]
     assert done == total > 1
-    assert [c[1] for c in calls] == list(range(total + 1))
+    counts = [c[1] for c in calls]
+    assert counts[0] == 0
+    assert counts[-1] == total
+    assert all(b > a for a, b in itertools.pairwise(counts))  # told as it goes
+
+
+def test_chunks_follow_the_analysis_pace_and_join_into_one_result():
+    """A fast analysis runs in few calls, a slow one in up to ``chunks``; both give
+    the Dataset of one call over every speed."""
+    import time
+
+    from turborotor.pipeline import _chunked
+
+    speeds = np.linspace(100.0, 2000.0, 21)
+    calls = []
+
+    def analysis(delay):
+        def call(part):
+            calls.append(part.size)
+            time.sleep(delay * part.size)
+            return xr.Dataset({"f": ("speed", 2.0 * part)}, coords={"speed_rad_s": ("speed", part)})
+
+        return call
+
+    whole = analysis(0.0)(speeds)
+    for delay, most in ((0.0, 2), (0.05, 20)):
+        calls.clear()
+        ds = _chunked(analysis(delay), speeds, Stage.CAMPBELL, lambda *a: None, seconds=0.01)
+        assert sum(calls) == speeds.size
+        assert len(calls) <= most
+        xr.testing.assert_identical(ds, whole)
+    assert len(calls) >= 10  # the slow one: each speed over the 0.01 s of a chunk
 
 
 def test_thd_feeds_the_rotor_analyses_and_a_saved_result_does_the_same(two_speed_tc):

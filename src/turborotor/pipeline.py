@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import dataclasses
 import enum
+import time
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
@@ -179,19 +180,29 @@ def _chunked(
     stage: Stage,
     progress: Progress,
     chunks: int = 20,
+    seconds: float = 0.2,
 ) -> xr.Dataset:
     """``analysis(speeds)`` in chunks along ``speed``, so that progress can be shown.
 
-    The analyses are independent speed by speed, so the chunks concatenate into the
-    Dataset one call would give; ``unstable_modes`` is summed over chunks and a
-    ``status`` other than ``"ok"`` is kept.
+    At most ``chunks`` chunks, and each after the first long enough to take about
+    ``seconds`` at the pace of the speeds done so far: a fast analysis is not split
+    into calls that cost more to set up and join than to compute. The analyses are
+    independent speed by speed, so the chunks concatenate into the Dataset one call
+    would give; ``unstable_modes`` is summed over chunks and a ``status`` other than
+    ``"ok"`` is kept.
     """
-    parts = np.array_split(speeds, min(chunks, speeds.size))
-    progress(stage, 0, len(parts))
+    total = speeds.size
+    least = -(-total // min(chunks, total))  # speeds per chunk at ``chunks`` chunks
+    progress(stage, 0, total)
     results = []
-    for k, part in enumerate(parts):
+    done, size, start = 0, least, time.perf_counter()
+    while done < total:
+        part = speeds[done : done + size]
         results.append(analysis(part))
-        progress(stage, k + 1, len(parts), f"{rad_s_to_rpm(float(part[-1])) / 1e3:.0f} krpm")
+        done += part.size
+        progress(stage, done, total, f"{rad_s_to_rpm(float(part[-1])) / 1e3:.0f} krpm")
+        pace = (time.perf_counter() - start) / done  # seconds per speed so far
+        size = max(least, int(seconds / max(pace, 1e-9)))
     ds = xr.concat(
         results,
         dim="speed",

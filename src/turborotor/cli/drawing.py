@@ -34,12 +34,10 @@ if TYPE_CHECKING:
 
 __all__ = ["Drawing", "FigureError"]
 
-#: what the drawing process imports while the analyses run (turborotor.linear: the
-#: Campbell diagram's critical speeds and the calibrated modes' figure use it)
+#: what the drawing process imports while the analyses run: the canvas and the plots
 _PRELOADED = (
     "matplotlib.figure",
     "matplotlib.backends.backend_agg",
-    "turborotor.linear",
     "turborotor.plots",
     "turborotor.cli.figures",
 )

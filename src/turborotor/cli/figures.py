@@ -62,7 +62,10 @@ def save_figure(
     """Draw one figure, stamp the model's name on it and write it in every format."""
     from matplotlib import rc_context
 
-    figure = make()
+    # titles at the top of their axes, as matplotlib would put them (no tick labels
+    # are drawn above an axes here), without measuring every tick label at each draw
+    with rc_context({"axes.titley": 1.0}):
+        figure = make()
     _stamp(figure, result.model.name)
     paths = figure_paths(name, out, options)
     for fmt, path in zip(options.formats, paths, strict=True):

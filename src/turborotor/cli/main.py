@@ -41,8 +41,7 @@ class _Bars:
 
         bar = self.bars.get(stage)
         if bar is None:
-            unit = "speed" if stage.value == "thd" else "chunk"
-            bar = tqdm(total=total, desc=stage.value, unit=unit, file=sys.stderr, disable=None)
+            bar = tqdm(total=total, desc=stage.value, unit="speed", file=sys.stderr, disable=None)
             self.bars[stage] = bar
         if note:
             bar.set_postfix_str(note)

@@ -19,13 +19,50 @@ module             contents
 =================  ===========================================================
 """
 
-from turborotor.linear.balance import BalanceQuality, balance_quality
-from turborotor.linear.classify import ModeClassifier, whirl_direction
-from turborotor.linear.critical import critical_speeds, separation_margin
-from turborotor.linear.eigen import EigenMethod, campbell, damped_modes
-from turborotor.linear.freefree import free_free_modes
-from turborotor.linear.tracking import mac_matrix, track_modes
-from turborotor.linear.unbalance import imbalance_forces, unbalance_response
+from typing import TYPE_CHECKING
+
+# each name is imported from its module at first use, so that a figure that needs
+# the critical speeds does not import the eigensolvers (scipy.sparse.linalg) too
+_LAZY = {
+    "BalanceQuality": "balance",
+    "balance_quality": "balance",
+    "ModeClassifier": "classify",
+    "whirl_direction": "classify",
+    "critical_speeds": "critical",
+    "separation_margin": "critical",
+    "EigenMethod": "eigen",
+    "campbell": "eigen",
+    "damped_modes": "eigen",
+    "free_free_modes": "freefree",
+    "mac_matrix": "tracking",
+    "track_modes": "tracking",
+    "imbalance_forces": "unbalance",
+    "unbalance_response": "unbalance",
+}
+
+if TYPE_CHECKING:
+    from turborotor.linear.balance import BalanceQuality, balance_quality
+    from turborotor.linear.classify import ModeClassifier, whirl_direction
+    from turborotor.linear.critical import critical_speeds, separation_margin
+    from turborotor.linear.eigen import EigenMethod, campbell, damped_modes
+    from turborotor.linear.freefree import free_free_modes
+    from turborotor.linear.tracking import mac_matrix, track_modes
+    from turborotor.linear.unbalance import imbalance_forces, unbalance_response
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        value = getattr(importlib.import_module(f"{__name__}.{_LAZY[name]}"), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))
+
 
 __all__ = [
     "BalanceQuality",

@@ -62,7 +62,6 @@ def _draw_modes(top, bottom, ds: xr.Dataset, f_max: float) -> list[int]:
     whirl = np.asarray(ds["whirl"].values).astype(int)
     unstable = np.isfinite(freq) & ~np.asarray(ds["stable"].values, dtype=bool)
     shown = [k for k in range(freq.shape[1]) if np.nanmin(freq[:, k], initial=np.inf) < f_max]
-    seen: set = set()
     number = np.asarray(ds["mode"].values)
     for k in shown:
         sense = int(np.sign(np.nansum(whirl[:, k])))
@@ -71,15 +70,6 @@ def _draw_modes(top, bottom, ds: xr.Dataset, f_max: float) -> list[int]:
             krpm, freq[:, k], color=colour, lw=1.0, alpha=0.6, zorder=2, label=f"_mode {number[k]}"
         )
         bottom.plot(krpm, zeta[:, k], color=colour, lw=1.0, alpha=0.6, zorder=2)
-        for w, style in _WHIRL.items():
-            pick = (whirl[:, k] == w) & np.isfinite(freq[:, k])
-            if not np.any(pick):
-                continue
-            label = style["label"] if w not in seen else None
-            seen.add(w)
-            kw = {"s": 10, "marker": style["marker"], "color": style["color"], "zorder": 3}
-            top.scatter(krpm[pick], freq[pick, k], label=label, **kw)
-            bottom.scatter(krpm[pick], zeta[pick, k], **kw)
         inside = np.flatnonzero(np.isfinite(freq[:, k]) & (freq[:, k] < f_max))
         if inside.size:
             s = inside[-1]
@@ -92,10 +82,18 @@ def _draw_modes(top, bottom, ds: xr.Dataset, f_max: float) -> list[int]:
                 color=colour,
                 va="center",
             )
+    # the points of every mode shown, one marker per whirl direction
+    x = np.broadcast_to(krpm[:, None], freq.shape)[:, shown]
+    for w, style in _WHIRL.items():
+        pick = (whirl[:, shown] == w) & np.isfinite(freq[:, shown])
+        if not np.any(pick):
+            continue
+        kw = {"s": 10, "marker": style["marker"], "color": style["color"], "zorder": 3}
+        top.scatter(x[pick], freq[:, shown][pick], label=style["label"], **kw)
+        bottom.scatter(x[pick], zeta[:, shown][pick], **kw)
     for ax, y in ((top, freq), (bottom, zeta)):
         picked = unstable[:, shown]
         if np.any(picked):
-            x = np.broadcast_to(krpm[:, None], picked.shape)
             ax.scatter(
                 x[picked],
                 y[:, shown][picked],
