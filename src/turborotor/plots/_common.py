@@ -19,6 +19,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "COMPRESSOR_END",
+    "fixed_axes",
     "label_ends",
     "new_figure",
     "orbit_semi_major",
@@ -38,6 +39,59 @@ def new_figure(
     from matplotlib.figure import Figure
 
     return Figure(figsize=(width, height), layout=layout, dpi=120)
+
+
+def fixed_axes(
+    fig: Figure,
+    nrows: int = 1,
+    ncols: int = 1,
+    *,
+    left: float,
+    right: float,
+    top: float,
+    bottom: float,
+    wgap: float = 0.0,
+    hgap: float = 0.0,
+    colorbar: tuple[float, float] | None = None,
+    sharex: bool = False,
+    projection: str | None = None,
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """A grid of axes at fixed margins and gaps, in inches, for a Figure without a
+    layout engine.
+
+    A layout engine measures every text of the figure in an extra draw before the
+    one that renders it, which is about half the time a figure takes to save;
+    figures whose labels are known place their axes here instead. ``left``,
+    ``right``, ``top`` and ``bottom`` are the distances of the grid's axes from the
+    figure's edges, ``wgap`` and ``hgap`` those between neighbouring axes (room for
+    the tick labels, axis labels and titles). ``colorbar = (pad, width)`` adds a
+    colour-bar axes beside each axes, ``pad`` to its right, inside the gap.
+
+    Returns
+    -------
+    axes : numpy.ndarray of Axes, shape (nrows, ncols)
+    colorbars : numpy.ndarray of Axes, shape (nrows, ncols), or None
+    """
+    width, height = fig.get_size_inches()
+    cell_w = (width - left - right - (ncols - 1) * wgap) / ncols
+    cell_h = (height - top - bottom - (nrows - 1) * hgap) / nrows
+    axes = np.empty((nrows, ncols), dtype=object)
+    bars = np.empty((nrows, ncols), dtype=object) if colorbar is not None else None
+    for r in range(nrows):
+        y0 = height - top - (r + 1) * cell_h - r * hgap
+        for c in range(ncols):
+            x0 = left + c * (cell_w + wgap)
+            share = axes[0, 0] if sharex and (r or c) else None
+            box = (x0 / width, y0 / height, cell_w / width, cell_h / height)
+            axes[r, c] = fig.add_axes(box, sharex=share, projection=projection)
+            if bars is not None:
+                pad, bar_w = colorbar
+                bar = ((x0 + cell_w + pad) / width, y0 / height, bar_w / width, cell_h / height)
+                bars[r, c] = fig.add_axes(bar)
+    if sharex:  # tick labels on the bottom row only, as subplots(sharex=True) has them
+        for ax in axes[:-1].ravel():
+            ax.tick_params(labelbottom=False)
+    return axes, bars
 
 
 def speed_krpm(ds: xr.Dataset) -> np.ndarray:

@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from turborotor.plots._common import new_figure, speed_krpm
+from turborotor.plots._common import fixed_axes, new_figure, speed_krpm
 
 if TYPE_CHECKING:
     import xarray as xr
@@ -56,11 +56,12 @@ def _colour(name: str) -> str:
     return _BEARING_STYLE.get(name, {"color": "0.3"})["color"]
 
 
-def _map(fig, ax, x_edges, y_edges, values, label: str, cmap: str = "inferno", limits=None):
-    """A cell map with its colour bar; ``limits`` (vmin, vmax) shared by compared maps."""
+def _map(fig, ax, cax, x_edges, y_edges, values, label: str, cmap: str = "inferno", limits=None):
+    """A cell map with its colour bar in ``cax``; ``limits`` (vmin, vmax) shared by
+    compared maps."""
     vmin, vmax = limits if limits is not None else (None, None)
     mesh = ax.pcolormesh(x_edges, y_edges, values, cmap=cmap, shading="flat", vmin=vmin, vmax=vmax)
-    fig.colorbar(mesh, ax=ax, label=label)
+    fig.colorbar(mesh, cax=cax, label=label)
     return mesh
 
 
@@ -94,18 +95,20 @@ def plot_ring_temperature_maps(ds: xr.Dataset, speed: float | None = None) -> Fi
     """Ring bore and outside surface temperatures over theta and z (CB face at z = 0),
     on one colour scale; theta from +x with rotation, the load line (-y) dashed."""
     one, label = _at(ds, speed)
-    fig = new_figure(8.0, 6.0)
-    axes = fig.subplots(2, 1, sharex=True)
+    fig = new_figure(8.0, 6.0, layout=None)
+    grid, bars = fixed_axes(fig, 2, 1, left=0.62, right=1.06, top=0.62, bottom=0.5,
+                            hgap=0.38, colorbar=(0.3, 0.12), sharex=True)  # fmt: skip
+    axes, bars = grid[:, 0], bars[:, 0]
     z_edges = np.asarray(one["z_ring_edge"].values) * 1e3
     # the ring's own theta cells (results written before it had them: the films')
     theta = _theta_edges_deg(one, "theta_ring" if "theta_ring" in one.coords else "theta")
     names = ("ring_bore_temperature_map", "ring_outer_temperature_map")
     limits = _limits(*(one[n].values for n in names))
-    for ax, name, title in (
-        (axes[0], names[0], "ring bore"),
-        (axes[1], names[1], "ring outside"),
+    for ax, cax, name, title in (
+        (axes[0], bars[0], names[0], "ring bore"),
+        (axes[1], bars[1], names[1], "ring outside"),
     ):
-        _map(fig, ax, z_edges, theta, one[name].values, "temperature, °C", limits=limits)
+        _map(fig, ax, cax, z_edges, theta, one[name].values, "temperature, °C", limits=limits)
         ax.set_ylabel("θ from +x, with rotation ↑, deg", fontsize=8)
         ax.set_yticks(np.arange(0, 361, 90))
         _mark_rotation(ax, theta_axis="y")
@@ -139,18 +142,20 @@ def plot_film_maps(ds: xr.Dataset, speed: float | None = None, film: str = "inne
         raise ValueError(f"film must be 'inner' or 'outer', got {film!r}")
     one, label = _at(ds, speed)
     names = _bearings(one)
-    fig = new_figure(9.0, 3.2 * len(names))
-    axes = np.atleast_2d(fig.subplots(len(names), 2, squeeze=False))
+    fig = new_figure(9.0, 3.2 * len(names), layout=None)
+    axes, bars = fixed_axes(fig, len(names), 2, left=0.6, right=1.02, top=0.62, bottom=0.47,
+                            wgap=1.45, hgap=0.7, colorbar=(0.28, 0.12))  # fmt: skip
     theta = _theta_edges_deg(one)
     p_lim = _limits(*(one[f"{film}_pressure_map"].sel(bearing=b).values / 1e5 for b in names))
     t_lim = _limits(*(one[f"{film}_temperature_map"].sel(bearing=b).values for b in names))
-    for row, b in zip(axes, names, strict=True):
+    for row, cbar, b in zip(axes, bars, names, strict=True):
         sel = one.sel(bearing=b)
         z = _film_edges(one, film, b)
         pressure = sel[f"{film}_pressure_map"].values.T / 1e5
-        _map(fig, row[0], theta, z, pressure, "pressure, bar", cmap="viridis", limits=p_lim)
+        _map(fig, row[0], cbar[0], theta, z, pressure, "pressure, bar", cmap="viridis",
+             limits=p_lim)  # fmt: skip
         temperature = sel[f"{film}_temperature_map"].values.T
-        _map(fig, row[1], theta, z, temperature, "temperature, °C", limits=t_lim)
+        _map(fig, row[1], cbar[1], theta, z, temperature, "temperature, °C", limits=t_lim)
         for ax, what in zip(row, ("pressure", "temperature"), strict=True):
             ax.set_title(f"{b} {film} film {what}, {label}", fontsize=10)
             ax.set_xlabel(THETA_LABEL, fontsize=8)
@@ -171,17 +176,19 @@ def plot_thrust_pressure(
     """
     one, label = _at(ds, speed)
     names = _bearings(one)
-    fig = new_figure(4.4 * len(names), 4.6)
+    fig = new_figure(4.4 * len(names), 4.9, layout=None)
+    axes, bars = fixed_axes(fig, 1, len(names), left=0.1, right=1.33, top=1.15, bottom=0.7,
+                            wgap=1.42, colorbar=(0.5, 0.15), projection="polar")  # fmt: skip
     r = np.asarray(one["r_pad"].values) * 1e3
     theta = np.asarray(one["theta_pad"].values)
     limits = _limits(*(one["thrust_pressure_map"].sel(bearing=b).values / 1e6 for b in names))
     for k, b in enumerate(names):
-        ax = fig.add_subplot(1, len(names), k + 1, projection="polar")
+        ax = axes[0, k]
         p = one["thrust_pressure_map"].sel(bearing=b).values / 1e6
         mesh = ax.pcolormesh(
             theta, r, p, cmap="viridis", shading="gouraud", vmin=limits[0], vmax=limits[1]
         )
-        fig.colorbar(mesh, ax=ax, label="pressure, MPa", shrink=0.7)
+        fig.colorbar(mesh, cax=bars[0, k], label="pressure, MPa")
         ax.set_thetalim(0.0, float(theta[-1]))
         ax.set_rorigin(0.0)
         ax.set_rlim(0.0, float(r[-1]))
@@ -202,6 +209,7 @@ def plot_thrust_pressure(
         ax.set_title(
             f"{b} thrust pad, {label}: C_MIN = {c_min:.2f} µm\nθ from the leading edge, deg",
             fontsize=9,
+            pad=24,  # above the arrow of the runner's motion
         )
     return fig
 
@@ -222,9 +230,15 @@ def _draw_series(ax, ds: xr.Dataset, series, scale: float = 1.0) -> None:
     ax.grid(alpha=0.3)
 
 
+def _one_axes(width: float, height: float, *, right: float = 0.18):
+    """A Figure with one axes, margins for its tick labels, labels and title."""
+    fig = new_figure(width, height, layout=None)
+    axes, _ = fixed_axes(fig, left=0.72, right=right, top=0.62, bottom=0.5)
+    return fig, axes[0, 0]
+
+
 def _versus_speed(ds: xr.Dataset, series, ylabel: str, title: str, scale: float = 1.0):
-    fig = new_figure(7.5, 4.5)
-    ax = fig.subplots()
+    fig, ax = _one_axes(7.5, 4.5)
     _draw_series(ax, ds, series, scale)
     ax.set_ylabel(ylabel)
     ax.set_title(title)
@@ -234,8 +248,8 @@ def _versus_speed(ds: xr.Dataset, series, ylabel: str, title: str, scale: float 
 
 def plot_temperatures_vs_speed(ds: xr.Dataset) -> Figure:
     """Average (solid) and maximum (dashed) temperatures versus speed: films, then ring."""
-    fig = new_figure(11.0, 5.0)
-    axes = fig.subplots(1, 2)
+    fig = new_figure(11.0, 5.0, layout=None)
+    axes = fixed_axes(fig, 1, 2, left=0.7, right=0.18, top=0.62, bottom=0.5, wgap=0.85)[0][0]
     films = [
         ("inner_temperature_mean", "-o", "inner film mean"),
         ("inner_temperature_max", "--o", "inner film max"),
@@ -296,8 +310,10 @@ def plot_drag_powers(ds: xr.Dataset) -> Figure:
 def plot_heat_flows(ds: xr.Dataset) -> Figure:
     """Every heat path of each bearing section versus speed (one panel per bearing)."""
     names = _bearings(ds)
-    fig = new_figure(7.5, 3.6 * len(names))
-    axes = np.atleast_1d(fig.subplots(len(names), 1, sharex=True))
+    fig = new_figure(7.5, 3.6 * len(names), layout=None)
+    grid, _ = fixed_axes(fig, len(names), 1, left=0.72, right=0.18, top=0.62, bottom=0.5,
+                         hgap=0.38, sharex=True)  # fmt: skip
+    axes = grid[:, 0]
     x = speed_krpm(ds)
     paths = [str(p) for p in np.asarray(ds["path"].values)]
     from matplotlib import colormaps
@@ -325,8 +341,7 @@ def plot_heat_flows(ds: xr.Dataset) -> Figure:
 
 def plot_thrust_c_min(ds: xr.Dataset) -> Figure:
     """Thrust land film C_MIN (left axis) and thrust load (right axis) versus speed."""
-    fig = new_figure(7.5, 4.5)
-    ax = fig.subplots()
+    fig, ax = _one_axes(7.5, 4.5, right=0.62)
     twin = ax.twinx()
     x = speed_krpm(ds)
     loads: dict[str, np.ndarray] = {}
@@ -469,8 +484,9 @@ def plot_energy_flow_diagram(ds: xr.Dataset, speeds: tuple[float, float] | None 
     rpm = np.asarray(ds["speed"].values, dtype=float)
     chosen = (rpm.min(), rpm.max()) if speeds is None else speeds
     names = _bearings(ds)
-    fig = new_figure(10.0, 4.6 * len(names))
-    axes = np.atleast_2d(fig.subplots(len(names), 2, squeeze=False))
+    fig = new_figure(10.0, 4.6 * len(names), layout=None)
+    axes, _ = fixed_axes(fig, len(names), 2, left=0.05, right=0.05, top=0.62, bottom=0.05,
+                         wgap=0.1, hgap=0.3)  # fmt: skip
     paths = [str(p) for p in np.asarray(ds["path"].values)]
     for col, target in enumerate(chosen):
         one, label = _at(ds, target)
