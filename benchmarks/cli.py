@@ -2,7 +2,9 @@
 
 Run: ``.venv/bin/python benchmarks/cli.py`` from the repository root
 (``--quick`` leaves out ``thd`` and ``run``, which take minutes; ``--reps N``
-repeats the short commands, default 5).
+repeats the short commands, default 5; ``--thd-reps N`` the warm ``thd`` command
+and its compute, alternated, default 3; ``--thd-only`` runs the ``thd`` rows
+alone).
 
 Every command runs as a subprocess (``python -m turborotor.cli.main ...``), so the
 interpreter's start, the imports, numba's loading or compiling of kernels, the
@@ -17,7 +19,8 @@ time (user + system) of the process, which a loaded machine inflates far less
 than the wall (on an idle machine the wall is about the CPU time), the target,
 and for ``thd`` the ratio of the command's wall time to the sweep's own compute
 time, measured in the same run from Python (``turborotor.pipeline.thd`` on the
-loaded model, warm kernels, no files and no figures).
+loaded model, warm kernels, no files and no figures): the best command over the
+best compute, and the median of the ratios of each alternated pair.
 
 Rows: ``--help``; a refused model file of each kind (an unknown field at the end
 of the Case B file, read in full; a NaN, refused from the text alone; a misspelt
@@ -170,10 +173,40 @@ def _short_rows(folder: Path, env: dict[str, str], reps: int, phase: str) -> Non
         _row(f"{name} simple_rotor ({phase})", times, TARGETS[name] if phase == "warm" else None)
 
 
+def _thd_rows(folder: Path, env: dict[str, str], reps: int) -> None:
+    """``thd`` on Case B against its sweep's compute time, alternated ``reps`` times."""
+    walls, cpus, computes = [], [], []
+    for k in range(reps):
+        walls.append(_timed(_command("thd", str(CASE_B), out=folder / f"thd-warm-{k}"), env, 0))
+        cpus.append(CPU[-1])
+        done = subprocess.run(
+            [sys.executable, "-c", _COMPUTE, str(CASE_B)],
+            env=env,
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        computes.append(float(done.stdout.strip().splitlines()[-1]))
+    _row("thd tc_sfrb (warm), command", walls, None, min(cpus))
+    # the sweep alone is timed inside its process: no CPU time of its own here
+    _row("thd tc_sfrb sweep compute from Python (warm)", computes, None, float("nan"))
+    ratio = min(walls) / min(computes)
+    pairs = statistics.median(w / c for w, c in zip(walls, computes, strict=True))
+    flag = "ok" if ratio <= THD_RATIO_TARGET else "OVER"
+    print(
+        f"  thd command / sweep compute = {ratio:.2f} (best / best; median of the "
+        f"{reps} pairs {pairs:.2f})  (target <= {THD_RATIO_TARGET}) {flag}"
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--reps", type=int, default=5)
     parser.add_argument("--quick", action="store_true", help="leave out thd and run")
+    parser.add_argument("--thd-reps", type=int, default=3, help="thd command and compute pairs")
+    parser.add_argument(
+        "--thd-only", action="store_true", help="the thd rows alone (after its cold run)"
+    )
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
@@ -185,32 +218,17 @@ def main() -> None:
         base = [_timed(["-c", "pass"], env, 0) for _ in range(args.reps)]
         _row("python -c pass (interpreter start)", base, None)
         print("cold numba cache (a fresh folder):")
-        _short_rows(folder, env, args.reps, "cold")
+        if not args.thd_only:
+            _short_rows(folder, env, args.reps, "cold")
         if not args.quick:
             wall = _timed(_command("thd", str(CASE_B), out=folder / "thd-cold"), env, 0)
             _row("thd tc_sfrb (cold)", [wall], None)
         print("warm numba cache (the same folder again):")
-        _short_rows(folder, env, args.reps, "warm")
+        if not args.thd_only:
+            _short_rows(folder, env, args.reps, "warm")
         if not args.quick:
-            wall = _timed(_command("thd", str(CASE_B), out=folder / "thd-warm"), env, 0)
-            wall_cpu = CPU[-1]
-            done = subprocess.run(
-                [sys.executable, "-c", _COMPUTE, str(CASE_B)],
-                env=env,
-                capture_output=True,
-                text=True,
-                check=True,
-            )
-            compute = float(done.stdout.strip().splitlines()[-1])
-            CPU.append(float("nan"))  # the sweep alone is timed inside that process
-            _row("thd tc_sfrb (warm), command", [wall], None, wall_cpu)
-            _row("thd tc_sfrb sweep compute from Python (warm)", [compute], None)
-            ratio = wall / compute
-            flag = "ok" if ratio <= THD_RATIO_TARGET else "OVER"
-            print(
-                f"  thd command / sweep compute = {ratio:.2f}  (target <= {THD_RATIO_TARGET}) "
-                f"{flag}"
-            )
+            _thd_rows(folder, env, args.thd_reps)
+        if not args.quick and not args.thd_only:
             cut = _without_transient(folder)
             # a cache of its own: cold for every kernel the run calls, then warm for all
             run_env = _environment(folder / "numba-cache-run")
