@@ -21,6 +21,8 @@ __all__ = [
     "COMPRESSOR_END",
     "fixed_axes",
     "label_ends",
+    "legend_below",
+    "legend_rows",
     "new_figure",
     "orbit_semi_major",
     "snapshot",
@@ -55,6 +57,7 @@ def fixed_axes(
     colorbar: tuple[float, float] | None = None,
     sharex: bool = False,
     projection: str | None = None,
+    height_ratios: tuple[float, ...] | None = None,
 ) -> tuple[np.ndarray, np.ndarray | None]:
     """A grid of axes at fixed margins and gaps, in inches, for a Figure without a
     layout engine.
@@ -65,7 +68,8 @@ def fixed_axes(
     ``right``, ``top`` and ``bottom`` are the distances of the grid's axes from the
     figure's edges, ``wgap`` and ``hgap`` those between neighbouring axes (room for
     the tick labels, axis labels and titles). ``colorbar = (pad, width)`` adds a
-    colour-bar axes beside each axes, ``pad`` to its right, inside the gap.
+    colour-bar axes beside each axes, ``pad`` to its right, inside the gap;
+    ``height_ratios`` shares the rows' height (equal by default).
 
     Returns
     -------
@@ -74,11 +78,13 @@ def fixed_axes(
     """
     width, height = fig.get_size_inches()
     cell_w = (width - left - right - (ncols - 1) * wgap) / ncols
-    cell_h = (height - top - bottom - (nrows - 1) * hgap) / nrows
+    ratios = np.ones(nrows) if height_ratios is None else np.asarray(height_ratios, float)
+    heights = (height - top - bottom - (nrows - 1) * hgap) * ratios / ratios.sum()
     axes = np.empty((nrows, ncols), dtype=object)
     bars = np.empty((nrows, ncols), dtype=object) if colorbar is not None else None
     for r in range(nrows):
-        y0 = height - top - (r + 1) * cell_h - r * hgap
+        cell_h = heights[r]
+        y0 = height - top - heights[: r + 1].sum() - r * hgap
         for c in range(ncols):
             x0 = left + c * (cell_w + wgap)
             share = axes[0, 0] if sharex and (r or c) else None
@@ -92,6 +98,17 @@ def fixed_axes(
         for ax in axes[:-1].ravel():
             ax.tick_params(labelbottom=False)
     return axes, bars
+
+
+def legend_below(fig: Figure, handles, labels, *, ncols: int, fontsize: float = 7) -> None:
+    """A figure legend centred at the bottom edge (room for it: :func:`legend_rows`)."""
+    fig.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.005),
+               ncols=ncols, fontsize=fontsize)  # fmt: skip
+
+
+def legend_rows(entries: int, ncols: int) -> float:
+    """Height, inches, of a legend of ``entries`` in ``ncols`` columns (fontsize 7)."""
+    return 0.08 + 0.2 * max(1, -(-entries // ncols))
 
 
 def speed_krpm(ds: xr.Dataset) -> np.ndarray:

@@ -7,7 +7,14 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from turborotor.plots._common import new_figure, speed_hz, speed_krpm
+from turborotor.plots._common import (
+    fixed_axes,
+    legend_below,
+    legend_rows,
+    new_figure,
+    speed_hz,
+    speed_krpm,
+)
 from turborotor.units import rad_s_to_rpm
 
 if TYPE_CHECKING:
@@ -179,8 +186,14 @@ def plot_campbell(
     critical = critical_speeds(ds, orders, operating_range)
     critical = critical.isel(critical=np.flatnonzero(critical["critical_frequency"].values < f_max))
 
-    fig = new_figure(7.5, 7.5)
-    top, bottom = fig.subplots(2, 1, sharex=True, height_ratios=[2.2, 1.0])
+    fig = new_figure(7.5, 7.5, layout=None)
+    # the legend's entries: whirl markers, unstable rings, order lines, crossings
+    entries = (len(set(np.asarray(ds["whirl"].values).astype(int).ravel().tolist()))
+               + 1 + len(orders) + 1)  # fmt: skip
+    axes, _ = fixed_axes(fig, 2, 1, left=0.72, right=0.1, top=0.62,
+                         bottom=0.5 + legend_rows(entries, 4), hgap=0.2, sharex=True,
+                         height_ratios=(2.2, 1.0))  # fmt: skip
+    top, bottom = axes[:, 0]
     shown = _draw_modes(top, bottom, ds, f_max)
     _draw_orders(top, ds, orders, critical)
     top.set_ylim(0.0, f_max)
@@ -188,7 +201,7 @@ def plot_campbell(
         top.set_xlim(0.0, float(np.max(speed_krpm(ds))) * 1.04)
     top.set_ylabel("damped natural frequency, Hz")
     top.grid(alpha=0.25)
-    fig.legend(*top.get_legend_handles_labels(), fontsize=7, loc="outside lower center", ncols=4)
+    legend_below(fig, *top.get_legend_handles_labels(), ncols=4)
     unstable = np.isfinite(ds["natural_frequency"].values) & ~ds["stable"].values.astype(bool)
     n_unstable = int(np.count_nonzero(unstable[:, shown])) if shown else 0
     top.set_title(

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from turborotor.model import Body, ConnectionKind, RotorSystem, Turbocharger
-from turborotor.plots._common import new_figure
+from turborotor.plots._common import fixed_axes, legend_below, legend_rows, new_figure
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -210,8 +210,10 @@ def draw_model(
         bottom = offsets[ring.name] - 2.6 * r_ring
     ground = bottom + 0.4 * r_rotor
 
-    fig = new_figure(9.0, 5.2)
-    ax = fig.add_subplot()
+    fig = new_figure(9.0, 5.2, layout=None)
+    entries = 2 + len({c.kind for c in system.connections}) + bool(system.imbalances)
+    ax = fixed_axes(fig, left=0.66, right=0.22, top=0.32,
+                    bottom=0.5 + legend_rows(entries, entries))[0][0, 0]  # fmt: skip
     z_all = [b.positions * _MM for b in system.bodies.values()]
     z_min, z_max = min(z[0] for z in z_all), max(z[-1] for z in z_all)
     margin = 0.04 * (z_max - z_min)
@@ -249,4 +251,4 @@ def _legend(fig, system: RotorSystem) -> None:
         handles.append(Line2D([], [], color=_FILM_COLOURS[kind], label=_NAMES[kind]))
     if system.imbalances:
         handles.append(Line2D([], [], color="tab:red", marker=">", label="imbalance"))
-    fig.legend(handles=handles, loc="outside lower center", fontsize=7, ncols=len(handles))
+    legend_below(fig, handles, [h.get_label() for h in handles], ncols=len(handles))

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from turborotor.plots._common import BODY_COLOURS, label_ends, new_figure, snapshot
+from turborotor.plots._common import BODY_COLOURS, fixed_axes, label_ends, new_figure, snapshot
 from turborotor.units import rad_s_to_rpm
 
 if TYPE_CHECKING:
@@ -33,8 +33,8 @@ def plot_free_free_modes(ds: xr.Dataset) -> Figure:
     -------
     matplotlib.figure.Figure
     """
-    fig = new_figure(7.0, 4.0)
-    ax = fig.add_subplot()
+    fig = new_figure(7.0, 4.0, layout=None)
+    ax = fixed_axes(fig, left=0.7, right=0.12, top=0.62, bottom=0.5)[0][0, 0]
     z = np.asarray(ds["z"].values) * _MM
     for mode in range(ds.sizes["mode"]):
         shape = np.real(np.asarray(ds["mode_shape"].isel(mode=mode).values))
