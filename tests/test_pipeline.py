@@ -70,32 +70,24 @@ def test_progress_is_told_at_the_start_and_at_the_end_of_each_stage():
     assert all(b > a for a, b in itertools.pairwise(counts))  # told as it goes
 
 
-def test_chunks_follow_the_analysis_pace_and_join_into_one_result():
-    """A fast analysis runs in few calls, a slow one in up to ``chunks``; both give
-    the Dataset of one call over every speed."""
-    import time
-
-    from turborotor.pipeline import _chunked
+def test_chunks_are_sized_by_the_model_and_join_into_one_result():
+    """A small model's speeds run in few calls, a large one's in up to ``chunks``;
+    the sizes do not depend on timing, and both give the Dataset of one call."""
+    from turborotor.pipeline import _CHUNK_DOF_SPEEDS, _chunked
 
     speeds = np.linspace(100.0, 2000.0, 21)
     calls = []
 
-    def analysis(delay):
-        def call(part):
-            calls.append(part.size)
-            time.sleep(delay * part.size)
-            return xr.Dataset({"f": ("speed", 2.0 * part)}, coords={"speed_rad_s": ("speed", part)})
+    def analysis(part):
+        calls.append(part.size)
+        return xr.Dataset({"f": ("speed", 2.0 * part)}, coords={"speed_rad_s": ("speed", part)})
 
-        return call
-
-    whole = analysis(0.0)(speeds)
-    for delay, most in ((0.0, 2), (0.05, 20)):
+    whole = analysis(speeds)
+    for n_dof, expected in ((_CHUNK_DOF_SPEEDS // 20, [20, 1]), (10**6, [2] * 10 + [1])):
         calls.clear()
-        ds = _chunked(analysis(delay), speeds, Stage.CAMPBELL, lambda *a: None, seconds=0.01)
-        assert sum(calls) == speeds.size
-        assert len(calls) <= most
+        ds = _chunked(analysis, speeds, Stage.CAMPBELL, lambda *a: None, n_dof=n_dof)
+        assert calls == expected
         xr.testing.assert_identical(ds, whole)
-    assert len(calls) >= 10  # the slow one: each speed over the 0.01 s of a chunk
 
 
 def test_thd_feeds_the_rotor_analyses_and_a_saved_result_does_the_same(two_speed_tc):

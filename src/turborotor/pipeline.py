@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import dataclasses
 import enum
-import time
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
@@ -174,35 +173,40 @@ def check_thd_result(model: Turbocharger, thd: xr.Dataset) -> None:
         )
 
 
+#: DOFs times speeds of one chunk of a linear analysis: about 0.2 s of a Campbell
+#: diagram (measured 0.08-0.1 ms per DOF and speed: Case D, 96 DOFs, 8 ms a speed;
+#: Case B, 328 DOFs, 34 ms a speed)
+_CHUNK_DOF_SPEEDS = 2000
+
+
 def _chunked(
     analysis: Callable[[np.ndarray], xr.Dataset],
     speeds: np.ndarray,
     stage: Stage,
     progress: Progress,
+    *,
+    n_dof: int,
     chunks: int = 20,
-    seconds: float = 0.2,
 ) -> xr.Dataset:
     """``analysis(speeds)`` in chunks along ``speed``, so that progress can be shown.
 
-    At most ``chunks`` chunks, and each after the first long enough to take about
-    ``seconds`` at the pace of the speeds done so far: a fast analysis is not split
-    into calls that cost more to set up and join than to compute. The analyses are
-    independent speed by speed, so the chunks concatenate into the Dataset one call
-    would give; ``unstable_modes`` is summed over chunks and a ``status`` other than
-    ``"ok"`` is kept.
+    At most ``chunks`` chunks, each of at least :data:`_CHUNK_DOF_SPEEDS` / ``n_dof``
+    speeds: a small model's analysis is not split into calls that cost more to set
+    up and join than to compute. The sizes depend on the model and the speeds
+    alone, so a rerun gives the same numbers (the eigensolver starts each speed
+    from the last one's vectors within a call). The analyses are independent speed
+    by speed, so the chunks concatenate into the Dataset one call would give, to
+    the solver's tolerance; ``unstable_modes`` is summed over chunks and a
+    ``status`` other than ``"ok"`` is kept.
     """
     total = speeds.size
-    least = -(-total // min(chunks, total))  # speeds per chunk at ``chunks`` chunks
+    size = max(-(-total // min(chunks, total)), _CHUNK_DOF_SPEEDS // max(n_dof, 1))
     progress(stage, 0, total)
     results = []
-    done, size, start = 0, least, time.perf_counter()
-    while done < total:
+    for done in range(0, total, size):
         part = speeds[done : done + size]
         results.append(analysis(part))
-        done += part.size
-        progress(stage, done, total, f"{rad_s_to_rpm(float(part[-1])) / 1e3:.0f} krpm")
-        pace = (time.perf_counter() - start) / done  # seconds per speed so far
-        size = max(least, int(seconds / max(pace, 1e-9)))
+        progress(stage, done + part.size, total, f"{rad_s_to_rpm(float(part[-1])) / 1e3:.0f} krpm")
     ds = xr.concat(
         results,
         dim="speed",
@@ -292,6 +296,7 @@ def campbell(model: Turbocharger, *, progress: Progress = _silent) -> xr.Dataset
         settings.speeds,
         Stage.CAMPBELL,
         progress,
+        n_dof=assembled.n_dof,
     )
     return _with_critical_speeds(track_modes(ds))
 
@@ -316,7 +321,11 @@ def unbalance(model: Turbocharger, *, progress: Progress = _silent) -> xr.Datase
         raise _not_asked(model, "analysis.unbalance", "imbalance response ([analysis.unbalance])")
     assembled = assemble(model.system)
     ds = _chunked(
-        lambda s: unbalance_response(assembled, s), settings.speeds, Stage.UNBALANCE, progress
+        lambda s: unbalance_response(assembled, s),
+        settings.speeds,
+        Stage.UNBALANCE,
+        progress,
+        n_dof=assembled.n_dof,
     )
     limit, where = settings.allowed_amplitude, settings.allowed_station
     if limit is not None and where is not None:

@@ -22,7 +22,7 @@ __all__ = [
     "fixed_axes",
     "label_ends",
     "legend_below",
-    "legend_rows",
+    "legend_height",
     "new_figure",
     "orbit_semi_major",
     "snapshot",
@@ -101,12 +101,14 @@ def fixed_axes(
 
 
 def legend_below(fig: Figure, handles, labels, *, ncols: int, fontsize: float = 7) -> None:
-    """A figure legend centred at the bottom edge (room for it: :func:`legend_rows`)."""
-    fig.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.005),
-               ncols=ncols, fontsize=fontsize)  # fmt: skip
+    """A figure legend centred at the bottom edge (room for it: :func:`legend_height`)."""
+    fig.legend(
+        handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.005), ncols=ncols,
+        fontsize=fontsize,
+    )  # fmt: skip
 
 
-def legend_rows(entries: int, ncols: int) -> float:
+def legend_height(entries: int, ncols: int) -> float:
     """Height, inches, of a legend of ``entries`` in ``ncols`` columns (fontsize 7)."""
     return 0.08 + 0.2 * max(1, -(-entries // ncols))
 

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from turborotor.model import Body, ConnectionKind, RotorSystem, Turbocharger
-from turborotor.plots._common import fixed_axes, legend_below, legend_rows, new_figure
+from turborotor.plots._common import fixed_axes, legend_below, legend_height, new_figure
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -213,7 +213,7 @@ def draw_model(
     fig = new_figure(9.0, 5.2, layout=None)
     entries = 2 + len({c.kind for c in system.connections}) + bool(system.imbalances)
     ax = fixed_axes(fig, left=0.66, right=0.22, top=0.32,
-                    bottom=0.5 + legend_rows(entries, entries))[0][0, 0]  # fmt: skip
+                    bottom=0.5 + legend_height(entries, entries))[0][0, 0]  # fmt: skip
     z_all = [b.positions * _MM for b in system.bodies.values()]
     z_min, z_max = min(z[0] for z in z_all), max(z[-1] for z in z_all)
     margin = 0.04 * (z_max - z_min)
