@@ -192,12 +192,10 @@ def _chunked(
 
     At most ``chunks`` chunks, each of at least :data:`_CHUNK_DOF_SPEEDS` / ``n_dof``
     speeds: a small model's analysis is not split into calls that cost more to set
-    up and join than to compute. The sizes depend on the model and the speeds
-    alone, so a rerun gives the same numbers (the eigensolver starts each speed
-    from the last one's vectors within a call). The analyses are independent speed
-    by speed, so the chunks concatenate into the Dataset one call would give, to
-    the solver's tolerance; ``unstable_modes`` is summed over chunks and a
-    ``status`` other than ``"ok"`` is kept.
+    up and join than to compute. The analyses are independent speed by speed, so
+    the chunks concatenate into the Dataset one call would give;
+    ``unstable_modes`` is summed over chunks and a ``status`` other than ``"ok"``
+    is kept.
     """
     total = speeds.size
     size = max(-(-total // min(chunks, total)), _CHUNK_DOF_SPEEDS // max(n_dof, 1))

@@ -18,6 +18,7 @@ is drawn does not depend on where.
 from __future__ import annotations
 
 import contextlib
+import gc
 import importlib
 import os
 import pickle
@@ -213,6 +214,9 @@ def _draw_all(jobs: int) -> list[str]:
             failed.extend(names)
 
     _warm_up()
+    # what is loaded now stays: the collector need not scan it again, nor touch (and
+    # so copy) its pages in the figures' processes
+    gc.freeze()
     with os.fdopen(jobs, "rb") as lines:
         for line in lines:
             path = line.decode().strip()
@@ -239,6 +243,9 @@ def _draw_share(makers, result, out, options) -> None:
     tracebacks on stderr, if any failed)."""
     from turborotor.cli.figures import save_figure
 
+    # a short life: what a figure leaves in cycles goes with the process, and the
+    # collector's passes over its many new artists would cost about a tenth
+    gc.disable()
     code = 0
     try:
         for name, make in makers.items():

@@ -177,9 +177,12 @@ def _dense_eigs(ops: SpeedOperators, Kt: np.ndarray, Ct: np.ndarray):
 def _sparse_eigs(ops: SpeedOperators, Kt: np.ndarray, Ct: np.ndarray, k: int, v0: np.ndarray):
     """The k eigenvalues nearest the shift, by ARPACK on the (scaled) inverted operator.
 
-    ``v0`` starts the Arnoldi iteration; the sum of the Ritz vectors returned as the
-    last item starts the next speed's (20 % fewer operator applications in a sweep,
-    and the result stays a deterministic function of the speed array).
+    ``v0`` starts the Arnoldi iteration: the same vector at every speed, so that a
+    speed's roots do not depend on which speeds were solved before it in the call
+    (chunks of a sweep, a resumed study give the same numbers). Starting each speed
+    from the last one's Ritz vectors instead saved no time on Case B (50 speeds:
+    0.52-0.67 s against 0.45-0.61 s, alternated), and with it a root of a two-speed
+    sweep moved by 6.5e-4 with the split of the speeds into calls.
     """
     n = ops.n
     lu, sigma, C_shift = _factor(ops, Kt, Ct)
@@ -206,8 +209,7 @@ def _sparse_eigs(ops: SpeedOperators, Kt: np.ndarray, Ct: np.ndarray, k: int, v0
     keep = np.abs(mu) > 0.0
     # every root with |lambda - sigma| below the largest one returned has been found
     radius = np.inf if mu.size >= 2 * n - 1 else float(np.max(1.0 / np.abs(mu[keep])))
-    v_next = np.real(V).sum(axis=1) + np.imag(V).sum(axis=1)
-    return sigma + 1.0 / mu[keep], V[:n, keep], sigma, radius, v_next
+    return sigma + 1.0 / mu[keep], V[:n, keep], sigma, radius
 
 
 def _select(lam: np.ndarray, V: np.ndarray, n_modes: int, sigma: float, limit: float):
@@ -228,16 +230,16 @@ def _select(lam: np.ndarray, V: np.ndarray, n_modes: int, sigma: float, limit: f
 
 
 def _modes_at(ops, Kt, Ct, n_modes: int, method: EigenMethod, v0: np.ndarray, limit: float):
-    """Selected roots and shapes at one speed, the shift, search radius and next v0."""
+    """Selected roots and shapes at one speed, the shift and the search radius."""
     if method is EigenMethod.DENSE:
         lam, V, sigma, radius = _dense_eigs(ops, Kt, Ct)
-        return (*_select(lam, V, n_modes, sigma, limit), sigma, min(radius, limit), v0)
+        return (*_select(lam, V, n_modes, sigma, limit), sigma, min(radius, limit))
     k = min(2 * n_modes + 8, 2 * ops.n - 2)
     while True:
-        lam, V, sigma, radius, v_next = _sparse_eigs(ops, Kt, Ct, k, v0)
+        lam, V, sigma, radius = _sparse_eigs(ops, Kt, Ct, k, v0)
         lam_s, V_s = _select(lam, V, n_modes, sigma, limit)
         if lam_s.size >= n_modes or k >= 2 * ops.n - 2:
-            return lam_s, V_s, sigma, min(radius, limit), v_next
+            return lam_s, V_s, sigma, min(radius, limit)
         k = min(2 * k, 2 * ops.n - 2)
 
 
@@ -305,7 +307,8 @@ def damped_modes(
     radii = np.zeros(n_s)
     # a reduced model holds up to its lowest omitted mode
     limit = model.frequency_limit if isinstance(model, ReducedModel) else np.inf
-    # a fixed first start vector makes the sweep reproducible run to run
+    # one fixed start vector for every speed: reproducible, and each speed's roots
+    # independent of the others asked for
     v0 = np.random.default_rng(0).standard_normal(2 * ops.n)
     # The per-speed kernels are small: threaded BLAS only adds synchronisation, and on
     # a loaded machine its threads wait for busy cores (ARPACK's dneupd 40x slower).
@@ -313,7 +316,7 @@ def damped_modes(
         for s, omega in enumerate(speeds):
             Kt = ops.K + ops.aligned(Kcoef[s])
             Ct = ops.aligned(Ccoef[s]) + omega * ops.G
-            lam, V, shifts[s], radii[s], v0 = _modes_at(ops, Kt, Ct, n_modes, method, v0, limit)
+            lam, V, shifts[s], radii[s] = _modes_at(ops, Kt, Ct, n_modes, method, v0, limit)
             m = lam.size
             n_found[s] = m
             if m == 0:
