@@ -108,9 +108,9 @@ def legend_below(fig: Figure, handles, labels, *, ncols: int, fontsize: float = 
     )  # fmt: skip
 
 
-def legend_height(entries: int, ncols: int) -> float:
-    """Height, inches, of a legend of ``entries`` in ``ncols`` columns (fontsize 7)."""
-    return 0.08 + 0.2 * max(1, -(-entries // ncols))
+def legend_height(rows: int) -> float:
+    """Height, inches, of a legend of ``rows`` rows of entries (fontsize 7)."""
+    return 0.08 + 0.2 * max(1, rows)
 
 
 def speed_krpm(ds: xr.Dataset) -> np.ndarray:

@@ -191,7 +191,7 @@ def plot_campbell(
     entries = (len(set(np.asarray(ds["whirl"].values).astype(int).ravel().tolist()))
                + 1 + len(orders) + 1)  # fmt: skip
     axes, _ = fixed_axes(fig, 2, 1, left=0.72, right=0.1, top=0.62,
-                         bottom=0.5 + legend_height(entries, 4), hgap=0.2, sharex=True,
+                         bottom=0.5 + legend_height(-(-entries // 4)), hgap=0.2, sharex=True,
                          height_ratios=(2.2, 1.0))  # fmt: skip
     top, bottom = axes[:, 0]
     shown = _draw_modes(top, bottom, ds, f_max)

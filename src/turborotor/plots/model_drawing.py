@@ -211,9 +211,8 @@ def draw_model(
     ground = bottom + 0.4 * r_rotor
 
     fig = new_figure(9.0, 5.2, layout=None)
-    entries = 2 + len({c.kind for c in system.connections}) + bool(system.imbalances)
-    ax = fixed_axes(fig, left=0.66, right=0.22, top=0.32,
-                    bottom=0.5 + legend_height(entries, entries))[0][0, 0]  # fmt: skip
+    # the legend is one row (as many columns as entries)
+    ax = fixed_axes(fig, left=0.66, right=0.22, top=0.32, bottom=0.5 + legend_height(1))[0][0, 0]
     z_all = [b.positions * _MM for b in system.bodies.values()]
     z_min, z_max = min(z[0] for z in z_all), max(z[-1] for z in z_all)
     margin = 0.04 * (z_max - z_min)

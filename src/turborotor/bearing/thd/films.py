@@ -51,6 +51,7 @@ __all__ = [
     "FilmConvergenceError",
     "FilmPair",
     "RingSpeedError",
+    "energy_exchange",
     "exchange_share",
     "film_energy",
     "film_viscosity",
@@ -426,6 +427,16 @@ def exchange_share(solution: FilmSolution, settings: THDSettings) -> np.ndarray:
     return np.where(cavitated, share, 1.0)
 
 
+def energy_exchange(settings: THDSettings) -> CavitationExchange:
+    """The cavitation exchange the film energy is solved with: a JFO film's
+    ``INSULATED`` runs as ``SCALED``, with the ramped share of :func:`exchange_share`
+    as the content (:func:`film_energy`)."""
+    exchange = settings.cavitation_exchange
+    if exchange is CavitationExchange.INSULATED and settings.cavitation is Cavitation.JFO:
+        return CavitationExchange.SCALED
+    return exchange
+
+
 def film_energy(
     layout: FilmLayout,
     solution: FilmSolution,
@@ -458,11 +469,10 @@ def film_energy(
         speed_2=speed_2,
         land=layout.land,
     )
-    exchange = settings.cavitation_exchange
-    if exchange is CavitationExchange.INSULATED and settings.cavitation is Cavitation.JFO:
+    exchange = energy_exchange(settings)
+    if exchange is not settings.cavitation_exchange:
         # the ramped share passed as the content, with the exchange scaled by it
         flow = replace(flow, fraction=exchange_share(solution, settings))
-        exchange = CavitationExchange.SCALED
     conditions = FilmThermalConditions(
         wall_temperature_1=wall_1,
         wall_temperature_2=wall_2,

@@ -25,11 +25,11 @@ import numpy as np
 from turborotor import _kernel_cached
 from turborotor.bearing.energy import FilmFlow, FilmThermalConditions, solve_film_energy
 from turborotor.bearing.film.geometry import groove_map
+from turborotor.bearing.thd.films import energy_exchange
 from turborotor.bearing.thd.iterate import problem, thrust_faces
 from turborotor.bearing.thd.state import THDState
 from turborotor.bearing.thrust import ThrustSolveError
 from turborotor.model.bearing import BearingSystem, OperatingConditions
-from turborotor.model.cavitation import Cavitation, CavitationExchange
 from turborotor.model.lubricant import Lubricant
 from turborotor.model.thd_settings import THDSettings
 
@@ -87,15 +87,12 @@ def _couette_energy(film, p, state: THDState) -> None:
         land=film.land,
         dz=None if grid.uniform else grid.dz(geometry.length),
     )
-    exchange = p.settings.cavitation_exchange
-    if exchange is CavitationExchange.INSULATED and p.settings.cavitation is Cavitation.JFO:
-        exchange = CavitationExchange.SCALED  # as the THD passes a JFO film
     t = p.conditions.supply_temperature
     solve_film_energy(
         flow,
         FilmThermalConditions(wall_temperature_1=t, wall_temperature_2=t, supply_temperature=t),
         p.oil,
         convection=p.settings.convection,
-        cavitation=exchange,
+        cavitation=energy_exchange(p.settings),
         dissipation=np.zeros(shape),
     )
