@@ -89,6 +89,11 @@ def main() -> None:
     )
     parser.add_argument("--duration", type=float, default=None, help="s of motion per speed")
     parser.add_argument("--reynolds-speeds", type=int, default=2)
+    parser.add_argument("--rtol", type=float, default=None, help="default: the settings'")
+    parser.add_argument("--atol", type=float, default=None, help="m; default: the settings'")
+    parser.add_argument(
+        "--reduction-rotations", action="store_true", help="keep the boundary rotations"
+    )
     args = parser.parse_args()
     model = load_model(ROOT / "examples" / "tc_sfrb.toml")
     speeds = rpm_to_rad_s(np.linspace(30e3, 240e3, args.speeds))
@@ -96,7 +101,12 @@ def main() -> None:
     thd = thd_sweep(
         b.system, b.lubricant, b.conditions, speeds, settings=b.settings or THDSettings()
     )
-    base = TransientSettings(speeds=speeds, workers=args.workers)
+    base = TransientSettings(
+        speeds=speeds, workers=args.workers, reduction_rotations=args.reduction_rotations
+    )
+    for name in ("rtol", "atol"):
+        if getattr(args, name) is not None:
+            base = dataclasses.replace(base, **{name: getattr(args, name)})
     if args.duration is not None:
         base = dataclasses.replace(base, duration=args.duration, window=0.5 * args.duration)
     with tempfile.TemporaryDirectory() as folder:

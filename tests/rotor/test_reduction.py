@@ -25,6 +25,7 @@ from turborotor.model import StationRef
 from turborotor.rotor import assemble
 from turborotor.rotor.reduction import (
     DEFAULT_MODES,
+    TRANSLATION_MODES,
     ReducedModel,
     Reduction,
     boundary_stations,
@@ -92,6 +93,47 @@ def test_damped_frequencies_below_twice_top_speed_match_the_full_model(case):
         assert np.all(np.abs(zeta_b - zeta_a) < 1e-3)
         # no spurious root in the range: one reduced root per full one
         assert np.count_nonzero(np.abs(lr) < 0.99 * W_MAX) <= a.size
+
+
+def test_translation_boundaries_also_match_the_full_model(case):
+    # Without the boundary stations' rotations (the transient's reduction) the
+    # rotations are interior DOFs; its defaults, 10 rotor modes per plane, hold the
+    # damped frequencies below 8 kHz within the issue's 0.1 % on both cases with the
+    # film stations alone (measured worst: Case B 5.4e-4, its ring's 4 modes; Case D
+    # 7.7e-4, where 8 rotor modes give 1.6e-3). The damping ratios as above.
+    name, _, full, ref = case
+    reduced = craig_bampton(full, boundary_rotations=False)
+    assert reduced.n_modes["rotor"] == 2 * TRANSLATION_MODES["rotor"]
+    ds = damped_modes(reduced, SPEEDS, 60)
+    for a, b, lr in _matched_errors(ref, ds):
+        assert a.size >= 10
+        assert np.all(np.abs(b.imag / a.imag - 1.0) < FREQ_TOL), name
+        assert np.all(np.abs(-b.real / np.abs(b) + a.real / np.abs(a)) < 1e-3)
+        assert np.count_nonzero(np.abs(lr) < 0.99 * W_MAX) <= a.size
+
+
+def test_translation_boundaries_keep_the_translations_physical():
+    # Case B's films act on translations: every boundary station keeps x and y, none
+    # its rotations. The static deflection under a film-station load is still exact
+    # (the constraint modes), to round-off as above.
+    tc = load_model(ROOT / "examples" / CASES["case_b"])
+    full = assemble(tc.system)
+    outputs = tc.analysis.unbalance.output_stations
+    reduced = craig_bampton(full, output_stations=outputs, boundary_rotations=False)
+    stations = boundary_stations(tc.system, outputs)
+    expected = {(b, s, d) for b, ss in stations.items() for s in ss for d in ("x", "y")}
+    assert set(reduced.dof_index) == expected
+    nose = outputs[0]
+    with pytest.raises(ValueError, match="not a physical DOF"):
+        reduced.dof(nose.body, nose.station, "theta_x")
+    Kc_full, _ = full.connection_matrices(SPEEDS[1])
+    Kc_red, _ = reduced.connection_matrices(SPEEDS[1])
+    conn = tc.system.connections[0]
+    f = np.zeros(full.n_dof)
+    f[full.dof_map.dof(conn.a.body, conn.a.station, "y")] = 1.0
+    q_full = np.linalg.solve((full.K + Kc_full).toarray(), f)
+    p = np.linalg.solve(reduced.K + Kc_red.toarray(), reduced.reduce_forces(f))
+    assert np.allclose(reduced.expand(p), q_full, rtol=0, atol=1e-8 * np.abs(q_full).max())
 
 
 def test_frequency_error_falls_as_fixed_interface_modes_are_added():

@@ -155,6 +155,10 @@ class Table:
         """A string value."""
         return self._typed(key, default, (str,), "a string")
 
+    def boolean(self, key: str, default: Any = MISSING) -> bool:
+        """A true/false value."""
+        return self._typed(key, default, (bool,), "true or false")
+
     def integer(
         self,
         key: str,

@@ -333,10 +333,13 @@ class TransientSettings:
     method : TransientMethod
     rtol, atol : float
         Relative tolerance and absolute tolerance of the displacements, m (the
-        velocities get ``atol`` times the shaft speed). The defaults, 3e-4 and 2e-9 m
-        (3e-4 of a 7.5 um clearance), change the total motion of Case B by 5.1e-4 at
-        60 krpm and 5.9e-5 at 240 krpm when halved (SSV amplitude: 1.3e-4), by 1.1e-3
-        and 1.3e-4 against a tenth of them.
+        velocities get ``atol`` times the shaft speed). The defaults, 3e-5 and
+        2.5e-10 m (about 3e-5 of a 7.5 um clearance), change the total motion of
+        Case B (the held films of the tests) by at most 9e-5 at 60 krpm and 3.5e-5 at
+        240 krpm when halved (SSV amplitude at 60 krpm: 1.3e-4), by 2.3e-4 and 7e-5
+        against a tenth of them (tests/nonlinear/test_runup_accuracy.py). With the
+        THD's films the weakest component, the 0.74 um SSV at 30 krpm, moves by 3e-3
+        when halved (5e-3 from a sixth of them).
     forces : FilmForces
     start : TransientStart
     output_stations : tuple of StationRef
@@ -344,6 +347,10 @@ class TransientSettings:
     reduction_modes : int, optional
         Fixed-interface modes kept per body and plane (``None``: the reduction's
         defaults).
+    reduction_rotations : bool
+        Keep the rotations of the reduction's boundary stations physical; False
+        (the default): only their translations, which the films and outputs act on
+        (:func:`~turborotor.rotor.reduction.craig_bampton.craig_bampton`).
     gravity : float
         Along -y, m/s^2.
     rub_fraction : float
@@ -365,12 +372,13 @@ class TransientSettings:
     sample_rate: float = 20480.0
     window: float = 0.2
     method: TransientMethod = TransientMethod.ROSENBROCK
-    rtol: float = 3e-4
-    atol: float = 2e-9
+    rtol: float = 3e-5
+    atol: float = 2.5e-10
     forces: FilmForces = FilmForces.SHORT
     start: TransientStart = TransientStart.EQUILIBRIUM
     output_stations: tuple[StationRef, ...] = ()
     reduction_modes: int | None = None
+    reduction_rotations: bool = False
     gravity: float = 9.80665
     rub_fraction: float = 0.05
     allowed_amplitude: float | None = None
@@ -412,6 +420,8 @@ class TransientSettings:
             or self.reduction_modes < 0
         ):
             raise ValueError("transient reduction_modes must be an integer >= 0")
+        if not isinstance(self.reduction_rotations, bool):
+            raise TypeError("transient reduction_rotations must be a bool")
         if not (math.isfinite(self.gravity) and self.gravity >= 0):
             raise ValueError(f"transient gravity must be finite and >= 0, got {self.gravity!r}")
         if self.allowed_amplitude is not None:

@@ -256,6 +256,7 @@ def _ring_spin(model: Turbocharger, reduced: ReducedModel) -> dict:
     T = reduced.T
     G_ring = T.T @ ((G1 - G0) @ T)
     G_ring = G_ring.toarray() if hasattr(G_ring, "toarray") else np.asarray(G_ring)
+    G_ring = 0.5 * (G_ring - G_ring.T)  # skew, as projected G (round-off of the projection)
     return {"ring_gyroscopic": (G_ring,), "spin_inertia": (polar_inertia(ring),)}
 
 
@@ -267,6 +268,7 @@ def build_transient(
     ring_speed_ratio: float = 0.0,
     output_stations: tuple[StationRef, ...] = (),
     reduction_modes: int | None = None,
+    reduction_rotations: bool = False,
     gravity: float = STANDARD_GRAVITY,
     linear_films: bool = False,
     free_ring: bool = False,
@@ -285,6 +287,8 @@ def build_transient(
         Kept physical besides the film stations.
     reduction_modes : int, optional
         Fixed-interface modes per body and plane.
+    reduction_rotations : bool
+        Keep the boundary stations' rotations physical (``Reduction.boundary_rotations``).
     gravity : float
         Along -y, m/s^2.
     linear_films : bool
@@ -305,7 +309,12 @@ def build_transient(
         raise ValueError("free_ring needs a ring body in the model")
     assembled = assemble(model.system, ring_speed_ratio=ring_speed_ratio if floating else 0.0)
     nodes = _nodes(model, tuple(output_stations))
-    reduced = reduce_model(assembled, Reduction(n_modes=reduction_modes, output_stations=nodes))
+    reduction = Reduction(
+        n_modes=reduction_modes,
+        output_stations=nodes,
+        boundary_rotations=reduction_rotations,
+    )
+    reduced = reduce_model(assembled, reduction)
     K_conn, C_conn = reduced.pattern.coefficients(np.array([float(speed)]))
     conns = model.system.connections
     elements, names = [], []

@@ -125,6 +125,7 @@ def _chunk_model(model, thd, settings, speed, cache=None) -> tuple[TransientMode
         ring_speed_ratio=ratio,
         output_stations=settings.output_stations,
         reduction_modes=settings.reduction_modes,
+        reduction_rotations=settings.reduction_rotations,
         gravity=settings.gravity,
         free_ring=free_ring(model),
     )

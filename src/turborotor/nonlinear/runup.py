@@ -196,6 +196,7 @@ def _one_speed(job: _Job) -> xr.Dataset:
         ring_speed_ratio=job.ring_speed_ratio,
         output_stations=s.output_stations,
         reduction_modes=s.reduction_modes,
+        reduction_rotations=s.reduction_rotations,
         gravity=s.gravity,
     )
     tm = _film_tier(job, tm)

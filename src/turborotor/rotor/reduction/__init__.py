@@ -7,7 +7,8 @@ module              contents
                     (connections and output stations)
 ``craig_bampton``   :func:`craig_bampton`: constraint modes plus
                     fixed-interface modes, body by body
-                    (:func:`fixed_interface_modes`, :data:`DEFAULT_MODES`)
+                    (:func:`fixed_interface_modes`, :data:`DEFAULT_MODES`,
+                    :data:`TRANSLATION_MODES`)
 ``reduced_model``   :class:`ReducedModel` (``M``, ``K``, ``G``, ``T``, the
                     connection pattern on the reduced coordinates,
                     ``expand``, ``reduce_forces``); :func:`expand_shapes`,
@@ -20,6 +21,7 @@ module              contents
 from turborotor.rotor.reduction.boundary import boundary_stations
 from turborotor.rotor.reduction.craig_bampton import (
     DEFAULT_MODES,
+    TRANSLATION_MODES,
     craig_bampton,
     fixed_interface_modes,
 )
@@ -28,6 +30,7 @@ from turborotor.rotor.reduction.settings import Reduction, ReductionMethod, redu
 
 __all__ = [
     "DEFAULT_MODES",
+    "TRANSLATION_MODES",
     "ReducedModel",
     "Reduction",
     "ReductionMethod",

@@ -26,6 +26,16 @@ counted per plane and kept in pairs.
 A body needs at least one boundary station: clamping all four DOFs of one
 station removes its rigid-body motion, so ``K_ii`` is positive definite.
 
+With ``boundary_rotations=False`` a body with two or more boundary stations keeps
+only their translations ``x, y`` physical (and any rotation a connection acts on):
+clamping the translations of two stations still removes the rigid-body motion,
+and the rotations become interior DOFs, carried by the constraint and
+fixed-interface modes. Films and outputs act on translations only, so nothing is
+lost that the analysis reads, and the reduced model drops the stiff local modes of
+the clamped-free rotations at the boundary (their small inertias against the
+element stiffness): in the transient those modes hold the error-controlled step
+short (module notes of :mod:`turborotor.nonlinear.runup`).
+
 References
 ----------
 .. [1] R. R. Craig, M. C. C. Bampton, "Coupling of substructures for dynamic
@@ -50,7 +60,7 @@ from turborotor.rotor.dofmap import DIRECTIONS
 from turborotor.rotor.reduction.boundary import boundary_stations
 from turborotor.rotor.reduction.reduced_model import ReducedModel
 
-__all__ = ["DEFAULT_MODES", "craig_bampton", "fixed_interface_modes"]
+__all__ = ["DEFAULT_MODES", "TRANSLATION_MODES", "craig_bampton", "fixed_interface_modes"]
 
 #: fixed-interface modes kept per bending plane by default, for the rotor and for
 #: any other body (the ring). On Case B (boundary: the film stations) the damped
@@ -58,6 +68,12 @@ __all__ = ["DEFAULT_MODES", "craig_bampton", "fixed_interface_modes"]
 #: then agree with the full model's within 1.6e-4; 6 rotor modes give 4.6e-3 and
 #: 2 ring modes 6.7e-4 (tests/rotor/test_reduction.py)
 DEFAULT_MODES = MappingProxyType({"rotor": 8, "ring": 4})
+
+#: the defaults without the boundary stations' rotations: these join the interior,
+#: and two more rotor modes per plane hold the same frequencies within 7.7e-4 on
+#: Case D (simple_rotor.toml, its film stations; 1.6e-3 with 8) and 5.4e-4 on
+#: Case B (its floor, the ring's 4 modes: 2.0e-4 with 6) (tests/rotor/test_reduction.py)
+TRANSLATION_MODES = MappingProxyType({"rotor": 10, "ring": 4})
 
 
 #: the x-z and y-z planes count as uncoupled when M and K couple them by less
@@ -146,11 +162,11 @@ def _body_transformation(M: np.ndarray, K: np.ndarray, boundary: np.ndarray, n_m
 
 
 def _modes_per_body(
-    n_modes: int | Mapping[str, int] | None, model: AssembledModel
+    n_modes: int | Mapping[str, int] | None, model: AssembledModel, defaults: Mapping[str, int]
 ) -> dict[str, int]:
     bodies = model.dof_map.bodies
     rotor = model.system.rotor.name
-    default = {b: DEFAULT_MODES["rotor" if b == rotor else "ring"] for b in bodies}
+    default = {b: defaults["rotor" if b == rotor else "ring"] for b in bodies}
     if n_modes is None:
         out = default
     elif isinstance(n_modes, Mapping):
@@ -171,6 +187,7 @@ def craig_bampton(
     n_modes: int | Mapping[str, int] | None = None,
     *,
     output_stations: tuple[StationRef, ...] = (),
+    boundary_rotations: bool = True,
 ) -> ReducedModel:
     """Reduce ``model`` body by body with fixed-interface modes and constraint modes.
 
@@ -180,17 +197,24 @@ def craig_bampton(
     n_modes : int, mapping or None
         Fixed-interface modes kept per bending plane, for every body or by body
         name; None, and bodies not named, take :data:`DEFAULT_MODES` (by role:
-        the rotor, or another body).
+        the rotor, or another body), or :data:`TRANSLATION_MODES` without the
+        boundary rotations.
     output_stations : tuple of StationRef
         Stations to keep physical besides those of the connections.
+    boundary_rotations : bool
+        Keep the rotations of every boundary station physical (True), or, on bodies
+        with two or more boundary stations, only those a connection acts on
+        (module notes).
 
     Returns
     -------
     ReducedModel
     """
     dm = model.dof_map
-    per_body = _modes_per_body(n_modes, model)
+    defaults = DEFAULT_MODES if boundary_rotations else TRANSLATION_MODES
+    per_body = _modes_per_body(n_modes, model, defaults)
     stations = boundary_stations(model.system, output_stations)
+    acted = set(model.pattern.rows.tolist()) | set(model.pattern.cols.tolist())
     blocks, physical, index, coords, kept, limits = [], [], {}, {}, {}, {}
     offset = 0
     for body in dm.bodies:
@@ -203,6 +227,9 @@ def craig_bampton(
         M_b = model.M[sl, sl].toarray()
         K_b = model.K[sl, sl].toarray()
         boundary = (4 * np.asarray(stations[body])[:, None] + np.arange(4)).ravel()
+        if not boundary_rotations and len(stations[body]) >= 2:
+            keep = [d % 4 < 2 or sl.start + d in acted for d in boundary.tolist()]
+            boundary = boundary[np.asarray(keep)]
         # small dense blocks: threaded BLAS would only wait for busy cores
         with threadpool_limits(limits=1, user_api="blas"):
             T_b, limits[body] = _body_transformation(M_b, K_b, boundary, per_body[body])

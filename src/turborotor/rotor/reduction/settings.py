@@ -33,16 +33,23 @@ class Reduction:
         :data:`~turborotor.rotor.reduction.craig_bampton.DEFAULT_MODES`.
     output_stations : tuple of StationRef
         Stations kept physical besides those of the connections.
+    boundary_rotations : bool
+        Keep the rotations of the boundary stations physical; False: only their
+        translations, on bodies with two or more boundary stations
+        (:func:`~turborotor.rotor.reduction.craig_bampton.craig_bampton`).
     """
 
     method: ReductionMethod = ReductionMethod.CRAIG_BAMPTON
     n_modes: int | Mapping[str, int] | None = None
     output_stations: tuple[StationRef, ...] = field(default=())
+    boundary_rotations: bool = True
 
     def __post_init__(self) -> None:
         if not isinstance(self.method, ReductionMethod):
             raise TypeError(f"method must be a ReductionMethod, got {self.method!r}")
         object.__setattr__(self, "output_stations", tuple(self.output_stations))
+        if not isinstance(self.boundary_rotations, bool):
+            raise TypeError(f"boundary_rotations must be a bool, got {self.boundary_rotations!r}")
         if isinstance(self.n_modes, Mapping):
             object.__setattr__(self, "n_modes", dict(self.n_modes))
             values = list(self.n_modes.values())
@@ -58,4 +65,9 @@ def reduce_model(model: AssembledModel, reduction: Reduction) -> ReducedModel:
         raise TypeError("the model is already reduced; pass the AssembledModel")
     if not isinstance(reduction, Reduction):
         raise TypeError(f"reduction must be a Reduction, got {reduction!r}")
-    return craig_bampton(model, reduction.n_modes, output_stations=reduction.output_stations)
+    return craig_bampton(
+        model,
+        reduction.n_modes,
+        output_stations=reduction.output_stations,
+        boundary_rotations=reduction.boundary_rotations,
+    )
