@@ -34,7 +34,7 @@ fixed-interface modes. Films and outputs act on translations only, so nothing is
 lost that the analysis reads, and the reduced model drops the stiff local modes of
 the clamped-free rotations at the boundary (their small inertias against the
 element stiffness): in the transient those modes hold the error-controlled step
-short (module notes of :mod:`turborotor.nonlinear.runup`).
+short (docs/design/reduction.md).
 
 References
 ----------
