@@ -1,6 +1,6 @@
 """The floating-ring Jeffcott run-up against the open code gerritnowald/transient_rotordynamic.
 
-Run: ``.venv/bin/python benchmarks/transient_peer.py [--rtol R]``, and with the peer:
+Run: ``.venv/bin/python benchmarks/transient_peer.py [--rtol R] [--atol A]``, and with the peer:
 ``TURBOROTOR_PEER=/tmp/peer TURBOROTOR_PEER_PYTHON=/tmp/peer_venv/bin/python ...``.
 
 Runs the continuous run-up of ``examples/frb_jeffcott_peer.toml`` (10 to 2000 Hz at
@@ -49,12 +49,14 @@ def _films(model):
     )  # fmt: skip
 
 
-def ours(rtol: float | None) -> tuple[float, float]:
+def ours(rtol: float | None, atol: float | None = None) -> tuple[float, float]:
     """Run the turborotor run-up (compiled first); its wall and CPU times, s."""
     model = load_model(ROOT / "examples" / "frb_jeffcott_peer.toml")
     settings = model.analysis.transient
     if rtol is not None:
         settings = dataclasses.replace(settings, rtol=rtol)
+    if atol is not None:
+        settings = dataclasses.replace(settings, atol=atol)
     films = _films(model)
     short = dataclasses.replace(settings.ramp, end_speed=settings.ramp.start_speed + 200.0)
     continuous_run_up(model, films, dataclasses.replace(settings, ramp=short))  # compile
@@ -110,8 +112,9 @@ def peer(checkout: Path, python: str) -> float | None:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rtol", type=float, default=None, help="default: the model file's")
+    parser.add_argument("--atol", type=float, default=None, help="m; default: the model file's")
     args = parser.parse_args()
-    _, cpu = ours(args.rtol)
+    _, cpu = ours(args.rtol, args.atol)
     checkout = os.environ.get("TURBOROTOR_PEER")
     if not checkout:
         print("TURBOROTOR_PEER not set: the peer was not run")
