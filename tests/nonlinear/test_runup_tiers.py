@@ -53,10 +53,12 @@ def _copy_tables(source: Path, target: Path) -> None:
 
 @pytest.mark.slow
 @pytest.mark.xfail(
-    reason="measured: at 60 krpm the table's SSV amplitude is 5.6 % and 7.2 % (x, y) below "
-    "the Reynolds tier's and its total motion -0.9 % and +3.7 %; at 240 krpm the Reynolds "
-    "tier's run-up ends 'film failure (journal outside the clearance)' after 2,756 steps "
-    "(the outer films' static eccentricity ratios 0.92 and 0.89), the table tier's runs through",
+    reason="measured with the earlier reduction (all boundary DOFs, rtol 3e-4): at 60 krpm "
+    "the table's SSV amplitude is 5.6 % and 7.2 % (x, y) below the Reynolds tier's and its "
+    "total motion -0.9 % and +3.7 %; at 240 krpm the Reynolds tier's run-up ended 'film "
+    "failure (journal outside the clearance)' after 2,756 steps (the outer films' static "
+    "eccentricity ratios 0.92 and 0.89), the table tier's ran through. With the present "
+    "reduction the Reynolds run-up at 240 krpm still does not finish (integrator_ok 0)",
     strict=False,
 )
 def test_table_and_reynolds_tiers_agree_on_case_b(held_thd, tmp_path, request):
