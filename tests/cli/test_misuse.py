@@ -8,7 +8,7 @@ import pytest
 from click.testing import CliRunner
 
 from turborotor.cli.main import main
-from turborotor.io import open_dataset
+from turborotor.io import open_dataset, parse_model
 
 ROOT = Path(__file__).parents[2]
 SIMPLE = ROOT / "examples" / "simple_rotor.toml"
@@ -237,6 +237,19 @@ def test_solver_sizes_that_cannot_fit_are_refused(tmp_path, table, field, proble
     text = text[: text.index("\n[analysis.transient]")] + "\n" + table + "\n"
     path.write_text(text)
     _refused(path, line=text.count("\n"), field=field, problem=problem)
+
+
+def test_the_transient_reads_its_reduction_basis_and_refuses_a_non_boolean(tmp_path):
+    text = CASE_B.read_text()
+    assert "reduction_rotations" not in text
+    assert parse_model(text, path="tc.toml").analysis.transient.reduction_rotations is False
+    kept = text.replace('forces = "short"', 'forces = "short"\nreduction_rotations = true')
+    assert parse_model(kept, path="tc.toml").analysis.transient.reduction_rotations is True
+    path = tmp_path / "bad.toml"
+    bad = text.replace('forces = "short"', 'forces = "short"\nreduction_rotations = 1')
+    path.write_text(bad)
+    line = bad[: bad.index("reduction_rotations = 1")].count("\n") + 1
+    _refused(path, line=line, field="reduction_rotations", problem="expected true or false")
 
 
 def test_a_shaft_of_zero_density_between_its_wheels_ends(tmp_path):
