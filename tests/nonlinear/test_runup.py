@@ -99,6 +99,36 @@ def test_the_result_records_speeds_statistics_and_equilibria(short_model, held_t
     assert np.all(np.isnan(at_ref["ssv_shape_amplitude"].values[~has]))
 
 
+def test_a_failed_speed_keeps_the_others_and_its_films_before_the_failure(short_model, held_thd):
+    # A failed integration leaves NaN samples from the failure on (runup.py). The
+    # spectra must still be computed: the failed speeds' spectra NaN, their films
+    # from the samples before the failure, and the speeds said to have failed.
+    ds = run_up(short_model, held_thd(short_model, [30e3, 240e3]), workers=1)
+    good = runup_spectra(ds)
+    failed = ds.copy(deep=True)
+    half = ds.sizes["time"] // 2
+    for name in ("displacement", "eccentricity_ratio"):
+        values = failed[name].values
+        values[1, half:] = np.nan  # failed within the window
+        values[2] = np.nan  # failed before it
+    failed["integrator_ok"].values[1:] = 0
+    sp = runup_spectra(failed)
+    np.testing.assert_array_equal(sp["integrator_ok"].values, [1, 0, 0])
+    assert (sp.attrs["failed_speeds"], good.attrs["failed_speeds"]) == (2, 0)
+    xr.testing.assert_identical(
+        sp.isel(speed=0).drop_attrs(deep=False), good.isel(speed=0).drop_attrs(deep=False)
+    )
+    assert np.all(np.isnan(sp["total_motion"].values[1:]))
+    assert np.all(np.isnan(sp["amp_1x"].values[1:]))
+    # the speed that failed in the window: its films over the samples it kept
+    eps = ds["eccentricity_ratio"].isel(speed=1, time=slice(None, half)).max("time")
+    expected = ds["clearance"].isel(speed=1) * (1.0 - eps)
+    np.testing.assert_allclose(sp["min_film"].isel(speed=1), expected, rtol=1e-12)
+    # the speed that kept no sample: no film seen, no rub claimed
+    assert np.all(np.isnan(sp["min_film"].values[2]))
+    assert not np.any(sp["rub"].values[2])
+
+
 @pytest.mark.slow
 def test_parallel_speeds_give_the_serial_numbers(short_model, held_thd):
     thd = held_thd(short_model, [30e3, 240e3])

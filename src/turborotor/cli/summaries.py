@@ -275,14 +275,19 @@ def _spectra(result: StageResult) -> list[str]:
             continue
         row = one.isel(speed=s)
         rub = "yes" if bool(ds["rub"].isel(speed=s).any()) else "no"
+        h_min = float(ds["min_film"].isel(speed=s).min()) * 1e6
+        h_text = f"{h_min:>9.3f}" if np.isfinite(h_min) else f"{'-':>9}"
+        if "integrator_ok" in ds and int(ds["integrator_ok"].isel(speed=s)) == 0:
+            # its samples end at the failure: no spectra; its films as far as it went
+            lines.append(f"  {krpm:>6.0f} {'integration failed':>38} {h_text} {rub}")
+            continue
         ssv, ratio = float(row["amp_ssv"]), float(row["whirl_ratio"])
         # NaN marks an absent component here (spectra notes): say so
         ssv_text = f"{ssv * 1e6:>8.3f}" if np.isfinite(ssv) else f"{'none':>8}"
         ratio_text = f"{ratio:>9.3f}" if np.isfinite(ratio) else f"{'-':>9}"
         lines.append(
             f"  {krpm:>6.0f} {float(row['total_motion']) * 1e6:>9.3f} "
-            f"{float(row['amp_1x']) * 1e6:>8.3f} {ssv_text} {ratio_text} "
-            f"{float(ds['min_film'].isel(speed=s).min()) * 1e6:>9.3f} {rub}"
+            f"{float(row['amp_1x']) * 1e6:>8.3f} {ssv_text} {ratio_text} {h_text} {rub}"
         )
     if "within_allowed" in ds.attrs:
         verdict = "within" if ds.attrs["within_allowed"] else "EXCEEDS"
@@ -290,6 +295,11 @@ def _spectra(result: StageResult) -> list[str]:
             f"  {ds.attrs['allowed_station']}: max total motion "
             f"{ds.attrs['max_total_motion_at_allowed_station'] * 1e6:.2f} um {verdict} the "
             f"allowed {ds.attrs['allowed_amplitude'] * 1e6:.1f} um"
+            + (
+                f" over the speeds that integrated ({ds.attrs['failed_speeds']} failed)"
+                if ds.attrs.get("failed_speeds")
+                else ""
+            )
         )
     return lines
 

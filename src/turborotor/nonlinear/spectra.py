@@ -67,6 +67,8 @@ def _allowed(ds: xr.Dataset, limit: float | None, where: StationRef | None) -> d
     if hit.size != 1:
         return {}
     peak = float(ds["total_motion"].isel(node=int(hit[0])).max())
+    if not np.isfinite(peak):  # no speed integrated: nothing to check
+        return {}
     return {
         "allowed_amplitude": limit,
         "allowed_station": f"{where.body}:{where.station}",
@@ -113,6 +115,33 @@ def _ssv_shape(window: xr.Dataset, spectra: xr.Dataset, node: int) -> xr.Dataset
     )
 
 
+def _films(transient: xr.Dataset, fraction: float) -> xr.Dataset:
+    """Minimum film and rub of each speed and film, a failed speed from what it integrated.
+
+    A speed whose integration failed (``integrator_ok`` 0) has NaN samples from the
+    failure on. Its minimum film is taken over the samples before it, and where the
+    kept window holds none (the failure came earlier), ``min_film`` and
+    ``min_film_ratio`` are NaN and ``rub`` False: no film was seen. The
+    ``integrator_ok`` of every speed goes into the result with them, so a failed
+    speed is never read as a valid one.
+    """
+    ecc = transient["eccentricity_ratio"]
+    seen = ecc.max("time", skipna=True)  # NaN where a speed kept no sample
+    # a failed speed's missing samples take the largest ratio it reached, so the
+    # maximum over time is that of the samples before the failure
+    filled = ecc.fillna(seen).fillna(0.0)
+    rub = rub_detection(transient["clearance"], eccentricity=filled, fraction=fraction)
+    blind = seen.isnull()
+    if bool(blind.any()):
+        for name, none in (("min_film", np.nan), ("min_film_ratio", np.nan), ("rub", False)):
+            var = rub[name]
+            mask = blind.broadcast_like(var).transpose(*var.dims).values
+            rub[name] = var.copy(data=np.where(mask, none, var.values))
+    if "integrator_ok" in transient:
+        rub["integrator_ok"] = transient["integrator_ok"]
+    return rub
+
+
 def runup_spectra(
     transient: xr.Dataset,
     *,
@@ -130,12 +159,15 @@ def runup_spectra(
         lines ``order_frequency``; on (speed, node, direction) ``total_motion``,
         ``amp_1x``, ``amp_ssv``, ``freq_ssv``, ``whirl_ratio`` (and the other fields
         of :func:`~turborotor.signal.components`); ``orbit_radius`` on (speed,
-        node); ``min_film``, ``min_film_ratio`` and ``rub`` on (speed, film);
+        node); ``min_film``, ``min_film_ratio`` and ``rub`` on (speed, film), and
+        ``integrator_ok`` on speed (a failed speed's spectra and components are NaN,
+        its films as :func:`_films` says);
         ``forward_mode_frequency`` and ``forward_mode_ratio`` on (speed, mode) when
         given; the deflected shape at the SSV frequency, ``ssv_shape_amplitude``
         and ``ssv_shape_phase`` on (speed, node, direction) with
         ``ssv_shape_frequency`` on speed, referred to the allowed station (or the
-        node of the largest SSV). ``attrs`` hold the allowed-amplitude check.
+        node of the largest SSV). ``attrs`` hold the allowed-amplitude check (over
+        the speeds that integrated) and ``failed_speeds``.
     """
     window = transient[["displacement"]]
     out = waterfall(window)
@@ -145,12 +177,7 @@ def runup_spectra(
             "n_ssv", "n_super", "ssv_amplitude", "ssv_frequency", "super_amplitude",
             "super_frequency", "super_order", "shaft_frequency"]  # fmt: skip
     out = out.merge(comps[keep], compat="override")
-    rub = rub_detection(
-        transient["clearance"],
-        eccentricity=transient["eccentricity_ratio"],
-        fraction=rub_fraction,
-    )
-    out = out.merge(rub, compat="override")
+    out = out.merge(_films(transient, rub_fraction), compat="override")
     reference = _reference_node(out, allowed_station)
     out = out.merge(_ssv_shape(window, out, reference), compat="override")
     if forward_modes is not None:
@@ -160,6 +187,7 @@ def runup_spectra(
         out["forward_mode_ratio"] = ratio.assign_attrs(
             units="1", long_name="forward natural frequency / shaft frequency"
         )
+    failed = int(np.sum(out["integrator_ok"].values == 0)) if "integrator_ok" in out else 0
     out.attrs = {
         "analysis": "spectra",
         "title": "turborotor run-up spectra: waterfall, 1X, SSV, total motion, films",
@@ -170,6 +198,7 @@ def runup_spectra(
         "rub_fraction": rub_fraction,
         "thd_fingerprint": transient.attrs.get("thd_fingerprint", ""),
         "ssv_shape_reference": _label(out, reference),
+        "failed_speeds": failed,
         **_allowed(out, allowed_amplitude, allowed_station),
     }
     return out
