@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from turborotor.io._limits import MAX_WORKERS
@@ -23,6 +25,9 @@ __all__ = ["read_transient"]
 
 #: 30 to 240 krpm by 15 krpm, the source's stepped run-up
 DEFAULT_SPEEDS_RPM = np.arange(30_000.0, 240_001.0, 15_000.0)
+
+#: what a key left out of the section takes: the settings' own defaults
+_DEFAULT = {f.name: f.default for f in dataclasses.fields(TransientSettings)}
 
 
 def _choice(tab: Table, key: str, kind, default):
@@ -81,23 +86,27 @@ def read_transient(
     values = {
         "speeds": speeds,
         "duration": (
-            ramp.duration if ramp else tab.quantity("duration", "time", 0.5, sign="positive")
+            ramp.duration
+            if ramp
+            else tab.quantity("duration", "time", _DEFAULT["duration"], sign="positive")
         ),
-        "sample_rate": tab.quantity("sample_rate", "frequency", 20480.0, sign="positive"),
-        "window": tab.quantity("window", "time", 0.2, sign="positive"),
-        "method": _choice(tab, "method", TransientMethod, TransientMethod.ROSENBROCK),
-        "rtol": tab.number("rtol", 3e-5, positive=True),
-        "atol": tab.quantity("atol", "length", 2.5e-10, sign="positive"),
-        "forces": _choice(tab, "forces", FilmForces, FilmForces.SHORT),
-        "start": _choice(tab, "start", TransientStart, TransientStart.EQUILIBRIUM),
+        "sample_rate": tab.quantity(
+            "sample_rate", "frequency", _DEFAULT["sample_rate"], sign="positive"
+        ),
+        "window": tab.quantity("window", "time", _DEFAULT["window"], sign="positive"),
+        "method": _choice(tab, "method", TransientMethod, _DEFAULT["method"]),
+        "rtol": tab.number("rtol", _DEFAULT["rtol"], positive=True),
+        "atol": tab.quantity("atol", "length", _DEFAULT["atol"], sign="positive"),
+        "forces": _choice(tab, "forces", FilmForces, _DEFAULT["forces"]),
+        "start": _choice(tab, "start", TransientStart, _DEFAULT["start"]),
         "output_stations": outputs,
         "reduction_modes": tab.integer("reduction_modes", None, minimum=0, maximum=1000),
-        "reduction_rotations": tab.boolean("reduction_rotations", False),
-        "gravity": tab.quantity("gravity", "acceleration", 9.80665, sign="nonnegative"),
-        "rub_fraction": tab.number("rub_fraction", 0.05, positive=True),
+        "reduction_rotations": tab.boolean("reduction_rotations", _DEFAULT["reduction_rotations"]),
+        "gravity": tab.quantity("gravity", "acceleration", _DEFAULT["gravity"], sign="nonnegative"),
+        "rub_fraction": tab.number("rub_fraction", _DEFAULT["rub_fraction"], positive=True),
         "allowed_amplitude": allowed,
         "allowed_station": station,
-        "workers": tab.integer("workers", 0, minimum=0, maximum=MAX_WORKERS),
+        "workers": tab.integer("workers", _DEFAULT["workers"], minimum=0, maximum=MAX_WORKERS),
         "ramp": ramp,
     }
     settings = _settings(tab, values)

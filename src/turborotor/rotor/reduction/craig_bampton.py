@@ -214,7 +214,6 @@ def craig_bampton(
     defaults = DEFAULT_MODES if boundary_rotations else TRANSLATION_MODES
     per_body = _modes_per_body(n_modes, model, defaults)
     stations = boundary_stations(model.system, output_stations)
-    acted = set(model.pattern.rows.tolist()) | set(model.pattern.cols.tolist())
     blocks, physical, index, coords, kept, limits = [], [], {}, {}, {}, {}
     offset = 0
     for body in dm.bodies:
@@ -228,6 +227,7 @@ def craig_bampton(
         K_b = model.K[sl, sl].toarray()
         boundary = (4 * np.asarray(stations[body])[:, None] + np.arange(4)).ravel()
         if not boundary_rotations and len(stations[body]) >= 2:
+            acted = set(model.pattern.rows.tolist()) | set(model.pattern.cols.tolist())
             keep = [d % 4 < 2 or sl.start + d in acted for d in boundary.tolist()]
             boundary = boundary[np.asarray(keep)]
         # small dense blocks: threaded BLAS would only wait for busy cores
