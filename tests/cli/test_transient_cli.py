@@ -2,10 +2,13 @@
 
 from pathlib import Path
 
+import numpy as np
 import pytest
+import xarray as xr
 from click.testing import CliRunner
 
 from turborotor.cli.main import main
+from turborotor.cli.summaries import _transient_notes
 from turborotor.io import load_model, open_dataset
 
 ROOT = Path(__file__).parents[2]
@@ -122,3 +125,23 @@ def test_a_continuous_run_up_writes_its_history_spectrogram_and_a_table(
     assert "window_time" in spectra.coords
     assert spectra.attrs["mode"] == "continuous"
     assert "continuous run-up" in r.output
+
+
+def test_the_summary_says_why_a_speed_failed_and_where_films_fell_back():
+    speeds = np.array([6283.185307179586, 25132.741228718343])  # 60, 240 krpm
+    ds = xr.Dataset(
+        {
+            "integrator_ok": ("speed", [1, 0]),
+            "integrator_status": (
+                "speed",
+                ["ok", "film failure (Reynolds film solve did not converge: CB outer)"],
+            ),
+            "reynolds_fallbacks": (("speed", "film"), [[0, 5], [0, 7]]),
+        },
+        coords={"speed_rad_s": ("speed", speeds), "film": ["CB inner", "CB outer"]},
+    )
+    assert _transient_notes(ds) == [
+        "  240 krpm: film failure (Reynolds film solve did not converge: CB outer)",
+        "  Swift-Stieber film where the JFO film has no solution, evaluations: CB outer 12",
+    ]
+    assert _transient_notes(ds.drop_vars("reynolds_fallbacks").isel(speed=[0])) == []

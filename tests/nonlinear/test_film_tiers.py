@@ -10,19 +10,28 @@ rejected step leaves no trace in a Reynolds film's state.
 
 import dataclasses
 import json
+import math
 
 import numpy as np
 import pytest
 
-from turborotor.bearing.film import FilmGeometry, FilmKernel
+from turborotor.bearing.film import FilmGeometry, FilmKernel, Groove
 from turborotor.bearing.film.force_table_build import build_force_table
 from turborotor.model.cavitation import Cavitation
 from turborotor.model.grids import FilmGrid
 from turborotor.nonlinear import Method, integrate, state_matrix, static_equilibrium
 from turborotor.nonlinear.equations import derivative
-from turborotor.nonlinear.films import FilmTier, commit_films
+from turborotor.nonlinear.films import (
+    FilmTier,
+    commit_films,
+    film_loads,
+    start_films,
+    tier_data,
+)
 from turborotor.nonlinear.integrate import rosenbrock
 from turborotor.nonlinear.integrate.base import make_work
+from turborotor.nonlinear.system import FilmElement
+from turborotor.units import rpm_to_rad_s
 
 from .conftest import FILM, _rotor_on_short_bearings
 
@@ -30,6 +39,7 @@ from .conftest import FILM, _rotor_on_short_bearings
 #: with the linearisation of the same discrete film, so the grid does not enter
 GRID = FilmGrid(48, 8)
 SPEED = 800.0  # rad/s
+_REYNOLDS = FilmTier.REYNOLDS.value
 
 
 def _film_inputs(speed):
@@ -180,9 +190,27 @@ def test_rejected_steps_in_a_run_leave_the_state_of_the_last_accepted_point(reyn
         kin[k] = np.r_[d @ w.y[:4], d @ w.y[4:8]]
         kernel = _kernel(SPEED)
         kernel.start(kin[k, :2], kin[k, 2:])
-        ref = kernel.state
         got = s.film_data.committed[int(s.film_data.slot[k])]
+        ref = kernel.state[:, : got.shape[1]]  # the film is solved on its axial half
         assert np.abs(got - ref).max() < 1e-5 * np.abs(ref).max()
+
+
+def test_a_symmetric_reynolds_film_is_solved_on_its_axial_half():
+    system = _tiered(SPEED, FilmTier.REYNOLDS)
+    s = system.arrays()
+    data = s.film_data
+    assert list(data.weight) == [2.0, 2.0]
+    assert [u.shape for u in data.committed] == [(GRID.n_theta, GRID.n_z // 2)] * 2
+    c = FILM["clearance"]
+    e, v = np.array([0.5 * c, -0.2 * c]), np.array([0.05, 0.1]) * c * SPEED
+    system.start_films(s, np.zeros(system.n_state))
+    out, jac = np.empty(4), np.empty((4, 6))
+    assert film_loads(_REYNOLDS, np.zeros(4), data, 0, *e, *v, 0.0, 0.0, out, jac, True) == 0
+    # the whole film solved on the same grid: loads and K, C agree to the Newton
+    # tolerance of the two solves (1e-8 of the scaled residual; 1e-6 of each scale)
+    loads, K, C = _kernel(SPEED).force(e, v, coefficients=True)
+    for got, ref in ((out, loads), (-jac[:2, :2], K), (-jac[:2, 2:4], C)):
+        assert np.allclose(got, ref, rtol=0, atol=1e-6 * np.abs(ref).max())
 
 
 def _plain_table(l_over_d, grid):
@@ -246,3 +274,39 @@ def test_table_tier_equilibrium_approaches_the_short_bearing_limit():
     print(f"|eps - 0.5| at L/D 1/4, 1/8: {gaps}")
     assert gaps[1] < 0.5 * gaps[0]
     assert gaps[1] < 0.005
+
+
+def test_a_jfo_reynolds_film_without_solution_takes_the_swift_stieber_film():
+    """Case B's CB outer film at 240 krpm (equivalent spin 0.01 Omega) at a state where
+    the JFO Newton solve from the film without squeeze fails (eps 0.89, a squeeze
+    velocity of 0.22 c Omega; its line search stalls at a residual of 1e-4 after 44
+    steps): the tier solves the Swift-Stieber film there (it converges in 7 steps),
+    counts it, and gives that film's loads."""
+    omega = rpm_to_rad_s(240e3)
+    length, c = 5e-3, 35.159e-6
+    # the 140 deg half-moon casing groove centred at 270 deg over the middle half, 3 bar
+    groove = Groove(
+        theta_start=math.radians(200.0), theta_end=math.radians(340.0),
+        z_start=0.25 * length, z_end=0.75 * length, pressure=3e5,
+    )  # fmt: skip
+    geometry = FilmGeometry(radius=5.46e-3, length=length, clearance=c, grooves=(groove,))
+    inputs = {"viscosity": 5.7e-3, "omega_journal": 0.01 * omega, "grid": FilmGrid(72, 16)}
+    element = FilmElement(
+        inner_map=np.eye(2), radius=geometry.radius, length=length, clearance=c,
+        viscosity=inputs["viscosity"], tier=FilmTier.REYNOLDS, inner_speed_ratio=0.01,
+        kernel=FilmKernel(geometry, **inputs, velocity_scale=c * omega),
+    )  # fmt: skip
+    data = tier_data([element])
+    state = np.array([7.4786e-6, -30.369e-6, -0.18342, 0.05517])
+    # committed: the JFO film at the same position without squeeze (it solves there)
+    start_films([element], data, np.r_[state[:2], 0.0, 0.0][None])
+    out, jac = np.empty(4), np.empty((4, 6))
+    status = film_loads(_REYNOLDS, np.zeros(4), data, 0, *state, 0.0, 0.0, out, jac, False)
+    assert status == 0
+    assert data.fallback_calls[0] == 1
+    ss = Cavitation.SWIFT_STIEBER
+    other = FilmKernel(geometry, **inputs, velocity_scale=c * omega, cavitation=ss)
+    other.start(state[:2], state[2:])
+    ref = other.force(state[:2], state[2:])
+    # both solves meet the Newton tolerance (1e-8 of the scaled residual)
+    assert np.allclose(out, ref, rtol=0, atol=1e-6 * np.abs(ref).max())

@@ -255,7 +255,27 @@ def _transient(result: StageResult) -> list[str]:
             for s, krpm in enumerate(_krpm(ds["speed_rad_s"].values))
         ),
         f"  total wall time {float(ds['wall_time'].sum()):.1f} s (summed over speeds)",
+        *_transient_notes(ds),
     ]
+
+
+def _transient_notes(ds) -> list[str]:
+    """Why each failed speed stopped; where Reynolds films took the Swift-Stieber film."""
+    krpm = _krpm(ds["speed_rad_s"].values)
+    lines = [
+        f"  {krpm[s]:.0f} krpm: {ds['integrator_status'].values[s]}"
+        for s in np.flatnonzero(ds["integrator_ok"].values == 0)
+    ]
+    if "reynolds_fallbacks" in ds and int(ds["reynolds_fallbacks"].sum()):
+        per_film = ds["reynolds_fallbacks"].sum("speed")
+        films = ", ".join(
+            f"{name} {int(n)}" for name, n in zip(ds["film"].values, per_film.values, strict=True)
+            if n
+        )  # fmt: skip
+        lines.append(
+            "  Swift-Stieber film where the JFO film has no solution, evaluations: " + films
+        )
+    return lines
 
 
 def _spectra(result: StageResult) -> list[str]:

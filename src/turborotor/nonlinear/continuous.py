@@ -212,6 +212,7 @@ def _one_chunk(model, thd, settings, index, bounds, y0, cache=None) -> xr.Datase
         atol=_atol(tm, settings, ramp.speed(t1)),
         method=_METHODS[settings.method],
         jacobian_age=jacobian_age(system),
+        film_names=tuple(tm.film_names),
     )
     last = index == len(bounds) - 2
     y = r["y"].values

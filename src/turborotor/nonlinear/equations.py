@@ -67,8 +67,12 @@ def _evaluate_films(s, shaft, y, want_jac):
         st = film_loads(
             tier[f], params[f], data, f, ex, ey, vx, vy, wj, wb, loads[f], jac[f], want_jac
         )
-        if st != 0 and status == 0:
-            status = st
+        if st != 0:
+            data.failures[f, st] += 1
+            data.last_failure[0] = f
+            data.last_failure[1] = st
+            if status == 0:
+                status = st
     return status
 
 

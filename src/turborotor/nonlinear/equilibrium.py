@@ -2,7 +2,12 @@
 
 :func:`static_equilibrium` solves ``K q - f_0 - sum_f D_f^T F_f(D_f q + d_f, 0) = 0``
 (imbalance off, velocities zero) by Newton's method with the analytic Jacobian of
-the compiled equations, each step shortened so no film leaves its clearance; the
+the compiled equations, each step halved until every film stays inside its
+clearance and the residual's 2-norm falls (Armijo's rule): from the short-bearing
+estimate, the finite-length films' residual is hundreds of times the static load,
+and full steps there run away (measured on Case B at 60 krpm, Reynolds films: the
+residual grew from 570 to 1e5 times the load in 30 plain steps; with the rule it
+converges in 32); the
 linearised free motion about a state is ``y' = A (y - y*)`` with
 :func:`state_matrix`, whose eigenvalues are the damped eigenvalues of the linear
 analysis with the films' stiffness and damping at that state.
@@ -83,12 +88,24 @@ def static_equilibrium(
             return y[:n].copy()
         jacobian(0.0, y, s, jz)
         dq = np.linalg.solve(jz[:n, :n], -residual)
+        norm = np.linalg.norm(residual)
         y_try = y.copy()
-        for _ in range(60):
-            y_try[:n] = y[:n] + dq
-            if derivative(0.0, y_try, s, f) == 0:
+        share = 1.0
+        while True:
+            y_try[:n] = y[:n] + share * dq
+            inside = derivative(0.0, y_try, s, f) == 0
+            if inside and np.linalg.norm(f[n : 2 * n]) <= (1.0 - 1e-4 * share) * norm:
                 commit_films(s.film_data)  # the next Reynolds solves start here
                 break
-            dq *= 0.5
+            share *= 0.5
+            if share < _SMALLEST_STEP:
+                raise EquilibriumError(
+                    f"the search stalls at a residual of {norm / scale:.3g} times the static "
+                    "load: no shortened Newton step lowers it"
+                )
         y = y_try
     raise EquilibriumError(f"no static equilibrium within {max_iter} Newton steps")
+
+
+#: shortest share of a Newton step the search tries before it gives up
+_SMALLEST_STEP = 2.0**-60

@@ -39,6 +39,30 @@ failed step leaves no trace: each evaluation is a function of the state it is
 given and of the committed film states only. Tiers ``SHORT_BEARING`` and
 ``FORCE_TABLE`` have no state.
 
+Two rules make the Reynolds tier affordable and keep it running:
+
+- A film symmetric about its mid-plane (every film of the run-up's tiers: uniform
+  condition, supply at the middle, equal end pressures) is solved on its axial
+  half (:func:`~turborotor.bearing.film.symmetry.axial_half`), loads and
+  coefficients doubled: the same discrete solution to round-off, each solve about
+  a quarter of the cost (factorisations of ``n_z / 2``-wide blocks).
+- Where the JFO film has no solution (a cavitated cell that the squeeze closes
+  faster than the Couette flow fills, met by the outer film of a pinned ring,
+  which turns at about 0.01 of the shaft speed:
+  :func:`~turborotor.bearing.film.force_table_build.build_force_table` documents
+  the state), its Newton solve fails (its line search finds no descent, or its
+  iteration limit is reached), and the Swift-Stieber film (``p >= p_cav``, no
+  content) is solved there instead, from the same committed state, as the force
+  table holds that film's loads at such nodes; ``FilmTierData.fallback_calls``
+  counts them per film (the run-up reports them). Only where that also fails does
+  the evaluation fail. The JFO solve is not cut short: on Case B at 60 krpm (0.02 s
+  from the equilibrium) 15 evaluations of the outer films fell back and the run
+  took 1,429 steps (41 rejected); giving up after 10 or 3 damped Newton steps made
+  1,138 or 5,109 fallbacks, also in the inner films, whose JFO solutions exist,
+  and 2,033 or 3,720 steps (226 or 676 rejected: the switches between the two
+  films' forces are what the error control rejects), for the same total motion
+  and SSV amplitude within 0.1 %.
+
 Status: 0 valid; ``OUTSIDE_CLEARANCE`` (2); ``UNSUPPORTED_TIER`` (3);
 ``NOT_CONVERGED`` (4, the Reynolds Newton solve failed); ``INVALID_STATE`` (5,
 non-finite kinematics given to a table; the other tiers report them as outside
@@ -71,10 +95,14 @@ from turborotor.bearing.film.force_table import OK as _TABLE_OK
 from turborotor.bearing.film.force_table import TableData, table_force
 from turborotor.bearing.film.reynolds import make_work
 from turborotor.bearing.film.short_bearing import short_bearing_loads
+from turborotor.bearing.film.symmetry import axial_half
+from turborotor.model.cavitation import Cavitation
 
 __all__ = [
+    "FAILURE_REASONS",
     "INVALID_STATE",
     "NOT_CONVERGED",
+    "N_STATUS",
     "OUTSIDE_CLEARANCE",
     "UNSUPPORTED_TIER",
     "FilmTier",
@@ -87,6 +115,16 @@ __all__ = [
 
 #: statuses of :func:`film_loads` (0: valid)
 OUTSIDE_CLEARANCE, UNSUPPORTED_TIER, NOT_CONVERGED, INVALID_STATE = 2, 3, 4, 5
+#: number of status codes (the columns of ``FilmTierData.failures``)
+N_STATUS = 6
+
+#: what each failure status means, for reports
+FAILURE_REASONS = {
+    OUTSIDE_CLEARANCE: "journal outside the clearance",
+    UNSUPPORTED_TIER: "film tier not supported",
+    NOT_CONVERGED: "Reynolds film solve did not converge",
+    INVALID_STATE: "non-finite film state",
+}
 
 
 class FilmTier(enum.Enum):
@@ -106,20 +144,28 @@ class FilmTierData(NamedTuple):
     """The compiled data of the finite-length tiers of ``m`` films.
 
     ``slot[f]`` indexes ``tables`` (tier ``FORCE_TABLE``) or ``problems``, ``works``,
-    ``committed``, ``trial``, ``tol``, ``max_iter`` (tier ``REYNOLDS``); -1 for a
-    short-bearing film.
+    ``committed``, ``trial``, ``tol``, ``weight``, ``max_iter`` (tier ``REYNOLDS``); -1
+    for a short-bearing film. A Reynolds film that is symmetric about its mid-plane is
+    solved on its axial half (:func:`~turborotor.bearing.film.symmetry.axial_half`),
+    its loads and coefficients doubled (``weight`` 2).
     """
 
     slot: np.ndarray  # (m,) int64
     tables: List  # ListType[TableData]
     problems: List | None  # ListType[FilmProblem]; None without a Reynolds film
+    fallbacks: List | None  # ListType[FilmProblem]: the Swift-Stieber twin of a JFO film
+    has_fallback: np.ndarray  # (k,) bool: a JFO film (its twin is solved where it fails)
     works: List  # ListType[FilmWork]: scratch of every Newton solve
     committed: List  # ListType[(n_theta, n_z)] state at the last accepted point
     trial: List  # ListType[(n_theta, n_z)] state of the last evaluation
     tol: np.ndarray  # (k,) Newton tolerance of each Reynolds film
+    weight: np.ndarray  # (k,) loads of the film per loads of its problem (2: an axial half)
     max_iter: np.ndarray  # (k,) int64
     extrapolated: np.ndarray  # (m,) int64 table evaluations beyond the nodes
     newton_steps: np.ndarray  # (m,) int64 Newton steps of the Reynolds evaluations
+    fallback_calls: np.ndarray  # (m,) int64 evaluations that took the Swift-Stieber twin
+    failures: np.ndarray  # (m, N_STATUS) int64 failed evaluations of each film by status
+    last_failure: np.ndarray  # (2,) int64 film and status of the last failure (-1: none)
     table_jac: np.ndarray  # (2, 4) scratch
     k_scratch: np.ndarray  # (2, 2) scratch: -dF/de
     c_scratch: np.ndarray  # (2, 2) scratch: -dF/dv
@@ -148,7 +194,6 @@ def _types():
     """numba types of a table, a film problem, its work arrays and a state."""
     from turborotor.bearing.film.geometry import FilmGeometry
     from turborotor.bearing.film.kernel import FilmKernel
-    from turborotor.model.cavitation import Cavitation
     from turborotor.model.grids import FilmGrid
 
     table = TableData(np.zeros((1, 1, 1, 1, 4)), *([0.0] * (len(TableData._fields) - 1)))
@@ -169,18 +214,22 @@ def tier_data(films) -> FilmTierData:
     """Fresh compiled tier data of ``films`` (:class:`~.system.FilmElement`).
 
     A ``FORCE_TABLE`` film contributes ``film.table.data``; a ``REYNOLDS`` film its
-    kernel's problem, new work arrays, and its kernel's state as the committed and
-    the trial state (:func:`start_films` sets them at a start state).
+    kernel's problem (its axial half where the film is symmetric about its mid-plane:
+    the same solution at an eighth of the factorisation's cost), new work arrays, and
+    its kernel's state as the committed and the trial state (:func:`start_films` sets
+    them at a start state).
     """
     t_table, t_problem, t_work, t_state = _types()
     m = len(films)
     slot = np.full(m, -1, dtype=np.int64)
     tables = List.empty_list(t_table)
     problems = List.empty_list(t_problem)
+    fallbacks = List.empty_list(t_problem)
+    has_fallback = []
     works = List.empty_list(t_work)
     committed = List.empty_list(t_state)
     trial = List.empty_list(t_state)
-    tol, max_iter = [], []
+    tol, weight, max_iter = [], [], []
     for f, film in enumerate(films):
         if film.tier is FilmTier.FORCE_TABLE:
             slot[f] = len(tables)
@@ -188,23 +237,39 @@ def tier_data(films) -> FilmTierData:
         elif film.tier is FilmTier.REYNOLDS:
             kernel = film.kernel
             slot[f] = len(problems)
-            problems.append(_normalised(kernel.problem))
-            works.append(make_work(*kernel.grid.shape))
-            committed.append(np.ascontiguousarray(kernel.state, dtype=float).copy())
-            trial.append(np.ascontiguousarray(kernel.state, dtype=float).copy())
+            problem = _normalised(kernel.problem)
+            half = axial_half(problem)
+            n_z = kernel.grid.n_z if half is None else kernel.grid.n_z // 2
+            problem = problem if half is None else _normalised(half)
+            problems.append(problem)
+            jfo = problem.model == Cavitation.JFO.value
+            twin = problem._replace(model=Cavitation.SWIFT_STIEBER.value) if jfo else problem
+            fallbacks.append(twin)
+            has_fallback.append(jfo)
+            works.append(make_work(kernel.grid.n_theta, n_z))
+            state = np.ascontiguousarray(kernel.state[:, :n_z], dtype=float)
+            committed.append(state.copy())
+            trial.append(state.copy())
             tol.append(kernel.tol)
+            weight.append(1.0 if half is None else 2.0)
             max_iter.append(kernel.max_iter)
     return FilmTierData(
         slot=slot,
         tables=tables,
         problems=problems if len(problems) else None,
+        fallbacks=fallbacks if len(problems) else None,
+        has_fallback=np.array(has_fallback, dtype=np.bool_),
         works=works,
         committed=committed,
         trial=trial,
         tol=np.array(tol, dtype=float),
+        weight=np.array(weight, dtype=float),
         max_iter=np.array(max_iter, dtype=np.int64),
         extrapolated=np.zeros(m, dtype=np.int64),
         newton_steps=np.zeros(m, dtype=np.int64),
+        fallback_calls=np.zeros(m, dtype=np.int64),
+        failures=np.zeros((m, N_STATUS), dtype=np.int64),
+        last_failure=np.full(2, -1, dtype=np.int64),
         table_jac=np.zeros((2, 4)),
         k_scratch=np.zeros((2, 2)),
         c_scratch=np.zeros((2, 2)),
@@ -228,8 +293,9 @@ def start_films(films, data: FilmTierData, kinematics: np.ndarray) -> None:
         except (ValueError, RuntimeError):
             continue
         k = int(data.slot[f])
-        data.committed[k][:, :] = film.kernel.state
-        data.trial[k][:, :] = film.kernel.state
+        n_z = data.committed[k].shape[1]  # the axial half's, where the film is solved on it
+        data.committed[k][:, :] = film.kernel.state[:, :n_z]
+        data.trial[k][:, :] = film.kernel.state[:, :n_z]
 
 
 @nb.njit(cache=True, nogil=True)
@@ -265,21 +331,36 @@ def _reynolds_loads(data, f, ex, ey, vx, vy, out, jac, want_jac):
     u = data.trial[k]
     u[:, :] = data.committed[k]
     K, C = data.k_scratch, data.c_scratch
+    work = data.works[k]
     st, steps, _ = film_force(
-        data.problems[k], data.works[k], u, ex, ey, vx, vy, data.tol[k], data.max_iter[k], 1,
+        data.problems[k], work, u, ex, ey, vx, vy, data.tol[k], data.max_iter[k], 1,
         out, K, C, want_jac,
     )  # fmt: skip
     data.newton_steps[f] += steps
+    if st == _FILM_NOT_CONVERGED and data.has_fallback[k]:
+        # no JFO film at this state (module notes): the Swift-Stieber film
+        u[:, :] = data.committed[k]
+        work.flags[0] = 0  # the factorisation in hand is the JFO film's
+        st, steps, _ = film_force(
+            data.fallbacks[k], work, u, ex, ey, vx, vy, data.tol[k], data.max_iter[k], 1,
+            out, K, C, want_jac,
+        )  # fmt: skip
+        work.flags[0] = 0
+        data.newton_steps[f] += steps
+        data.fallback_calls[f] += 1
     if st == _FILM_OUTSIDE:
         return OUTSIDE_CLEARANCE
     if st == _FILM_NOT_CONVERGED:
         return NOT_CONVERGED
+    w = data.weight[k]
+    for r in range(4):
+        out[r] *= w
     if want_jac:
         jac[:, :] = 0.0
         for r in range(2):
             for c in range(2):
-                jac[r, c] = -K[r, c]
-                jac[r, 2 + c] = -C[r, c]
+                jac[r, c] = -w * K[r, c]
+                jac[r, 2 + c] = -w * C[r, c]
     return 0
 
 

@@ -211,6 +211,7 @@ def _one_speed(job: _Job) -> xr.Dataset:
         atol=_atol(tm, s),
         method=_METHODS[s.method],
         jacobian_age=JACOBIAN_AGE,
+        film_names=tuple(tm.film_names),
     )
     keep = s.samples_kept
     y = r["y"].values[-keep:]
@@ -231,10 +232,15 @@ def _film_tier(job: _Job, tm: TransientModel) -> TransientModel:
 
 
 def _tier_statistics(part: xr.Dataset, stats: dict) -> xr.Dataset:
-    """Per film: table evaluations beyond the nodes, Newton steps of Reynolds films."""
+    """Per film: table evaluations beyond the nodes, Newton steps of Reynolds films,
+    failed evaluations (outside the clearance, Newton not converged), Reynolds
+    evaluations that took the Swift-Stieber film."""
     for name, key in (
         ("table_extrapolated", "film_extrapolated"),
         ("reynolds_newton_steps", "film_newton_steps"),
+        ("film_outside_clearance", "film_outside_clearance"),
+        ("film_not_converged", "film_not_converged"),
+        ("reynolds_fallbacks", "film_fallbacks"),
     ):
         part[name] = (("speed", "film"), np.array([stats[key]], dtype=np.int64), {"units": "1"})
     return part

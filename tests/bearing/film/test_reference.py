@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from turborotor.bearing.film import Cavitation, FilmGeometry, FilmGrid, Groove
-from turborotor.bearing.film.blocksolve import factor_cyclic, solve_cyclic
+from turborotor.bearing.film.blocksolve import SMALL_BLOCK, factor_cyclic, solve_cyclic
 from turborotor.bearing.film.force import film_force
 from turborotor.bearing.film.numpy_reference import reference_residual, reference_solve
 from turborotor.bearing.film.problem import build_problem
@@ -115,7 +115,10 @@ def _block_solve(A, Bd, Bl, Bu, C, d):
     return x
 
 
-@pytest.mark.parametrize(("n", "m"), [(3, 1), (4, 3), (17, 5)])
+# blocks of up to SMALL_BLOCK rows are factored by compiled loops, wider ones by LAPACK
+@pytest.mark.parametrize(
+    ("n", "m"), [(3, 1), (4, 3), (17, 5), (9, SMALL_BLOCK), (9, SMALL_BLOCK + 4)]
+)
 def test_block_cyclic_solver_matches_dense(n, m):
     rng = np.random.default_rng(n * m)
     A, C, Bl, Bu = (-rng.random((n, m)) for _ in range(4))
@@ -128,10 +131,11 @@ def test_block_cyclic_solver_matches_dense(n, m):
     assert math.isfinite(float(x.sum()))
 
 
-def test_block_cyclic_solver_pivots():
+@pytest.mark.parametrize("m", [5, SMALL_BLOCK + 4])
+def test_block_cyclic_solver_pivots(m):
     # zero leading diagonal entries: the block inverses need row exchanges
     rng = np.random.default_rng(7)
-    n, m = 6, 5
+    n = 6
     A, C = (-0.1 * rng.random((n, m)) for _ in range(2))
     Bl, Bu = (3.0 + rng.random((n, m)) for _ in range(2))
     Bd = rng.random((n, m))

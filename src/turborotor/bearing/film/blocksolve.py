@@ -24,9 +24,12 @@ right-hand side, so a factorisation serves the Newton step and the four
 perturbation solves of the force coefficients alike. No pivoting across blocks is
 done: the film Jacobian is an M-matrix in the full film and close to one elsewhere
 (the dense block inverses use partial pivoting). The dense block inverses and
-products are LAPACK/BLAS calls (``getrf``/``getri``, ``gemm``): at ``n_z`` = 28 they
-factor a 180-column film in 0.7 times the time of plain compiled loops (about 1.1
-times at ``n_z`` <= 16).
+products of blocks wider than :data:`SMALL_BLOCK` are LAPACK/BLAS calls
+(``getrf``/``getri``, ``gemm``): at ``n_z`` = 28 they factor a 180-column film in 0.7
+times the time of plain compiled loops, at 16 in 0.7 times too. Narrower blocks use
+compiled loops (Gauss-Jordan with partial pivoting, plain products), which the
+call overheads of the library routines outweigh: 0.64 times their time at 72 x 8
+(the axial half of a 72 x 16 film, :mod:`.symmetry`).
 
 References
 ----------
@@ -39,7 +42,10 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-__all__ = ["factor_cyclic", "solve_cyclic"]
+__all__ = ["SMALL_BLOCK", "factor_cyclic", "solve_cyclic"]
+
+#: widest block (``n_z``) factored with compiled loops rather than LAPACK/BLAS calls
+SMALL_BLOCK = 8
 
 
 @nb.njit(cache=True, error_model="numpy", nogil=True)
@@ -66,6 +72,7 @@ def factor_cyclic(A, Bd, Bl, Bu, C, Minv, G, Sinv):
     n, m = A.shape
     M = np.empty((m, m))
     rhs = np.empty((m, m))
+    small = m <= SMALL_BLOCK
     for j in range(n - 1):
         _tridiag_block(Bd[j], Bl[j], Bu[j], M)
         if j > 0:
@@ -73,7 +80,10 @@ def factor_cyclic(A, Bd, Bl, Bu, C, Minv, G, Sinv):
             for r in range(m):
                 for s in range(m):
                     M[r, s] -= A[j, r] * Minv[j - 1, r, s] * C[j - 1, s]
-        Minv[j] = np.linalg.inv(M)
+        if small:
+            _invert(M, Minv[j])
+        else:
+            Minv[j] = np.linalg.inv(M)
         # right side of the border coupling F_j (stored in G[j] until the backward sweep)
         if j == 0:
             rhs[:] = 0.0
@@ -86,19 +96,28 @@ def factor_cyclic(A, Bd, Bl, Bu, C, Minv, G, Sinv):
         if j == n - 2:
             for r in range(m):
                 rhs[r, r] += C[j, r]
-        G[j] = Minv[j] @ rhs
+        if small:
+            _product(Minv[j], rhs, G[j], False)
+        else:
+            G[j] = Minv[j] @ rhs
     # backward sweep: G_j = F_j - E_j G_{j+1}
     for j in range(n - 3, -1, -1):
         for r in range(m):
             for s in range(m):
                 rhs[r, s] = C[j, r] * G[j + 1, r, s]
-        G[j] -= Minv[j] @ rhs
+        if small:
+            _product(Minv[j], rhs, G[j], True)
+        else:
+            G[j] -= Minv[j] @ rhs
     # border: S = B_{n-1} - A_{n-1} G_{n-2} - C_{n-1} G_0
     _tridiag_block(Bd[n - 1], Bl[n - 1], Bu[n - 1], M)
     for r in range(m):
         for s in range(m):
             M[r, s] -= A[n - 1, r] * G[n - 2, r, s] + C[n - 1, r] * G[0, r, s]
-    Sinv[:] = np.linalg.inv(M)
+    if small:
+        _invert(M, Sinv)
+    else:
+        Sinv[:] = np.linalg.inv(M)
 
 
 @nb.njit(cache=True, error_model="numpy", nogil=True)
@@ -133,6 +152,49 @@ def solve_cyclic(A, C, Minv, G, Sinv, d, x):
     _matvec(Sinv, work, x[n - 1], False)
     for j in range(n - 1):
         _matvec(G[j], x[n - 1], x[j], True)
+
+
+@nb.njit(cache=True, error_model="numpy", nogil=True)
+def _invert(M, out):
+    """``out = M^-1`` by Gauss-Jordan elimination with partial pivoting (``M`` is
+    overwritten)."""
+    m = M.shape[0]
+    for r in range(m):
+        for s in range(m):
+            out[r, s] = 0.0
+        out[r, r] = 1.0
+    for c in range(m):
+        p = c
+        for r in range(c + 1, m):
+            if abs(M[r, c]) > abs(M[p, c]):
+                p = r
+        if p != c:
+            for s in range(m):
+                M[c, s], M[p, s] = M[p, s], M[c, s]
+                out[c, s], out[p, s] = out[p, s], out[c, s]
+        d = 1.0 / M[c, c]
+        for s in range(m):
+            M[c, s] *= d
+            out[c, s] *= d
+        for r in range(m):
+            f = M[r, c]
+            if r == c or f == 0.0:
+                continue
+            for s in range(m):
+                M[r, s] -= f * M[c, s]
+                out[r, s] -= f * out[c, s]
+
+
+@nb.njit(cache=True, error_model="numpy", nogil=True)
+def _product(a, b, out, subtract):
+    """``out = a b`` or ``out -= a b`` (square blocks)."""
+    m = a.shape[0]
+    for r in range(m):
+        for s in range(m):
+            acc = 0.0
+            for q in range(m):
+                acc += a[r, q] * b[q, s]
+            out[r, s] = out[r, s] - acc if subtract else acc
 
 
 @nb.njit(cache=True, error_model="numpy", nogil=True)

@@ -18,7 +18,9 @@ are the same states seen from ``phi + pi``,
 those at ``sigma < 0`` mirror ``sigma > 0``. A film that is invariant under a turn of
 ``2 pi / N`` (equal, equally spaced grooves with uniform clearance and viscosity)
 is solved over one sector only, and the rest of the table follows by turning
-positions, velocities and forces.
+positions, velocities and forces. A film symmetric about its mid-plane is swept on
+its axial half (:func:`~.symmetry.axial_half`, the same solution, each solve about
+a quarter of the cost); the rescues solve the whole film.
 
 The coefficients of the tensor cubic B-spline are found axis by axis: along each
 non-periodic axis of ``n`` nodes the ``n + 2`` coefficients interpolate the ``n``
@@ -59,7 +61,8 @@ from turborotor.bearing.film.force_table import (
 from turborotor.bearing.film.geometry import FilmGeometry
 from turborotor.bearing.film.kernel import FilmKernel
 from turborotor.bearing.film.problem import check_viscosity
-from turborotor.bearing.film.reynolds import HALF_SOMMERFELD
+from turborotor.bearing.film.reynolds import HALF_SOMMERFELD, make_work
+from turborotor.bearing.film.symmetry import axial_half
 from turborotor.model.cavitation import Cavitation
 from turborotor.model.grids import FilmGrid
 
@@ -294,11 +297,9 @@ def _solve_nodes(kernel: FilmKernel, alternates, states, anchors):
     start, rescued, fallbacks = 0, 0, []
     kernel.start(states[0, :2], states[0, 2:])
     still = functools.partial(alternates, kernel.cavitation, 0.0)
+    sweep = _Sweep(kernel)
     while start < n:
-        stop, status = _sweep(
-            kernel.problem, kernel.work, kernel.state, states, loads, start, n,
-            kernel.tol, kernel.max_iter, _PATIENCE,
-        )  # fmt: skip
+        stop, status = sweep(states, loads, start)
         if stop == n:
             break
         rescued += 1
@@ -314,6 +315,41 @@ def _solve_nodes(kernel: FilmKernel, alternates, states, anchors):
             fallbacks.append(stop)
         start = stop + 1
     return loads, rescued, fallbacks
+
+
+class _Sweep:
+    """The warm-started sweep of :func:`_solve_nodes`, on the film's axial half where
+    the film is symmetric about its mid-plane (:mod:`.symmetry`: the same solution at
+    about a quarter of the cost), its loads doubled.
+
+    Rescues solve the whole film (``kernel``); a sweep starts from the kernel's state
+    and leaves its own there (the half mirrored).
+    """
+
+    def __init__(self, kernel: FilmKernel) -> None:
+        self.kernel = kernel
+        self.half = axial_half(kernel.problem)
+        if self.half is not None:
+            n_theta, n_z = kernel.grid.shape
+            self.work = make_work(n_theta, n_z // 2)
+            self.state = np.empty((n_theta, n_z // 2))
+
+    def __call__(self, states: np.ndarray, loads: np.ndarray, start: int) -> tuple[int, int]:
+        k, n = self.kernel, states.shape[0]
+        if self.half is None:
+            return _sweep(
+                k.problem, k.work, k.state, states, loads, start, n, k.tol, k.max_iter, _PATIENCE
+            )  # fmt: skip
+        m = self.state.shape[1]
+        self.state[:] = k.state[:, :m]
+        stop, status = _sweep(
+            self.half, self.work, self.state, states, loads, start, n, k.tol, k.max_iter,
+            _PATIENCE,
+        )  # fmt: skip
+        loads[start:stop] *= 2.0
+        k.state[:, :m] = self.state
+        k.state[:, m:] = self.state[:, ::-1]
+        return stop, status
 
 
 def _fallback(kernel: FilmKernel, alternates, state: np.ndarray, load: np.ndarray) -> bool:

@@ -14,13 +14,24 @@ import time
 import numpy as np
 import xarray as xr
 
+from turborotor.nonlinear.films import FAILURE_REASONS, NOT_CONVERGED, OUTSIDE_CLEARANCE
 from turborotor.nonlinear.integrate import dopri5, rosenbrock
-from turborotor.nonlinear.integrate.base import STAT_NAMES, SUCCESS, make_work
+from turborotor.nonlinear.integrate.base import FILM_FAILURE, STAT_NAMES, SUCCESS, make_work
 from turborotor.nonlinear.system import TransientSystem
 
 __all__ = ["Method", "integrate"]
 
-_STATUS = {0: "ok", 1: "max_steps reached", 2: "film failure (journal outside the clearance)"}
+_STATUS = {0: "ok", 1: "max_steps reached", 2: "film failure"}
+
+
+def _status(status: int, last_failure: np.ndarray, names) -> str:
+    """The run's status in words; a film failure names the film and why it failed."""
+    text = _STATUS.get(status, str(status))
+    if status == FILM_FAILURE and last_failure[0] >= 0:
+        f, code = int(last_failure[0]), int(last_failure[1])
+        film = names[f] if names is not None else f"film {f}"
+        text += f" ({FAILURE_REASONS.get(code, f'status {code}')}: {film})"
+    return text
 
 
 class Method(enum.Enum):
@@ -54,6 +65,7 @@ def integrate(
     h_max: float = np.inf,
     max_steps: int = 10_000_000,
     jacobian_age: int = 1,
+    film_names: tuple[str, ...] | None = None,
 ) -> xr.Dataset:
     """Integrate the transient from ``y0`` at ``t0`` to ``t1``, sampled at a fixed rate.
 
@@ -78,6 +90,8 @@ def integrate(
     jacobian_age : int
         Implicit methods: accepted steps one Jacobian and its factorisation may
         serve (1: fresh at every step); see :mod:`.rosenbrock`.
+    film_names : tuple of str, optional
+        Names of ``system.films`` for the status of a run that a film stopped.
 
     Returns
     -------
@@ -88,7 +102,11 @@ def integrate(
         (local error norms of the accepted steps, relative to the tolerance: <= 1),
         ``min_step``, ``max_step``, ``t_end``), ``status``, ``wall_time``; per film
         ``film_extrapolated`` (table evaluations beyond its nodes) and
-        ``film_newton_steps`` (Newton steps of a Reynolds film).
+        ``film_newton_steps`` (Newton steps of a Reynolds film),
+        ``film_outside_clearance`` and ``film_not_converged`` (failed evaluations:
+        each shortens the step, and where they stop the run, ``status`` names the
+        film and the reason), ``film_fallbacks`` (evaluations of a JFO Reynolds film
+        that took its Swift-Stieber twin, :mod:`~turborotor.nonlinear.films`).
     """
     if not (np.isfinite(t1) and t1 > t0):
         raise ValueError(f"t1 must be finite and after t0, got {t1!r}")
@@ -122,7 +140,7 @@ def integrate(
                  else float(v)) for k, v in record.items() if k != "status"}  # fmt: skip
     attrs.pop("sum_error")
     attrs["mean_error"] = record["sum_error"] / steps
-    attrs["status"] = _STATUS.get(int(status), str(status))
+    attrs["status"] = _status(int(status), s.film_data.last_failure, film_names)
     attrs["ok"] = int(status == SUCCESS)
     attrs["method"] = Method(method).value
     attrs["rtol"] = float(rtol)
@@ -131,6 +149,9 @@ def integrate(
     attrs["speed_rad_s"] = float(system.speed)
     attrs["film_extrapolated"] = s.film_data.extrapolated.tolist()
     attrs["film_newton_steps"] = s.film_data.newton_steps.tolist()
+    attrs["film_outside_clearance"] = s.film_data.failures[:, OUTSIDE_CLEARANCE].tolist()
+    attrs["film_not_converged"] = s.film_data.failures[:, NOT_CONVERGED].tolist()
+    attrs["film_fallbacks"] = s.film_data.fallback_calls.tolist()
     time_ = t0 + dt * np.arange(n_out)
     return xr.Dataset(
         {"y": (("time", "state"), samples, {"description": "state [q, dq/dt, omega_k]"})},
