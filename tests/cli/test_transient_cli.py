@@ -142,6 +142,6 @@ def test_the_summary_says_why_a_speed_failed_and_where_films_fell_back():
     )
     assert _transient_notes(ds) == [
         "  240 krpm: film failure (Reynolds film solve did not converge: CB outer)",
-        "  Swift-Stieber film where the JFO film has no solution, evaluations: CB outer 12",
+        "  Swift-Stieber film where the JFO film's solve failed, evaluations: CB outer 12",
     ]
     assert _transient_notes(ds.drop_vars("reynolds_fallbacks").isel(speed=[0])) == []

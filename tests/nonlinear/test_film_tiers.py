@@ -276,7 +276,7 @@ def test_table_tier_equilibrium_approaches_the_short_bearing_limit():
     assert gaps[1] < 0.005
 
 
-def test_a_jfo_reynolds_film_without_solution_takes_the_swift_stieber_film():
+def test_where_the_jfo_solve_fails_the_reynolds_tier_takes_the_swift_stieber_film():
     """Case B's CB outer film at 240 krpm (equivalent spin 0.01 Omega) at a state where
     the JFO Newton solve from the film without squeeze fails (eps 0.89, a squeeze
     velocity of 0.22 c Omega; its line search stalls at a residual of 1e-4 after 44

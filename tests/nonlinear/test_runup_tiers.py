@@ -53,12 +53,15 @@ def _copy_tables(source: Path, target: Path) -> None:
 
 @pytest.mark.slow
 @pytest.mark.xfail(
-    reason="measured with the earlier reduction (all boundary DOFs, rtol 3e-4): at 60 krpm "
-    "the table's SSV amplitude is 5.6 % and 7.2 % (x, y) below the Reynolds tier's and its "
-    "total motion -0.9 % and +3.7 %; at 240 krpm the Reynolds tier's run-up ended 'film "
-    "failure (journal outside the clearance)' after 2,756 steps (the outer films' static "
-    "eccentricity ratios 0.92 and 0.89), the table tier's ran through. With the present "
-    "reduction the Reynolds run-up at 240 krpm still does not finish (integrator_ok 0)",
+    reason="measured with the Reynolds films on their axial halves, the Swift-Stieber film "
+    "where their JFO solve fails, both tiers from the Newton equilibrium (compressor nose, "
+    "x / y): at 60 krpm the table's total motion is +1.3 % / -4.4 % and its SSV amplitude "
+    "+2.4 % / +0.4 % off the Reynolds tier's; at 240 krpm -18 % / -4.1 % and +5.7 % / "
+    "-1.4 %. At 60 krpm the outer films' tables were evaluated beyond their nodes 2,811 and "
+    "2,098 times (the Reynolds films sit at static eps 0.97 and 0.96 there); the Reynolds "
+    "tier took the Swift-Stieber film "
+    "in 3,602 and 1,373 evaluations of the outer films at 240 krpm "
+    "(docs/design/film-tiers.md)",
     strict=False,
 )
 def test_table_and_reynolds_tiers_agree_on_case_b(held_thd, tmp_path, request):
@@ -68,9 +71,10 @@ def test_table_and_reynolds_tiers_agree_on_case_b(held_thd, tmp_path, request):
     model = parse_model(text, path="tc_two_speeds.toml")
     thd = held_thd(model, [30e3, 240e3])
     kept = Path(request.config.cache.mkdir("force-tables"))
-    store = DirectoryStore(tmp_path / "store")
     spectra = {}
     for forces in (FilmForces.REYNOLDS, FilmForces.TABLE):
+        # a store per tier: a store refuses a run-up of other settings as stale
+        store = DirectoryStore(tmp_path / forces.value)
         if forces is FilmForces.TABLE:
             _copy_tables(kept, store.path)
         settings = dataclasses.replace(model.analysis.transient, forces=forces)

@@ -260,7 +260,7 @@ def _transient(result: StageResult) -> list[str]:
 
 
 def _transient_notes(ds) -> list[str]:
-    """Why each failed speed stopped; where Reynolds films took the Swift-Stieber film."""
+    """Why each failed speed stopped; how often Reynolds films took the Swift-Stieber film."""
     krpm = _krpm(ds["speed_rad_s"].values)
     lines = [
         f"  {krpm[s]:.0f} krpm: {ds['integrator_status'].values[s]}"
@@ -273,7 +273,7 @@ def _transient_notes(ds) -> list[str]:
             if n
         )  # fmt: skip
         lines.append(
-            "  Swift-Stieber film where the JFO film has no solution, evaluations: " + films
+            "  Swift-Stieber film where the JFO film's solve failed, evaluations: " + films
         )
     return lines
 

@@ -46,22 +46,26 @@ Two rules make the Reynolds tier affordable and keep it running:
   half (:func:`~turborotor.bearing.film.symmetry.axial_half`), loads and
   coefficients doubled: the same discrete solution to round-off, each solve about
   a quarter of the cost (factorisations of ``n_z / 2``-wide blocks).
-- Where the JFO film has no solution (a cavitated cell that the squeeze closes
-  faster than the Couette flow fills, met by the outer film of a pinned ring,
-  which turns at about 0.01 of the shaft speed:
-  :func:`~turborotor.bearing.film.force_table_build.build_force_table` documents
-  the state), its Newton solve fails (its line search finds no descent, or its
-  iteration limit is reached), and the Swift-Stieber film (``p >= p_cav``, no
-  content) is solved there instead, from the same committed state, as the force
-  table holds that film's loads at such nodes; ``FilmTierData.fallback_calls``
-  counts them per film (the run-up reports them). Only where that also fails does
-  the evaluation fail. The JFO solve is not cut short: on Case B at 60 krpm (0.02 s
-  from the equilibrium) 15 evaluations of the outer films fell back and the run
-  took 1,429 steps (41 rejected); giving up after 10 or 3 damped Newton steps made
-  1,138 or 5,109 fallbacks, also in the inner films, whose JFO solutions exist,
-  and 2,033 or 3,720 steps (226 or 676 rejected: the switches between the two
-  films' forces are what the error control rejects), for the same total motion
-  and SSV amplitude within 0.1 %.
+- Where the JFO film's Newton solve from the committed state fails (its line
+  search finds no descent, or its iteration limit is reached), the Swift-Stieber
+  film (``p >= p_cav``, no content) is solved there instead, from the same
+  committed state; ``FilmTierData.fallback_calls`` counts these per film (the
+  run-up reports them). Only where that also fails does the evaluation fail. The
+  outer film of a pinned ring (it turns at about 0.01 of the shaft speed and sits
+  near eps 0.96) meets such states as it whirls. At the one examined (Case B's CB
+  outer film at 240 krpm, eps 0.89, a squeeze velocity of 0.22 c Omega) a JFO
+  solution does exist: a solve from scratch reaches it, and so does a
+  continuation in 40 steps of the squeeze velocity, though not in 2 to 16; the
+  Swift-Stieber film's force there lies 0.08 % and 0.5 % (x, y) from it. So the
+  fallback replaces a JFO solution the warm start cannot reach by the nearby
+  Swift-Stieber one (the force table, which rescues such nodes by restarts and
+  continuation, holds the JFO loads). The JFO solve is not cut short: on Case B at
+  60 krpm (0.02 s from the equilibrium) 15 evaluations of the outer films fell
+  back and the run took 1,429 steps (41 rejected); giving up after 10 or 3 damped
+  Newton steps made 1,138 or 5,109 fallbacks, in the inner films too, and 2,033
+  or 3,720 steps (226 or 676 rejected: the switches between the two films' forces
+  are what the error control rejects), for the same total motion and SSV
+  amplitude within 0.1 %.
 
 Status: 0 valid; ``OUTSIDE_CLEARANCE`` (2); ``UNSUPPORTED_TIER`` (3);
 ``NOT_CONVERGED`` (4, the Reynolds Newton solve failed); ``INVALID_STATE`` (5,
@@ -154,7 +158,7 @@ class FilmTierData(NamedTuple):
     tables: List  # ListType[TableData]
     problems: List | None  # ListType[FilmProblem]; None without a Reynolds film
     fallbacks: List | None  # ListType[FilmProblem]: the Swift-Stieber twin of a JFO film
-    has_fallback: np.ndarray  # (k,) bool: a JFO film (its twin is solved where it fails)
+    has_fallback: np.ndarray  # (k,) bool: a JFO film (its twin solved where its solve fails)
     works: List  # ListType[FilmWork]: scratch of every Newton solve
     committed: List  # ListType[(n_theta, n_z)] state at the last accepted point
     trial: List  # ListType[(n_theta, n_z)] state of the last evaluation
@@ -338,7 +342,7 @@ def _reynolds_loads(data, f, ex, ey, vx, vy, out, jac, want_jac):
     )  # fmt: skip
     data.newton_steps[f] += steps
     if st == _FILM_NOT_CONVERGED and data.has_fallback[k]:
-        # no JFO film at this state (module notes): the Swift-Stieber film
+        # the JFO solve failed from the committed state (module notes): Swift-Stieber
         u[:, :] = data.committed[k]
         work.flags[0] = 0  # the factorisation in hand is the JFO film's
         st, steps, _ = film_force(
