@@ -127,7 +127,7 @@ def test_a_continuous_run_up_writes_its_history_spectrogram_and_a_table(
     assert "continuous run-up" in r.output
 
 
-def test_the_summary_says_why_a_speed_failed_and_where_films_fell_back():
+def test_the_summary_says_why_a_speed_failed_and_where_films_were_rescued_or_fell_back():
     speeds = np.array([6283.185307179586, 25132.741228718343])  # 60, 240 krpm
     ds = xr.Dataset(
         {
@@ -136,12 +136,15 @@ def test_the_summary_says_why_a_speed_failed_and_where_films_fell_back():
                 "speed",
                 ["ok", "film failure (Reynolds film solve did not converge: CB outer)"],
             ),
+            "reynolds_rescues": (("speed", "film"), [[2, 3], [0, 0]]),
             "reynolds_fallbacks": (("speed", "film"), [[0, 5], [0, 7]]),
         },
         coords={"speed_rad_s": ("speed", speeds), "film": ["CB inner", "CB outer"]},
     )
     assert _transient_notes(ds) == [
         "  240 krpm: film failure (Reynolds film solve did not converge: CB outer)",
+        "  JFO solve reached by continuation where it failed, evaluations: CB inner 2, CB outer 3",
         "  Swift-Stieber film where the JFO film's solve failed, evaluations: CB outer 12",
     ]
-    assert _transient_notes(ds.drop_vars("reynolds_fallbacks").isel(speed=[0])) == []
+    quiet = ds.drop_vars(["reynolds_rescues", "reynolds_fallbacks"]).isel(speed=[0])
+    assert _transient_notes(quiet) == []

@@ -276,12 +276,9 @@ def test_table_tier_equilibrium_approaches_the_short_bearing_limit():
     assert gaps[1] < 0.005
 
 
-def test_where_the_jfo_solve_fails_the_reynolds_tier_takes_the_swift_stieber_film():
-    """Case B's CB outer film at 240 krpm (equivalent spin 0.01 Omega) at a state where
-    the JFO Newton solve from the film without squeeze fails (eps 0.89, a squeeze
-    velocity of 0.22 c Omega; its line search stalls at a residual of 1e-4 after 44
-    steps): the tier solves the Swift-Stieber film there (it converges in 7 steps),
-    counts it, and gives that film's loads."""
+def _cb_outer_film_at_240_krpm(cavitation=Cavitation.JFO):
+    """Case B's CB outer film at 240 krpm (equivalent spin 0.01 Omega): its geometry
+    and a Reynolds film element on it; the velocity scale is ``c Omega``."""
     omega = rpm_to_rad_s(240e3)
     length, c = 5e-3, 35.159e-6
     # the 140 deg half-moon casing groove centred at 270 deg over the middle half, 3 bar
@@ -290,23 +287,57 @@ def test_where_the_jfo_solve_fails_the_reynolds_tier_takes_the_swift_stieber_fil
         z_start=0.25 * length, z_end=0.75 * length, pressure=3e5,
     )  # fmt: skip
     geometry = FilmGeometry(radius=5.46e-3, length=length, clearance=c, grooves=(groove,))
-    inputs = {"viscosity": 5.7e-3, "omega_journal": 0.01 * omega, "grid": FilmGrid(72, 16)}
-    element = FilmElement(
-        inner_map=np.eye(2), radius=geometry.radius, length=length, clearance=c,
-        viscosity=inputs["viscosity"], tier=FilmTier.REYNOLDS, inner_speed_ratio=0.01,
-        kernel=FilmKernel(geometry, **inputs, velocity_scale=c * omega),
+    kernel = FilmKernel(
+        geometry, viscosity=5.7e-3, omega_journal=0.01 * omega, grid=FilmGrid(72, 16),
+        velocity_scale=c * omega, cavitation=cavitation,
     )  # fmt: skip
+    return FilmElement(
+        inner_map=np.eye(2), radius=geometry.radius, length=length, clearance=c,
+        viscosity=5.7e-3, tier=FilmTier.REYNOLDS, inner_speed_ratio=0.01, kernel=kernel,
+    )  # fmt: skip
+
+
+def _reynolds_at(state):
+    """The CB outer film's Reynolds tier at ``state`` (e, v), committed at the same
+    position without squeeze (the JFO film solves there): status, loads, tier data."""
+    element = _cb_outer_film_at_240_krpm()
     data = tier_data([element])
-    state = np.array([7.4786e-6, -30.369e-6, -0.18342, 0.05517])
-    # committed: the JFO film at the same position without squeeze (it solves there)
     start_films([element], data, np.r_[state[:2], 0.0, 0.0][None])
     out, jac = np.empty(4), np.empty((4, 6))
     status = film_loads(_REYNOLDS, np.zeros(4), data, 0, *state, 0.0, 0.0, out, jac, False)
+    return status, out, data
+
+
+def _solved_from_scratch(state, cavitation):
+    kernel = _cb_outer_film_at_240_krpm(cavitation).kernel
+    kernel.start(state[:2], state[2:])
+    return kernel.force(state[:2], state[2:])
+
+
+def test_where_the_jfo_solve_fails_a_continuation_from_the_committed_state_rescues_it():
+    """The CB outer film at eps 0.89 with a squeeze velocity of 0.06 c Omega: the JFO
+    Newton solve from the film without squeeze fails, the same solve along 4 steps of
+    the kinematics from the committed ones converges; the tier gives the JFO loads
+    (those of a solve from scratch), counted as a rescue, not a fallback."""
+    state = np.array([-3.01676180e-06, -3.12224545e-05, 0.0489218780, 0.0195926730])
+    status, out, data = _reynolds_at(state)
     assert status == 0
-    assert data.fallback_calls[0] == 1
-    ss = Cavitation.SWIFT_STIEBER
-    other = FilmKernel(geometry, **inputs, velocity_scale=c * omega, cavitation=ss)
-    other.start(state[:2], state[2:])
-    ref = other.force(state[:2], state[2:])
+    assert (data.rescue_calls[0], data.fallback_calls[0]) == (1, 0)
+    ref = _solved_from_scratch(state, Cavitation.JFO)
+    # both solves meet the Newton tolerance (1e-8 of the scaled residual)
+    assert np.allclose(out, ref, rtol=0, atol=1e-6 * np.abs(ref).max())
+
+
+def test_where_the_jfo_solve_fails_the_reynolds_tier_takes_the_swift_stieber_film():
+    """The CB outer film where the JFO Newton solve from the film without squeeze
+    fails (eps 0.89, a squeeze velocity of 0.22 c Omega; its line search stalls at a
+    residual of 1e-4 after 44 steps) and so do continuations in 4 and 16 steps: the
+    tier solves the Swift-Stieber film there (it converges in 7 steps), counts it,
+    and gives that film's loads."""
+    state = np.array([7.4786e-6, -30.369e-6, -0.18342, 0.05517])
+    status, out, data = _reynolds_at(state)
+    assert status == 0
+    assert (data.rescue_calls[0], data.fallback_calls[0]) == (0, 1)
+    ref = _solved_from_scratch(state, Cavitation.SWIFT_STIEBER)
     # both solves meet the Newton tolerance (1e-8 of the scaled residual)
     assert np.allclose(out, ref, rtol=0, atol=1e-6 * np.abs(ref).max())

@@ -260,21 +260,21 @@ def _transient(result: StageResult) -> list[str]:
 
 
 def _transient_notes(ds) -> list[str]:
-    """Why each failed speed stopped; how often Reynolds films took the Swift-Stieber film."""
+    """Why each failed speed stopped; how often Reynolds films were rescued by
+    continuation or took the Swift-Stieber film."""
     krpm = _krpm(ds["speed_rad_s"].values)
     lines = [
         f"  {krpm[s]:.0f} krpm: {ds['integrator_status'].values[s]}"
         for s in np.flatnonzero(ds["integrator_ok"].values == 0)
     ]
-    if "reynolds_fallbacks" in ds and int(ds["reynolds_fallbacks"].sum()):
-        per_film = ds["reynolds_fallbacks"].sum("speed")
-        films = ", ".join(
-            f"{name} {int(n)}" for name, n in zip(ds["film"].values, per_film.values, strict=True)
-            if n
-        )  # fmt: skip
-        lines.append(
-            "  Swift-Stieber film where the JFO film's solve failed, evaluations: " + films
-        )
+    for name, what in (
+        ("reynolds_rescues", "JFO solve reached by continuation where it failed"),
+        ("reynolds_fallbacks", "Swift-Stieber film where the JFO film's solve failed"),
+    ):
+        if name in ds and int(ds[name].sum()):
+            per_film = zip(ds["film"].values, ds[name].sum("speed").values, strict=True)
+            films = ", ".join(f"{film} {int(n)}" for film, n in per_film if n)
+            lines.append(f"  {what}, evaluations: {films}")
     return lines
 
 

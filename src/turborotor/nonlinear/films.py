@@ -39,33 +39,41 @@ failed step leaves no trace: each evaluation is a function of the state it is
 given and of the committed film states only. Tiers ``SHORT_BEARING`` and
 ``FORCE_TABLE`` have no state.
 
-Two rules make the Reynolds tier affordable and keep it running:
+Three rules make the Reynolds tier affordable and keep it running:
 
 - A film symmetric about its mid-plane (every film of the run-up's tiers: uniform
   condition, supply at the middle, equal end pressures) is solved on its axial
   half (:func:`~turborotor.bearing.film.symmetry.axial_half`), loads and
   coefficients doubled: the same discrete solution to round-off, each solve about
   a quarter of the cost (factorisations of ``n_z / 2``-wide blocks).
-- Where the JFO film's Newton solve from the committed state fails (its line
-  search finds no descent, or its iteration limit is reached), the Swift-Stieber
-  film (``p >= p_cav``, no content) is solved there instead, from the same
-  committed state; ``FilmTierData.fallback_calls`` counts these per film (the
-  run-up reports them). Only where that also fails does the evaluation fail. The
-  outer film of a pinned ring (it turns at about 0.01 of the shaft speed and sits
-  near eps 0.96) meets such states as it whirls. At the one examined (Case B's CB
-  outer film at 240 krpm, eps 0.89, a squeeze velocity of 0.22 c Omega) a JFO
-  solution does exist: a solve from scratch reaches it, and so does a
-  continuation in 40 steps of the squeeze velocity, though not in 2 to 16; the
-  Swift-Stieber film's force there lies 0.08 % and 0.5 % (x, y) from it. So the
-  fallback replaces a JFO solution the warm start cannot reach by the nearby
-  Swift-Stieber one (the force table, which rescues such nodes by restarts and
-  continuation, holds the JFO loads). The JFO solve is not cut short: on Case B at
-  60 krpm (0.02 s from the equilibrium) 15 evaluations of the outer films fell
-  back and the run took 1,429 steps (41 rejected); giving up after 10 or 3 damped
-  Newton steps made 1,138 or 5,109 fallbacks, in the inner films too, and 2,033
-  or 3,720 steps (226 or 676 rejected: the switches between the two films' forces
-  are what the error control rejects), for the same total motion and SSV
-  amplitude within 0.1 %.
+- Where the Newton solve from the committed state fails (its line search finds no
+  descent, or its iteration limit is reached), the film is solved again from the
+  committed state along 4, then 16 equal steps of the kinematics from the committed
+  state's to the asked ones, each step warm-started by the last
+  (``FilmTierData.rescue_calls`` counts the evaluations so rescued). The committed
+  kinematics travel with the committed state (``at_committed``), so this too is a
+  function of the committed state only.
+- Where that also fails, a JFO film is solved as the Swift-Stieber film
+  (``p >= p_cav``, no content) from the committed state instead;
+  ``FilmTierData.fallback_calls`` counts these per film (the run-up reports them).
+  Only where that fails as well does the evaluation fail. The outer film of a
+  pinned ring (it turns at about 0.01 of the shaft speed and sits near eps 0.96)
+  meets such states as it whirls. At the one examined (Case B's CB outer film at
+  240 krpm, eps 0.89, a squeeze velocity of 0.22 c Omega) a JFO solution does
+  exist: a solve from scratch reaches it, and so does a continuation in 40 steps,
+  though not in 2 to 16; the Swift-Stieber film's force there lies 0.08 % and
+  0.5 % (x, y) from it. The force table, which rescues such nodes by restarts and
+  continuation, holds the JFO loads. On Case B, 0.02 s from the equilibrium
+  (outer films, CB and TB): at 60 krpm 15 fallbacks without the continuation, 19
+  rescues and 1 fallback with it (1,429 steps, 41 rejected, then 1,409 and 36); at
+  240 krpm 605 fallbacks, then 326 rescues and 204 fallbacks (4,119 steps, 250
+  rejected, then 3,759 and 117); total motion and SSV amplitude the same within
+  0.01 %. A third continuation of 64 steps left 181 fallbacks for 3,795 steps:
+  not kept. The JFO solve is not cut short: giving up after 10 or 3 damped Newton
+  steps (before the continuation was built) made 1,138 or 5,109 fallbacks at
+  60 krpm, in the inner films too, and 2,033 or 3,720 steps (226 or 676 rejected:
+  the switches between the two films' forces are what the error control
+  rejects), for the same total motion and SSV amplitude within 0.1 %.
 
 Status: 0 valid; ``OUTSIDE_CLEARANCE`` (2); ``UNSUPPORTED_TIER`` (3);
 ``NOT_CONVERGED`` (4, the Reynolds Newton solve failed); ``INVALID_STATE`` (5,
@@ -162,11 +170,14 @@ class FilmTierData(NamedTuple):
     works: List  # ListType[FilmWork]: scratch of every Newton solve
     committed: List  # ListType[(n_theta, n_z)] state at the last accepted point
     trial: List  # ListType[(n_theta, n_z)] state of the last evaluation
+    at_committed: np.ndarray  # (k, 4) kinematics (e_x, e_y, v_x, v_y) of the committed state
+    at_trial: np.ndarray  # (k, 4) kinematics of the trial state
     tol: np.ndarray  # (k,) Newton tolerance of each Reynolds film
     weight: np.ndarray  # (k,) loads of the film per loads of its problem (2: an axial half)
     max_iter: np.ndarray  # (k,) int64
     extrapolated: np.ndarray  # (m,) int64 table evaluations beyond the nodes
     newton_steps: np.ndarray  # (m,) int64 Newton steps of the Reynolds evaluations
+    rescue_calls: np.ndarray  # (m,) int64 evaluations a continuation rescued
     fallback_calls: np.ndarray  # (m,) int64 evaluations that took the Swift-Stieber twin
     failures: np.ndarray  # (m, N_STATUS) int64 failed evaluations of each film by status
     last_failure: np.ndarray  # (2,) int64 film and status of the last failure (-1: none)
@@ -266,11 +277,14 @@ def tier_data(films) -> FilmTierData:
         works=works,
         committed=committed,
         trial=trial,
+        at_committed=np.zeros((len(problems), 4)),
+        at_trial=np.zeros((len(problems), 4)),
         tol=np.array(tol, dtype=float),
         weight=np.array(weight, dtype=float),
         max_iter=np.array(max_iter, dtype=np.int64),
         extrapolated=np.zeros(m, dtype=np.int64),
         newton_steps=np.zeros(m, dtype=np.int64),
+        rescue_calls=np.zeros(m, dtype=np.int64),
         fallback_calls=np.zeros(m, dtype=np.int64),
         failures=np.zeros((m, N_STATUS), dtype=np.int64),
         last_failure=np.full(2, -1, dtype=np.int64),
@@ -300,6 +314,8 @@ def start_films(films, data: FilmTierData, kinematics: np.ndarray) -> None:
         n_z = data.committed[k].shape[1]  # the axial half's, where the film is solved on it
         data.committed[k][:, :] = film.kernel.state[:, :n_z]
         data.trial[k][:, :] = film.kernel.state[:, :n_z]
+        data.at_committed[k] = kinematics[f]
+        data.at_trial[k] = kinematics[f]
 
 
 @nb.njit(cache=True, nogil=True)
@@ -307,6 +323,7 @@ def commit_films(data):
     """An accepted step: every Reynolds film's trial state becomes its committed state."""
     for k in range(len(data.committed)):
         data.committed[k][:, :] = data.trial[k]
+        data.at_committed[k, :] = data.at_trial[k]
 
 
 @nb.njit(cache=True, nogil=True)
@@ -328,9 +345,39 @@ def _table_loads(data, f, ex, ey, vx, vy, out, jac, want_jac):
     return 0
 
 
+#: substeps of the continuations from the committed kinematics, tried in turn
+_CONTINUATION = (4, 16)
+
+
+@nb.njit(cache=True, nogil=True)
+def _continued(data, k, ex, ey, vx, vy, out, K, C, want_jac, n):
+    """Film ``k`` solved from its committed state along ``n`` equal steps of the
+    kinematics from the committed to ``(ex, ey, vx, vy)``, each warm-started by the
+    last; the status and Newton steps of the first failing step, or of the last."""
+    u = data.trial[k]
+    u[:, :] = data.committed[k]
+    a = data.at_committed[k]
+    total = 0
+    st = 0
+    for i in range(1, n + 1):
+        s = i / n
+        last = i == n
+        st, steps, _ = film_force(
+            data.problems[k], data.works[k], u, a[0] + s * (ex - a[0]), a[1] + s * (ey - a[1]),
+            a[2] + s * (vx - a[2]), a[3] + s * (vy - a[3]), data.tol[k], data.max_iter[k], 1,
+            out, K, C, want_jac and last,
+        )  # fmt: skip
+        total += steps
+        if st != 0:
+            break
+    return st, total
+
+
 @nb.njit(cache=True, nogil=True)
 def _reynolds_loads(data, f, ex, ey, vx, vy, out, jac, want_jac):
-    """Tier ``REYNOLDS``: Newton from the committed state into the trial state."""
+    """Tier ``REYNOLDS``: Newton from the committed state into the trial state; where
+    it fails, continuation from the committed kinematics, then the Swift-Stieber film
+    (module notes)."""
     k = data.slot[f]
     u = data.trial[k]
     u[:, :] = data.committed[k]
@@ -341,8 +388,16 @@ def _reynolds_loads(data, f, ex, ey, vx, vy, out, jac, want_jac):
         out, K, C, want_jac,
     )  # fmt: skip
     data.newton_steps[f] += steps
+    if st == _FILM_NOT_CONVERGED:
+        for n in _CONTINUATION:
+            st, steps = _continued(data, k, ex, ey, vx, vy, out, K, C, want_jac, n)
+            data.newton_steps[f] += steps
+            if st != _FILM_NOT_CONVERGED:
+                break
+        if st == 0:
+            data.rescue_calls[f] += 1
     if st == _FILM_NOT_CONVERGED and data.has_fallback[k]:
-        # the JFO solve failed from the committed state (module notes): Swift-Stieber
+        # no JFO solution reached from the committed state (module notes): Swift-Stieber
         u[:, :] = data.committed[k]
         work.flags[0] = 0  # the factorisation in hand is the JFO film's
         st, steps, _ = film_force(
@@ -356,6 +411,8 @@ def _reynolds_loads(data, f, ex, ey, vx, vy, out, jac, want_jac):
         return OUTSIDE_CLEARANCE
     if st == _FILM_NOT_CONVERGED:
         return NOT_CONVERGED
+    at = data.at_trial[k]
+    at[0], at[1], at[2], at[3] = ex, ey, vx, vy
     w = data.weight[k]
     for r in range(4):
         out[r] *= w

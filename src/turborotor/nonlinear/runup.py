@@ -234,12 +234,13 @@ def _film_tier(job: _Job, tm: TransientModel) -> TransientModel:
 def _tier_statistics(part: xr.Dataset, stats: dict) -> xr.Dataset:
     """Per film: table evaluations beyond the nodes, Newton steps of Reynolds films,
     failed evaluations (outside the clearance, Newton not converged), Reynolds
-    evaluations that took the Swift-Stieber film."""
+    evaluations a continuation rescued, and those that took the Swift-Stieber film."""
     for name, key in (
         ("table_extrapolated", "film_extrapolated"),
         ("reynolds_newton_steps", "film_newton_steps"),
         ("film_outside_clearance", "film_outside_clearance"),
         ("film_not_converged", "film_not_converged"),
+        ("reynolds_rescues", "film_rescues"),
         ("reynolds_fallbacks", "film_fallbacks"),
     ):
         part[name] = (("speed", "film"), np.array([stats[key]], dtype=np.int64), {"units": "1"})

@@ -105,7 +105,9 @@ def integrate(
         ``film_newton_steps`` (Newton steps of a Reynolds film),
         ``film_outside_clearance`` and ``film_not_converged`` (failed evaluations:
         each shortens the step, and where they stop the run, ``status`` names the
-        film and the reason), ``film_fallbacks`` (evaluations of a JFO Reynolds film
+        film and the reason), ``film_rescues`` (evaluations of a Reynolds film whose
+        solve from the committed state failed and a continuation from the committed
+        kinematics reached) and ``film_fallbacks`` (evaluations of a JFO Reynolds film
         that took its Swift-Stieber twin, :mod:`~turborotor.nonlinear.films`).
     """
     if not (np.isfinite(t1) and t1 > t0):
@@ -151,6 +153,7 @@ def integrate(
     attrs["film_newton_steps"] = s.film_data.newton_steps.tolist()
     attrs["film_outside_clearance"] = s.film_data.failures[:, OUTSIDE_CLEARANCE].tolist()
     attrs["film_not_converged"] = s.film_data.failures[:, NOT_CONVERGED].tolist()
+    attrs["film_rescues"] = s.film_data.rescue_calls.tolist()
     attrs["film_fallbacks"] = s.film_data.fallback_calls.tolist()
     time_ = t0 + dt * np.arange(n_out)
     return xr.Dataset(
