@@ -53,15 +53,15 @@ def _copy_tables(source: Path, target: Path) -> None:
 
 @pytest.mark.slow
 @pytest.mark.xfail(
-    reason="measured with the Reynolds films on their axial halves, the Swift-Stieber film "
-    "where their JFO solve fails, both tiers from the Newton equilibrium (compressor nose, "
-    "x / y): at 60 krpm the table's total motion is +1.3 % / -4.4 % and its SSV amplitude "
-    "+2.4 % / +0.4 % off the Reynolds tier's; at 240 krpm -18 % / -4.1 % and +5.7 % / "
-    "-1.4 %. At 60 krpm the outer films' tables were evaluated beyond their nodes 2,811 and "
-    "2,098 times (the Reynolds films sit at static eps 0.97 and 0.96 there); the Reynolds "
-    "tier took the Swift-Stieber film "
-    "in 3,602 and 1,373 evaluations of the outer films at 240 krpm "
-    "(docs/design/film-tiers.md)",
+    reason="measured with the Reynolds films on their axial halves, a continuation from the "
+    "committed state and then the Swift-Stieber film where their Newton solve fails, both "
+    "tiers from the Newton equilibrium (compressor nose, x / y): at 60 krpm the table's total "
+    "motion is +1.3 % / -4.4 % and its SSV amplitude +2.4 % / +0.4 % off the Reynolds "
+    "tier's; at 240 krpm -22 % / -20 % and -1.7 % / -2.2 %. At 60 krpm the outer films' "
+    "tables were evaluated beyond their nodes 2,811 and 2,098 times (the Reynolds films sit "
+    "at static eps 0.97 and 0.96 there); at 240 krpm the Reynolds tier took the "
+    "Swift-Stieber film in 1,020 and 346 evaluations of the outer films, and the "
+    "continuation rescued 1,622 and 922 (docs/design/film-tiers.md)",
     strict=False,
 )
 def test_table_and_reynolds_tiers_agree_on_case_b(held_thd, tmp_path, request):
@@ -87,9 +87,12 @@ def test_table_and_reynolds_tiers_agree_on_case_b(held_thd, tmp_path, request):
               f"{ds['wall_time'].values} s", flush=True)  # fmt: skip
     _copy_tables(store.path, kept)
     table, reynolds = spectra[FilmForces.TABLE], spectra[FilmForces.REYNOLDS]
-    for name in ("total_motion", "amp_ssv"):
+    names = ("total_motion", "amp_ssv")
+    for name in names:
         a, b = table[name].values, reynolds[name].values
         print(f"{name}: table {a}, Reynolds {b}, relative {(a - b) / b}")
+    for name in names:
+        a, b = table[name].values, reynolds[name].values
         # a component found by one tier must be found by the other (NaN: none found)
         assert np.array_equal(np.isnan(a), np.isnan(b))
         np.testing.assert_allclose(a, b, rtol=0.03)

@@ -353,7 +353,8 @@ _CONTINUATION = (4, 16)
 def _continued(data, k, ex, ey, vx, vy, out, K, C, want_jac, n):
     """Film ``k`` solved from its committed state along ``n`` equal steps of the
     kinematics from the committed to ``(ex, ey, vx, vy)``, each warm-started by the
-    last; the status and Newton steps of the first failing step, or of the last."""
+    last (a path inside the clearance: it is a disc). Returns the status of the first
+    failing step, or of the last, and the Newton steps of all."""
     u = data.trial[k]
     u[:, :] = data.committed[k]
     a = data.at_committed[k]
