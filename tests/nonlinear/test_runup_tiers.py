@@ -7,12 +7,14 @@ amplitude (the table's force error is about 1 % over the envelope, up to 3 % at 
 worst states, docs/design/force-table.md).
 
 The statement is about the run-up's settled response, so the window must lie past
-the start transient: on the short-bearing tier (a minute to check) the last 0.025 s
-of 0.05 s still shows a total motion 1.8 times and an SSV amplitude 0.72 times the
-settled (0.5 s) values at 60 krpm, while the last 0.025 s of 0.1 s is within 0.3 %
-(SSV amplitude) and 2-5 % (total motion, x and y) of them. Hence 0.1 s per speed:
-the Reynolds tier costs about 10 s of CPU per 1 ms of motion here (four Newton film
-solves per evaluation), so 0.1 s is the most the check can afford.
+the start transient and be long enough for the total motion (a maximum over the
+window) of a response with several components to settle. On the table tier over
+0.25-0.5 s, successive 0.025 s windows give total motions of 32.4-34.4 / 36.1-38.0
+um (x / y) at 60 krpm and 30.2-33.6 / 21.6-27.5 um at 240 krpm (components at 1X,
+0.2X and 0.03X there), so a window of 0.025 s cannot hold a 3 % check. Hence what a
+speed of the run-up has: 0.5 s, the last 0.25 s kept. The Reynolds tier, its films
+on their axial halves, integrates such a speed in about 6.5 min at 60 krpm and 25
+min at 240 krpm on a 2-core machine.
 
 Slow: each film's table takes minutes to build (the outer films' most). Tables are
 kept between runs in pytest's cache folder (``force-tables``, one file per
@@ -38,8 +40,8 @@ ROOT = Path(__file__).parents[2]
 TWO_SPEEDS = """
 [analysis.transient]
 speeds = ["60 krpm", "240 krpm"]
-duration = "0.1 s"
-window = "0.025 s"
+duration = "0.5 s"
+window = "0.25 s"
 workers = 2
 """
 
