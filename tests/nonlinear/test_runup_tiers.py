@@ -57,13 +57,15 @@ def _copy_tables(source: Path, target: Path) -> None:
 @pytest.mark.xfail(
     reason="measured with the Reynolds films on their axial halves, a continuation from the "
     "committed state and then the Swift-Stieber film where their Newton solve fails, both "
-    "tiers from the Newton equilibrium (compressor nose, x / y): at 60 krpm the table's total "
-    "motion is +1.3 % / -4.4 % and its SSV amplitude +2.4 % / +0.4 % off the Reynolds "
-    "tier's; at 240 krpm -22 % / -20 % and -1.7 % / -2.2 %. At 60 krpm the outer films' "
-    "tables were evaluated beyond their nodes 2,811 and 2,098 times (the Reynolds films sit "
-    "at static eps 0.97 and 0.96 there); at 240 krpm the Reynolds tier took the "
-    "Swift-Stieber film in 1,020 and 346 evaluations of the outer films, and the "
-    "continuation rescued 1,622 and 922 (docs/design/film-tiers.md)",
+    "tiers from the Newton equilibrium, 0.5 s, the last 0.25 s (compressor nose, x / y): at "
+    "60 krpm the table's total motion is -1.7 % / -7.3 % and its SSV amplitude -1.1 % / "
+    "+1.3 % off the Reynolds tier's; at 240 krpm -22 % / -20 % and -26 % / -19 %. The "
+    "tiers' static equilibria differ: outer films at eps 0.958 / 0.953 on the table (which "
+    "extrapolates there) against 0.969 / 0.960 at 60 krpm, 0.913 / 0.877 against 0.916 / "
+    "0.888 at 240 krpm, where the inner films whirl to eps 0.56 / 0.60 on the table and "
+    "0.60 / 0.64 on the Reynolds films; the Reynolds tier took the Swift-Stieber film in "
+    "5,849 and 1,619 evaluations of the outer films at 240 krpm "
+    "(docs/design/film-tiers.md)",
     strict=False,
 )
 def test_table_and_reynolds_tiers_agree_on_case_b(held_thd, tmp_path, request):
