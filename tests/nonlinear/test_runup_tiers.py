@@ -3,8 +3,9 @@
 The table interpolates the film the Reynolds tier solves at every evaluation (same
 geometry, condition, grid and surface speeds, ``nonlinear/tiers.py``), so the two
 run-ups must agree to the table's accuracy: the asked 3 % in total motion and SSV
-amplitude (the table's force error is about 1 % over the envelope, up to 3 % at its
-worst states, docs/design/force-table.md).
+amplitude. Along the run-ups' trajectories the tables lie within 0.16-0.67 %
+(median) and 0.30-1.9 % (rms) of the film solved from scratch (the last test here;
+docs/design/force-table.md).
 
 The statement is about the run-up's settled response, so the window must lie past
 the start transient and be long enough for the total motion (a maximum over the
@@ -32,17 +33,22 @@ import pytest
 from turborotor.io import parse_model
 from turborotor.io.store import DirectoryStore
 from turborotor.model import FilmForces
+from turborotor.nonlinear import runup
+from turborotor.nonlinear.build import build_transient, thd_films
+from turborotor.nonlinear.integrate import integrate
 from turborotor.nonlinear.runup import run_up
 from turborotor.nonlinear.spectra import runup_spectra
+from turborotor.nonlinear.tiers import tier_films
+from turborotor.units import rpm_to_rad_s
 
 ROOT = Path(__file__).parents[2]
 
-TWO_SPEEDS = """
+ONE_SPEED = """
 [analysis.transient]
-speeds = ["60 krpm", "240 krpm"]
+speeds = ["{krpm} krpm"]
 duration = "0.5 s"
 window = "0.25 s"
-workers = 2
+workers = 1
 """
 
 
@@ -53,26 +59,30 @@ def _copy_tables(source: Path, target: Path) -> None:
             shutil.copy2(path, target / path.name)
 
 
-@pytest.mark.slow
-@pytest.mark.xfail(
-    reason="measured with the Reynolds films on their axial halves, a continuation from the "
-    "committed state and then the Swift-Stieber film where their Newton solve fails, both "
-    "tiers from the Newton equilibrium, 0.5 s, the last 0.25 s (compressor nose, x / y): at "
-    "60 krpm the table's total motion is -1.7 % / -7.3 % and its SSV amplitude -1.1 % / "
-    "+1.3 % off the Reynolds tier's; at 240 krpm -22 % / -20 % and -26 % / -19 %. The "
-    "tiers' static equilibria differ: outer films at eps 0.958 / 0.953 on the table (which "
-    "extrapolates there) against 0.969 / 0.960 at 60 krpm, 0.913 / 0.877 against 0.916 / "
-    "0.888 at 240 krpm, where the inner films whirl to eps 0.56 / 0.60 on the table and "
-    "0.60 / 0.64 on the Reynolds films; the Reynolds tier took the Swift-Stieber film in "
-    "5,849 and 1,619 evaluations of the outer films at 240 krpm "
-    "(docs/design/film-tiers.md)",
-    strict=False,
+#: why the 240 krpm speed is expected to fail the 3 % check
+GAP_AT_240_KRPM = (
+    "measured with the run-up's table axes and the build's mending of nodes on another "
+    "branch (tables within 0.3 % median, 1.9 % rms of the film solved from scratch along "
+    "the table tier's trajectory), both tiers from the Newton "
+    "equilibrium, 0.5 s, the last 0.25 s (compressor nose, x / y): the table's total motion "
+    "is -11.6 % / -19.4 % and its SSV amplitude +1.4 % / +6.7 % off the Reynolds tier's "
+    "(SSV at 133 / 800 Hz against 130 / 796 Hz). The Reynolds tier took the Swift-Stieber "
+    "film in 5,849 and 1,619 evaluations of the outer films there, and its warm-started "
+    "solves follow one of the JFO film's solutions where it has two "
+    "(docs/design/film-tiers.md)"
 )
-def test_table_and_reynolds_tiers_agree_on_case_b(held_thd, tmp_path, request):
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "krpm",
+    [60, pytest.param(240, marks=pytest.mark.xfail(reason=GAP_AT_240_KRPM, strict=False))],
+)
+def test_table_and_reynolds_tiers_agree_on_case_b(held_thd, tmp_path, request, krpm):
     text = (ROOT / "examples" / "tc_sfrb.toml").read_text()
     # the example less its own [analysis.transient] (its last section)
-    text = text[: text.index("\n[analysis.transient]")] + TWO_SPEEDS
-    model = parse_model(text, path="tc_two_speeds.toml")
+    text = text[: text.index("\n[analysis.transient]")] + ONE_SPEED.format(krpm=krpm)
+    model = parse_model(text, path="tc_one_speed.toml")
     thd = held_thd(model, [30e3, 240e3])
     kept = Path(request.config.cache.mkdir("force-tables"))
     spectra = {}
@@ -100,3 +110,85 @@ def test_table_and_reynolds_tiers_agree_on_case_b(held_thd, tmp_path, request):
         # a component found by one tier must be found by the other (NaN: none found)
         assert np.array_equal(np.isnan(a), np.isnan(b))
         np.testing.assert_allclose(a, b, rtol=0.03)
+
+
+def _table_trajectory(model, thd, speed, store):
+    """The table tier's states over the last half of 0.5 s at ``speed`` (rad/s), as a
+    speed of the run-up integrates them: ``(transient model, tier films, tables,
+    y (time, 2 n))``."""
+    settings = dataclasses.replace(model.analysis.transient, forces=FilmForces.TABLE)
+    films, ratio = thd_films(model, thd, speed)
+    job = runup._Job(
+        index=0, model=model, settings=settings, films=films, ring_speed_ratio=ratio, speed=speed
+    )
+    (job,), _ = runup._job_tables(model, settings, [job], store)
+    s = settings
+    tm = build_transient(
+        model,
+        films,
+        speed,
+        ring_speed_ratio=ratio,
+        output_stations=s.output_stations,
+        reduction_modes=s.reduction_modes,
+        reduction_rotations=s.reduction_rotations,
+        gravity=s.gravity,
+    )
+    tm = runup._film_tier(job, tm)
+    q, _, converged = runup._equilibrium(job, tm)
+    assert converged
+    r = integrate(
+        tm.system,
+        runup._synchronous_start(tm, q),
+        t1=0.5,
+        sample_rate=s.sample_rate,
+        rtol=s.rtol,
+        atol=runup._atol(tm, s),
+        method=runup._METHODS[s.method],
+        jacobian_age=runup.JACOBIAN_AGE,
+    )
+    assert r.attrs["ok"]
+    y = r["y"].values
+    return tm, tier_films(model, films, speed, ratio), job.tables, y[len(y) // 2 :]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("rpm", [60e3, 240e3])
+def test_tables_follow_the_reynolds_film_along_the_run_up(held_thd, request, rpm):
+    """Along Case B's settled run-up on the table tier (400 states of each film over
+    0.25-0.5 s), each film's table gives the force of its Reynolds film solve: median
+    error below 1 % of the force there (the issue's 1 %), and the rms of the error
+    below 3 % of the rms force (the run-up check's 3 %). The reference is the film
+    solved from scratch at each state: the quasi-static JFO film is not unique at some
+    states near the wall (docs/design/force-table.md), and a solve warm-started along
+    the trajectory can stay on another solution. With the generic axes
+    (``rho_max = 1``) the CB films at 240 krpm gave median errors of 2.7 % and 4.5 %
+    and worst ones of 37 % and 68 %; with the run-up's axes but without the build's
+    mending of nodes on another branch, the CB outer film's rms error there was 5.5 %
+    (worst 53 %)."""
+    model = parse_model((ROOT / "examples" / "tc_sfrb.toml").read_text(), path="tc.toml")
+    thd = held_thd(model, [30e3, 240e3])
+    kept = Path(request.config.cache.mkdir("force-tables"))
+    speed = rpm_to_rad_s(rpm)
+    tm, films, tables, y = _table_trajectory(model, thd, speed, DirectoryStore(kept))
+    n = tm.system.n
+    pick = y[np.linspace(0, len(y) - 1, 400).astype(int)]
+    for element, name in zip(tm.system.films, tm.film_names, strict=True):
+        D = element.difference_map(n)
+        pos, vel = pick[:, :n] @ D.T + element.offset, pick[:, n:] @ D.T
+        kernel = films[name].kernel()
+        exact = np.empty((len(pick), 2))
+        table = np.empty((len(pick), 2))
+        for i in range(len(pick)):
+            kernel.start(pos[i], vel[i])
+            exact[i] = kernel.force(pos[i], vel[i])[:2]
+            table[i] = tables[name](pos[i], vel[i])[0][:2]
+        error = np.hypot(*(table - exact).T)
+        size = np.hypot(*exact.T)
+        relative = error / size
+        rms = np.sqrt(np.mean(error**2) / np.mean(size**2))
+        worst = int(np.argmax(relative))
+        print(f"{name}, {rpm / 1e3:.0f} krpm: median {np.median(relative):.2%}, rms {rms:.2%}, "
+              f"worst {relative[worst]:.1%} (|F| {size[worst]:.3g} N, eps "
+              f"{np.hypot(*pos[worst]) / films[name].geometry.clearance:.3f})")  # fmt: skip
+        assert np.median(relative) < 0.01
+        assert rms < 0.03

@@ -45,6 +45,7 @@ def _plain_film(viscosity=0.01):
         omega_journal=1000.0,
         omega_bearing=0.0,
         reference_speed=1000.0,
+        axes=SMALL_AXES,
     )
 
 
@@ -68,13 +69,15 @@ def test_tier_films_take_the_short_tier_condition_and_the_elements_speeds(case_b
     # the pinned ring's outer film turns at the equivalent spin, its table's velocity
     # unit is the shaft's c Omega
     assert all(tf[n].reference_speed == speed for n in outer)
+    # each film's table spans the squeeze speeds of its kind (tiers.TABLE_AXES)
+    assert all(tf[n].axes == tiers.TABLE_AXES[kinds[n]] for n in tf)
+    assert {kinds[n] for n in tf} == set(tiers.TABLE_AXES)
     moved = {n: dataclasses.replace(f, omega_journal=2 * f.omega_journal) for n, f in tf.items()}
     with pytest.raises(ValueError, match="turn differently"):
         with_tier(tm, FilmTier.REYNOLDS, moved)
 
 
 def test_tables_are_built_once_and_then_loaded_from_the_store(monkeypatch, tmp_path):
-    monkeypatch.setattr(tiers, "TABLE_AXES", SMALL_AXES)
     calls = []
     build = tiers.build_force_table
 
@@ -99,8 +102,7 @@ def test_tables_are_built_once_and_then_loaded_from_the_store(monkeypatch, tmp_p
         np.testing.assert_array_equal(a(*state)[0], b(*state)[0])
 
 
-def test_table_dataset_round_trip_is_exact(monkeypatch):
-    monkeypatch.setattr(tiers, "TABLE_AXES", SMALL_AXES)
+def test_table_dataset_round_trip_is_exact():
     film = _plain_film()
     table = film_tables({"a": film})[0]["a"]
     store = MemoryStore()

@@ -25,6 +25,9 @@ from turborotor.nonlinear.system import TransientSystem
 
 __all__ = ["EquilibriumError", "state_matrix", "static_equilibrium"]
 
+#: shortest share of a Newton step the search tries before it gives up
+_SMALLEST_STEP = 2.0**-60
+
 
 class EquilibriumError(RuntimeError):
     """The static equilibrium search did not converge."""
@@ -105,7 +108,3 @@ def static_equilibrium(
                 )
         y = y_try
     raise EquilibriumError(f"no static equilibrium within {max_iter} Newton steps")
-
-
-#: shortest share of a Newton step the search tries before it gives up
-_SMALLEST_STEP = 2.0**-60

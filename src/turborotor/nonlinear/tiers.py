@@ -16,6 +16,21 @@ A table's velocity unit is ``c Omega`` with ``Omega`` the shaft speed (the outer
 of a pinned ring barely turns, and its squeeze velocities scale with the shaft's
 whirl, not with its own spin).
 
+The tables' axes (:data:`TABLE_AXES`) follow the states the films reach, measured
+along Case B's run-ups at 60 and 240 krpm (400 states per film over the last 0.25 s
+of 0.5 s on the table tier, each film's force from the Reynolds film solve there):
+the relative squeeze speed ``rho = |u| / (c Omega)`` stayed within 0.003-0.31 on the
+inner films and 0.002-0.12 on the outer films, whose ``u`` is nearly the ring's own
+velocity (they turn at 0.005 of the shaft speed on average). With the generic axes
+(``rho_max = 1``, speed nodes at ``rho`` = 0, 0.11, 0.44, 1) all of those states
+fell in the first speed interval, where the film's force bends most (supply
+pressure rounds the cone's tip, and the cavitated zone opens): the force error
+along the trajectory was 2.7 % (median) and 37 % (worst) on the CB inner film at
+240 krpm and 4.5 % and 68 % on its outer film, and the run-up's total motion there
+came out 20-22 % below the Reynolds tier's. The run-up's axes put four or five
+speed intervals over that range (the measured errors: docs/design/force-table.md).
+States beyond ``rho_max`` continue the table's edge linearly and are counted.
+
 Tables are built once per film and condition and kept in the run-up's
 :class:`~turborotor.store.Store` as ``force_table_<fingerprint>``
 (:func:`table_dataset`), keyed by the fingerprint of every input of the build
@@ -70,8 +85,16 @@ TIER_GRID = FilmGrid(72, 16)
 #: Newton tolerance (largest scaled residual) of each film solve of these tiers
 TIER_TOL = 1e-8
 
-#: the table axes of the run-up (the validated defaults of :class:`TableAxes`)
-TABLE_AXES = TableAxes()
+#: table axes of the run-up's films, by kind. The speed axis spans the squeeze speeds
+#: the films reach (module notes): ``rho = |u| / (c Omega)`` stays below 0.31 on the
+#: inner films and below 0.12 on the pinned ring's outer films of Case B at 60 and
+#: 240 krpm, and the generic ``rho_max = 1`` of :class:`TableAxes` put every state of
+#: an outer film, and most of an inner film's, in the first speed interval. The outer
+#: films' static eccentricity (0.95-0.97 at 60 krpm) lies inside ``eps_max``.
+TABLE_AXES = {
+    ConnectionKind.INNER_FILM: TableAxes(rho_max=0.4, n_speed=6),
+    ConnectionKind.OUTER_FILM: TableAxes(rho_max=0.15, n_speed=5, n_radius=8, eps_max=0.97),
+}
 
 _TIERS = {
     FilmForces.SHORT: FilmTier.SHORT_BEARING,
@@ -103,6 +126,8 @@ class TierFilm:
         Surface speeds of the inner and outer member, rad/s.
     reference_speed : float
         ``Omega`` of the table's velocity unit ``c Omega`` (the shaft speed), rad/s.
+    axes : TableAxes
+        Nodes of the film's force table (tier ``FORCE_TABLE``).
     """
 
     geometry: FilmGeometry
@@ -113,6 +138,7 @@ class TierFilm:
     omega_journal: float
     omega_bearing: float
     reference_speed: float
+    axes: TableAxes = TableAxes()  # noqa: RUF009 - frozen, so a shared default is safe
 
     def inputs(self) -> dict:
         """Keyword inputs of ``build_force_table(self.geometry, ...)``."""
@@ -124,7 +150,7 @@ class TierFilm:
             "grid": self.grid,
             "tol": self.tol,
             "reference_speed": self.reference_speed,
-            "axes": TABLE_AXES,
+            "axes": self.axes,
         }
 
     def fingerprint(self) -> str:
@@ -189,6 +215,7 @@ def tier_films(
             omega_journal=ratios[0] * speed,
             omega_bearing=ratios[1] * speed,
             reference_speed=float(speed),
+            axes=TABLE_AXES[conn.kind],
         )
     return out
 
@@ -222,6 +249,7 @@ def table_dataset(table: ForceTable) -> xr.Dataset:
             "build_seconds": float(table.build_seconds),
             "cold_starts": int(table.cold_starts),
             "fallback_nodes": int(table.fallback_nodes),
+            "mended_nodes": int(table.mended_nodes),
         },
     )
 
@@ -244,7 +272,8 @@ def table_from_dataset(ds: xr.Dataset) -> ForceTable:
         description=str(ds.attrs["description"]),
         build_seconds=float(ds.attrs["build_seconds"]),
         cold_starts=int(ds.attrs["cold_starts"]),
-        fallback_nodes=int(ds.attrs.get("fallback_nodes", 0)),
+        fallback_nodes=int(ds.attrs["fallback_nodes"]),
+        mended_nodes=int(ds.attrs["mended_nodes"]),
     )
 
 

@@ -520,6 +520,40 @@ def test_fallback_nodes_are_counted_and_announced(small_table, monkeypatch):
     assert (table.fallback_nodes, fell.fallback_nodes) == (0, 1)
 
 
+def test_a_node_on_another_branch_is_solved_again_from_its_neighbours(small_table, monkeypatch):
+    """A node whose solve lands far from its neighbours' cubic prediction along the
+    direction axis (here: its force moved by the table's largest, as a warm start onto
+    another solution of the JFO film would) is solved again from a neighbour, and the
+    table then holds the loads the clean build holds there, with one node more
+    mended."""
+    table, inputs = small_table
+    moved = (2, 1, 2, 5)  # (i, j, p, q): a node of the solved sector, p >= 1
+    big = np.abs(table.node_loads[..., :2]).max()
+    path, solve = build_module._path, build_module._solve_nodes
+    indices = []
+
+    def kept_path(*args):
+        states, index = path(*args)
+        indices.append(index)
+        return states, index
+
+    def jumped(*args):
+        loads, cold, fallbacks = solve(*args)
+        row = int(np.flatnonzero((indices[-1] == moved).all(axis=1))[0])
+        loads[row, :2] += big
+        return loads, cold, fallbacks
+
+    monkeypatch.setattr(build_module, "_path", kept_path)
+    monkeypatch.setattr(build_module, "_solve_nodes", jumped)
+    mended = build_force_table(**inputs, axes=SMALL_AXES)
+    assert mended.mended_nodes == table.mended_nodes + 1
+    i, j, p, q = moved
+    at = (SMALL_AXES.n_radius - 1 + i, j, SMALL_AXES.n_speed - 1 + p, q)
+    np.testing.assert_allclose(
+        mended.node_loads[at], table.node_loads[at], rtol=1e-6, atol=1e-6 * big
+    )
+
+
 def test_jfo_film_without_solution_falls_back_to_swift_stieber():
     """Case B's CB outer film at 240 krpm (equivalent spin 0.01 Omega), node
     e = (-5.225, 32.99) um (eps 0.95), v = (-0.2552, -0.3027) m/s: no rescue solves

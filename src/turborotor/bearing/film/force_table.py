@@ -102,8 +102,10 @@ __all__ = [
 #: status codes of :func:`table_force`
 OK, EXTRAPOLATED, OUTSIDE_CLEARANCE, INVALID = 0, 1, 2, 3
 
-#: version of the table layout and file format (part of every fingerprint)
-FORMAT_VERSION = 1
+#: version of the table layout and file format (part of every fingerprint); 2: the
+#: build mends nodes on another branch of the film's solutions
+#: (``force_table_build._mend_branches``), so tables of version 1 are built again
+FORMAT_VERSION = 2
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -262,6 +264,10 @@ class ForceTable:
         Nodes where the mass-conserving (JFO) film equations have no solution and
         the table holds the Swift-Stieber film's loads instead
         (:func:`~.force_table_build.build_force_table`).
+    mended_nodes : int
+        Nodes whose first solution lay on another branch of the film's solutions than
+        their neighbours' and that were solved again from a neighbour
+        (:func:`~.force_table_build._mend_branches`).
     """
 
     axes: TableAxes
@@ -277,6 +283,7 @@ class ForceTable:
     build_seconds: float = math.nan
     cold_starts: int = 0
     fallback_nodes: int = 0
+    mended_nodes: int = 0
 
     def __post_init__(self) -> None:
         n_xi, n_phi, n_sigma, n_psi = self.axes.shape
@@ -336,6 +343,7 @@ class ForceTable:
             "build_seconds": self.build_seconds,
             "cold_starts": self.cold_starts,
             "fallback_nodes": self.fallback_nodes,
+            "mended_nodes": self.mended_nodes,
         }
         with path.open("wb") as f:
             np.savez(f, node_loads=self.node_loads, coef=self.coef, meta=np.array(json.dumps(meta)))
@@ -373,7 +381,8 @@ def load_force_table(path: str | Path, *, fingerprint: str | None = None) -> For
             description=meta["description"],
             build_seconds=meta["build_seconds"],
             cold_starts=meta["cold_starts"],
-            fallback_nodes=meta.get("fallback_nodes", 0),
+            fallback_nodes=meta["fallback_nodes"],
+            mended_nodes=meta["mended_nodes"],
         )
 
 

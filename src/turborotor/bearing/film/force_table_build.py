@@ -458,6 +458,65 @@ def _by_surface_speed(kernel: FilmKernel, still, state: np.ndarray, load: np.nda
     return True
 
 
+#: a node whose force lies further than this share of its neighbours' largest force
+#: from their cubic prediction along the direction axis is solved again from them.
+#: Of Case B's tables at 60 and 240 krpm (run-up axes), 0 of the inner films' nodes
+#: and 0.2-0.4 % of the outer films' lie beyond 0.2; beyond 0.1 lie 1.4-1.5 % of the
+#: inner films' nodes, where the force turns sharply with the direction near the wall
+_BRANCH_JUMP = 0.2
+
+
+def _mend_branches(kernel: FilmKernel, states, index, loads, n_psi: int, skip) -> int:
+    r"""Nodes on another branch of the film's solutions, solved again from a neighbour.
+
+    The quasi-static JFO film is not unique everywhere: near the wall, at small
+    squeeze speeds, the pinned ring's outer film has two solutions at some states,
+    and a warm start along the path can land on the other one. Measured on Case B's
+    CB outer film at 240 krpm (eps 0.83, ``rho`` 0.0375): the node held
+    ``F = (13.9, 2.1)`` N, while a solve from scratch, and one continued from either
+    neighbour along the direction axis, gave ``(24.6, -21.2)`` N; the neighbours'
+    cubic prediction, ``(-F_{q-2} + 4 F_{q-1} + 4 F_{q+1} - F_{q+2}) / 6``, gave
+    ``(24.6, -21.1)`` N. One such node spoils the spline over a cell in every
+    direction (53 % force error along the run-up's trajectory there).
+
+    So along the periodic direction axis each node is held to that prediction:
+    where ``|F - F_pred|`` exceeds :data:`_BRANCH_JUMP` of the four neighbours'
+    largest ``|F|``, the node is solved again by continuation (four steps) from a
+    neighbour solved from scratch (the one before it, else the one after), and that
+    solution replaces it if it lies at most half as far from the prediction. Nodes
+    of the Swift-Stieber fallback (``skip``) are left as they are. Returns the
+    number of nodes replaced.
+    """
+    n_r, n_sector, n_s = (int(index[:, k].max()) + 1 for k in range(3))
+    rows = np.full((n_r, n_sector, n_s, n_psi), -1, dtype=np.int64)
+    rows[tuple(index.T)] = np.arange(len(index))
+    ring = rows[:, :, 1:].reshape(-1, n_psi)  # every (i, j, p >= 1): its rows by q
+    force = loads[ring, :2]
+    near = [np.roll(force, shift, axis=1) for shift in (2, 1, -1, -2)]
+    predicted = (-near[0] + 4.0 * near[1] + 4.0 * near[2] - near[3]) / 6.0
+    scale = np.max([np.hypot(f[..., 0], f[..., 1]) for f in near], axis=0)
+    jump = np.hypot(*(force - predicted).transpose(2, 0, 1))
+    skip = set(skip)
+    mended = 0
+    for r, q in zip(*np.nonzero(jump > _BRANCH_JUMP * scale), strict=True):
+        row = int(ring[r, q])
+        if row in skip:
+            continue
+        for neighbour in (ring[r, (q - 1) % n_psi], ring[r, (q + 1) % n_psi]):
+            kernel.start(states[neighbour, :2], states[neighbour, 2:])
+            path = states[neighbour] + np.linspace(0.0, 1.0, 5)[1:, None] * (
+                states[row] - states[neighbour]
+            )
+            through = np.empty((4, 4))
+            if not _finish(kernel, np.ascontiguousarray(path), through):
+                continue
+            if np.hypot(*(through[-1, :2] - predicted[r, q])) < 0.5 * jump[r, q]:
+                loads[row] = through[-1]
+                mended += 1
+            break
+    return mended
+
+
 def _finish(kernel: FilmKernel, states: np.ndarray, loads: np.ndarray) -> bool:
     """Solve along ``states`` from the kernel's state, no limit on damped steps."""
     n = states.shape[0]
@@ -567,6 +626,7 @@ def build_force_table(
     states, index = _path(axes, axes.n_angle // order, clearance, v_scale, half_omega)
     anchors = _anchors(index)
     loads, cold, fallbacks = _solve_nodes(kernel, film, states, anchors)
+    mended = _mend_branches(kernel, states, index, loads, axes.n_direction, fallbacks)
     if fallbacks:
         first = states[fallbacks[0]]
         warnings.warn(
@@ -599,6 +659,7 @@ def build_force_table(
         build_seconds=time.perf_counter() - t0,
         cold_starts=cold,
         fallback_nodes=len(fallbacks),
+        mended_nodes=mended,
     )
 
 

@@ -38,7 +38,7 @@ def _mirrored(a: np.ndarray) -> bool:
 def _part(a: np.ndarray, columns: int) -> np.ndarray:
     """The first ``columns`` columns of ``a`` as a contiguous copy, read-only where ``a``
     is (a compiled problem's type includes the flag)."""
-    out = np.ascontiguousarray(a[:, :columns]).copy()
+    out = np.array(a[:, :columns], order="C")
     out.setflags(write=a.flags.writeable)
     return out
 
