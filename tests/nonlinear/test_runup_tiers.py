@@ -66,9 +66,11 @@ GAP_AT_240_KRPM = (
     "the table tier's trajectory), both tiers from the Newton "
     "equilibrium, 0.5 s, the last 0.25 s (compressor nose, x / y): the table's total motion "
     "is -11.6 % / -19.4 % and its SSV amplitude +1.4 % / +6.7 % off the Reynolds tier's "
-    "(SSV at 133 / 800 Hz against 130 / 796 Hz). The Reynolds tier took the Swift-Stieber "
-    "film in 5,849 and 1,619 evaluations of the outer films there, and its warm-started "
-    "solves follow one of the JFO film's solutions where it has two "
+    "(SSV at 133 / 800 Hz against 130 / 796 Hz), while the rms motion agrees within "
+    "-0.9 % / +1.6 %: the Reynolds signal has more power outside its four strongest lines "
+    "(13 % / 18 % against 9 % / 14 %), and so higher peaks. The Reynolds tier took the "
+    "Swift-Stieber film in 5,849 and 1,619 evaluations of the outer films there (64 and 32 "
+    "at 60 krpm, where the tiers agree within 0.1 %), each switch a jump of the force "
     "(docs/design/film-tiers.md)"
 )
 

@@ -28,8 +28,11 @@ pressure rounds the cone's tip, and the cavitated zone opens): the force error
 along the trajectory was 2.7 % (median) and 37 % (worst) on the CB inner film at
 240 krpm and 4.5 % and 68 % on its outer film, and the run-up's total motion there
 came out 20-22 % below the Reynolds tier's. The run-up's axes put four or five
-speed intervals over that range (the measured errors: docs/design/force-table.md).
-States beyond ``rho_max`` continue the table's edge linearly and are counted.
+speed intervals over that range. Along the run-ups on them the tables lie within
+0.16-0.67 % (median) and 0.30-1.9 % (rms) of the film solved from scratch, and the
+table tier's total motion and SSV amplitude at 60 krpm within 0.1 % of the Reynolds
+tier's (docs/design/force-table.md, film-tiers.md). States beyond ``rho_max``
+continue the table's edge linearly and are counted.
 
 Tables are built once per film and condition and kept in the run-up's
 :class:`~turborotor.store.Store` as ``force_table_<fingerprint>``
@@ -85,12 +88,9 @@ TIER_GRID = FilmGrid(72, 16)
 #: Newton tolerance (largest scaled residual) of each film solve of these tiers
 TIER_TOL = 1e-8
 
-#: table axes of the run-up's films, by kind. The speed axis spans the squeeze speeds
-#: the films reach (module notes): ``rho = |u| / (c Omega)`` stays below 0.31 on the
-#: inner films and below 0.12 on the pinned ring's outer films of Case B at 60 and
-#: 240 krpm, and the generic ``rho_max = 1`` of :class:`TableAxes` put every state of
-#: an outer film, and most of an inner film's, in the first speed interval. The outer
-#: films' static eccentricity (0.95-0.97 at 60 krpm) lies inside ``eps_max``.
+#: table axes of the run-up's films, by kind: the speed axis over the squeeze speeds
+#: the films reach (module notes); the outer films' static eccentricities (0.95-0.97
+#: on Case B at 60 krpm) inside ``eps_max``
 TABLE_AXES = {
     ConnectionKind.INNER_FILM: TableAxes(rho_max=0.4, n_speed=6),
     ConnectionKind.OUTER_FILM: TableAxes(rho_max=0.15, n_speed=5, n_radius=8, eps_max=0.97),

@@ -461,7 +461,7 @@ def _by_surface_speed(kernel: FilmKernel, still, state: np.ndarray, load: np.nda
 #: a node whose force lies further than this share of its neighbours' largest force
 #: from their cubic prediction along the direction axis is solved again from them.
 #: Of Case B's tables at 60 and 240 krpm (run-up axes), 0 of the inner films' nodes
-#: and 0.2-0.4 % of the outer films' lie beyond 0.2; beyond 0.1 lie 1.4-1.5 % of the
+#: and 0.2-0.4 % of the outer films' lie beyond 0.2; beyond 0.1 lie 0.7-1.5 % of the
 #: inner films' nodes, where the force turns sharply with the direction near the wall
 _BRANCH_JUMP = 0.2
 
