@@ -34,8 +34,7 @@ from turborotor.io import parse_model
 from turborotor.io.store import DirectoryStore
 from turborotor.model import FilmForces
 from turborotor.nonlinear import runup
-from turborotor.nonlinear.build import build_transient, thd_films
-from turborotor.nonlinear.integrate import integrate
+from turborotor.nonlinear.build import thd_films
 from turborotor.nonlinear.runup import run_up
 from turborotor.nonlinear.spectra import runup_spectra
 from turborotor.nonlinear.tiers import tier_films
@@ -124,30 +123,10 @@ def _table_trajectory(model, thd, speed, store):
         index=0, model=model, settings=settings, films=films, ring_speed_ratio=ratio, speed=speed
     )
     (job,), _ = runup._job_tables(model, settings, [job], store)
-    s = settings
-    tm = build_transient(
-        model,
-        films,
-        speed,
-        ring_speed_ratio=ratio,
-        output_stations=s.output_stations,
-        reduction_modes=s.reduction_modes,
-        reduction_rotations=s.reduction_rotations,
-        gravity=s.gravity,
-    )
-    tm = runup._film_tier(job, tm)
-    q, _, converged = runup._equilibrium(job, tm)
+    tm, q, _, converged = runup._speed_system(job)
     assert converged
-    r = integrate(
-        tm.system,
-        runup._synchronous_start(tm, q),
-        t1=0.5,
-        sample_rate=s.sample_rate,
-        rtol=s.rtol,
-        atol=runup._atol(tm, s),
-        method=runup._METHODS[s.method],
-        jacobian_age=runup.JACOBIAN_AGE,
-    )
+    settings = dataclasses.replace(settings, duration=0.5)
+    r = runup._integrate(tm, settings, runup._synchronous_start(tm, q))
     assert r.attrs["ok"]
     y = r["y"].values
     return tm, tier_films(model, films, speed, ratio), job.tables, y[len(y) // 2 :]

@@ -188,6 +188,20 @@ def _atol(tm: TransientModel, settings: TransientSettings) -> np.ndarray:
 def _one_speed(job: _Job) -> xr.Dataset:
     """The retained window of one speed, with its statistics (a worker's task)."""
     start = time.perf_counter()
+    tm, q, eq_status, converged = _speed_system(job)
+    y0 = _synchronous_start(tm, q) if job.y0 is None else job.y0
+    r = _integrate(tm, job.settings, y0)
+    keep = job.settings.samples_kept
+    y = r["y"].values[-keep:]
+    t = r["time"].values[-keep:]
+    part = _part(job, tm, y, t, r.attrs, (eq_status, converged, q))
+    part["wall_time"] = (("speed",), [time.perf_counter() - start], {"units": "s"})
+    return _tier_statistics(part, r.attrs)
+
+
+def _speed_system(job: _Job) -> tuple[TransientModel, np.ndarray, str, int]:
+    """The transient model of one speed on its film tier, and its static equilibrium:
+    ``(model, q, status, converged)``."""
     s = job.settings
     tm = build_transient(
         job.model,
@@ -200,9 +214,12 @@ def _one_speed(job: _Job) -> xr.Dataset:
         gravity=s.gravity,
     )
     tm = _film_tier(job, tm)
-    q, eq_status, converged = _equilibrium(job, tm)
-    y0 = _synchronous_start(tm, q) if job.y0 is None else job.y0
-    r = integrate(
+    return (tm, *_equilibrium(job, tm))
+
+
+def _integrate(tm: TransientModel, s: TransientSettings, y0: np.ndarray) -> xr.Dataset:
+    """One speed's integration over ``s.duration`` from ``y0``, all samples."""
+    return integrate(
         tm.system,
         y0,
         t1=s.duration,
@@ -213,12 +230,6 @@ def _one_speed(job: _Job) -> xr.Dataset:
         jacobian_age=JACOBIAN_AGE,
         film_names=tuple(tm.film_names),
     )
-    keep = s.samples_kept
-    y = r["y"].values[-keep:]
-    t = r["time"].values[-keep:]
-    part = _part(job, tm, y, t, r.attrs, (eq_status, converged, q))
-    part["wall_time"] = (("speed",), [time.perf_counter() - start], {"units": "s"})
-    return _tier_statistics(part, r.attrs)
 
 
 def _film_tier(job: _Job, tm: TransientModel) -> TransientModel:
