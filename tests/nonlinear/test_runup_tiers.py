@@ -61,7 +61,7 @@ def _copy_tables(source: Path, target: Path) -> None:
 #: why the 240 krpm speed is expected to fail the 3 % check
 GAP_AT_240_KRPM = (
     "measured with the run-up's table axes and the build's mending of nodes on another "
-    "branch (tables within 0.3 % median, 1.9 % rms of the film solved from scratch along "
+    "branch (tables within 0.21-0.67 % median, 0.30-1.9 % rms of the film from scratch along "
     "the table tier's trajectory), both tiers from the Newton "
     "equilibrium, 0.5 s, the last 0.25 s (compressor nose, x / y): the table's total motion "
     "is -11.6 % / -19.4 % and its SSV amplitude +1.4 % / +6.7 % off the Reynolds tier's "
@@ -69,8 +69,9 @@ GAP_AT_240_KRPM = (
     "-0.9 % / +1.6 %: the Reynolds signal has more power outside its four strongest lines "
     "(13 % / 18 % against 9 % / 14 %), and so higher peaks. The Reynolds tier took the "
     "Swift-Stieber film in 5,849 and 1,619 evaluations of the outer films there (64 and 32 "
-    "at 60 krpm, where the tiers agree within 0.1 %), each switch a jump of the force "
-    "(docs/design/film-tiers.md)"
+    "at 60 krpm, where the tiers agree within 0.1 %), each switch a jump of the force. With "
+    "every film Swift-Stieber (no fallback, one solution) the tiers agree at 240 krpm within "
+    "-2.4 % / +1.0 % (total) and +1.6 % / +3.9 % (SSV) (docs/design/film-tiers.md)"
 )
 
 
