@@ -128,6 +128,8 @@ def test_a_continuous_run_up_writes_its_history_spectrogram_and_a_table(
 
 
 def test_the_summary_says_why_a_speed_failed_and_where_films_were_rescued_or_fell_back():
+    """The summary says why a speed failed, where Reynolds films were rescued or fell
+    back, and where a force table was evaluated beyond its nodes."""
     speeds = np.array([6283.185307179586, 25132.741228718343])  # 60, 240 krpm
     ds = xr.Dataset(
         {
@@ -138,6 +140,7 @@ def test_the_summary_says_why_a_speed_failed_and_where_films_were_rescued_or_fel
             ),
             "reynolds_rescues": (("speed", "film"), [[2, 3], [0, 0]]),
             "reynolds_fallbacks": (("speed", "film"), [[0, 5], [0, 7]]),
+            "table_extrapolated": (("speed", "film"), [[4, 0], [1, 0]]),
         },
         coords={"speed_rad_s": ("speed", speeds), "film": ["CB inner", "CB outer"]},
     )
@@ -145,6 +148,8 @@ def test_the_summary_says_why_a_speed_failed_and_where_films_were_rescued_or_fel
         "  240 krpm: film failure (Reynolds film solve did not converge: CB outer)",
         "  JFO solve reached by continuation where it failed, evaluations: CB inner 2, CB outer 3",
         "  Swift-Stieber film where the JFO film's solve failed, evaluations: CB outer 12",
+        "  force table beyond its nodes (its edge continued linearly), evaluations: CB inner 5",
     ]
     quiet = ds.drop_vars(["reynolds_rescues", "reynolds_fallbacks"]).isel(speed=[0])
+    quiet["table_extrapolated"] = quiet["table_extrapolated"] * 0
     assert _transient_notes(quiet) == []

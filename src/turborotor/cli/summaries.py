@@ -261,7 +261,8 @@ def _transient(result: StageResult) -> list[str]:
 
 def _transient_notes(ds) -> list[str]:
     """Why each failed speed stopped; how often Reynolds films were rescued by
-    continuation or took the Swift-Stieber film."""
+    continuation or took the Swift-Stieber film, and how often a force table was
+    evaluated beyond its nodes."""
     krpm = _krpm(ds["speed_rad_s"].values)
     lines = [
         f"  {krpm[s]:.0f} krpm: {ds['integrator_status'].values[s]}"
@@ -270,6 +271,7 @@ def _transient_notes(ds) -> list[str]:
     for name, what in (
         ("reynolds_rescues", "JFO solve reached by continuation where it failed"),
         ("reynolds_fallbacks", "Swift-Stieber film where the JFO film's solve failed"),
+        ("table_extrapolated", "force table beyond its nodes (its edge continued linearly)"),
     ):
         if name in ds and int(ds[name].sum()):
             per_film = zip(ds["film"].values, ds[name].sum("speed").values, strict=True)
