@@ -154,9 +154,9 @@ def test_tables_follow_the_reynolds_film_along_the_run_up(held_thd, request, rpm
     tm, films, tables, y = _table_trajectory(model, thd, speed, DirectoryStore(kept))
     n = tm.system.n
     pick = y[np.linspace(0, len(y) - 1, 400).astype(int)]
-    for element, name in zip(tm.system.films, tm.film_names, strict=True):
-        D = element.difference_map(n)
-        pos, vel = pick[:, :n] @ D.T + element.offset, pick[:, n:] @ D.T
+    positions = tm.film_relative(pick[:, :n])  # (state, film, 2)
+    for k, (element, name) in enumerate(zip(tm.system.films, tm.film_names, strict=True)):
+        pos, vel = positions[:, k], pick[:, n:] @ element.difference_map(n).T
         kernel = films[name].kernel()
         exact = np.empty((len(pick), 2))
         table = np.empty((len(pick), 2))

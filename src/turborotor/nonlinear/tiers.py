@@ -138,7 +138,7 @@ class TierFilm:
     omega_journal: float
     omega_bearing: float
     reference_speed: float
-    axes: TableAxes = TableAxes()  # noqa: RUF009 - frozen, so a shared default is safe
+    axes: TableAxes
 
     def inputs(self) -> dict:
         """Keyword inputs of ``build_force_table(self.geometry, ...)``."""
